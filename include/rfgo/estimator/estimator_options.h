@@ -106,6 +106,8 @@ struct EstimatorOptions {
   Eigen::Vector3d antenna_lever_arm_body_m = Eigen::Vector3d::Zero();
   /// Gravity magnitude [m/s^2]; <= 0 means normal gravity at the ENU origin.
   double gravity_m_per_s2 = 0.0;
+  /// Added to every IMU time tag before it is used [s]: GNSS time of a sample = IMU stamp + this.
+  double imu_time_offset_s = 0.0;
 
   SolverOptions solver;
   InitializationOptions initialization;

@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# The README's results table, measured: 2D RMSE of WLS and of the estimator with every loss on UrbanNav TST
+# (real pseudoranges, IMU synthesized from the SPAN reference), the simulated scenarios, and the per-epoch
+# solve time at N = 20. Every figure comes from the tools (rfgo_sim, rfgo_replay, rfgo_spp, rfgo_eval) run
+# here, in one run, so that a change can be measured before and after.
+# Usage: bench/results_table.sh [BUILD_DIR]   (after scripts/build.sh; TST rows need ../shared/data)
+set -eo pipefail
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-${RFGO_BUILD_DIR:-$repo/.build}}"
+tools="$build/devel/lib/rfgo"
+data="${RFGO_DATA:-$repo/../shared/data}"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+export PATH="/usr/bin:$PATH"
+
+# 2D RMSE [m] of one estimate from rfgo_eval's metrics.csv.
+rmse() {  # rmse REFERENCE ESTIMATE [rfgo_eval options...]
+  local reference="$1" estimate="$2"; shift 2
+  rm -rf "$work/eval"
+  "$tools/rfgo_eval" --reference "$reference" --estimate "x=$estimate" --output-dir "$work/eval" "$@" >/dev/null
+  /usr/bin/python3 - "$work/eval/metrics.csv" <<'PY'
+import csv, sys
+row = next(csv.DictReader(open(sys.argv[1])))
+key = "rmse_2d_m"
+print(f"{float(row[key]):.2f}")
+PY
+}
+
+# Median and p99 solve time [ms] of the fused epochs of a replay's status CSV.
+solve_times() {
+  /usr/bin/python3 - "$1" <<'PY'
+import csv, sys
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["state"] in ("running", "degraded") and float(r["solve_time_s"]) > 0]
+t = sorted(1e3 * float(r["solve_time_s"]) for r in rows)
+pick = lambda q: t[min(len(t) - 1, int(q * len(t)))] if t else float("nan")
+print(f"{pick(0.5):.2f} / {pick(0.99):.2f}")
+PY
+}
+
+# Fraction [%] of the epochs of a status CSV that are fused (valid, not GNSS-only).
+fused_percent() {
+  /usr/bin/python3 - "$1" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+fused = sum(1 for r in rows if r["valid"] == "1" and r["gnss_only"] == "0")
+print(f"{100.0 * fused / max(1, len(rows)):.1f}")
+PY
+}
+
+printf "| data | method | 2D RMSE [m] | solve median / p99 [ms] |\n| --- | --- | --- | --- |\n"
+
+tst="$data/urbannav_hk_20190428_tst"
+if [[ -f "$tst/rover_ublox_m8t.obs" ]]; then
+  "$tools/rfgo_sim" --reference-imu "span:$tst/ground_truth_span.csv" --output-dir "$work/tst" \
+    --noise-yaml "$tst/xsens_imu_noise.yaml" --seed 1 >/dev/null
+  span="span:$tst/ground_truth_span.csv"
+  nav=(--nav "$tst/hksc1180.19n" --nav "$tst/hksc1180.19b")
+  "$tools/rfgo_spp" "$tst/rover_ublox_m8t.obs" "$tst/hksc1180.19n" "$tst/hksc1180.19b" -s GC -q -o "$work/tst_wls.pos" \
+    ${RFGO_SPP_ARGS:-} >/dev/null 2>&1
+  printf "| UrbanNav TST | WLS (rfgo_spp) | %s | |\n" "$(rmse "$span" "pos:$work/tst_wls.pos")"
+  for method in l2 huber cauchy tukey barron adaptive; do
+    extra=(--loss "$method")
+    [[ $method == adaptive ]] && extra=(--adaptive)
+    "$tools/rfgo_replay" --quiet --obs "$tst/rover_ublox_m8t.obs" "${nav[@]}" --imu "$work/tst/imu.csv" \
+      --config "$repo/config/urbannav_tst.yaml" --start 46701 --end 47186 "${extra[@]}" -o "$work/tst_$method" 2>/dev/null
+    printf "| UrbanNav TST | %s | %s | %s |\n" "$method" "$(rmse "$span" "rfgo:$work/tst_$method.csv")" \
+      "$(solve_times "$work/tst_${method}_status.csv")"
+  done
+else
+  echo "results_table: shared data not found at $data: UrbanNav TST skipped" >&2
+fi
+
+for scenario in urban_canyon open_sky tunnel_outage; do
+  "$tools/rfgo_sim" --scenario "$repo/config/sim/$scenario.yaml" --output-dir "$work/$scenario" >/dev/null
+  truth="rfgo:$work/$scenario/ground_truth.csv"
+  inputs=(--obs "$work/$scenario/$scenario.obs" --nav "$work/$scenario/$scenario.nav" --imu "$work/$scenario/imu.csv"
+          --config "$repo/config/sim_drive.yaml")
+  losses=(barron)
+  [[ $scenario == urban_canyon ]] && losses=(l2 barron)
+  # The first ground-truth time of week at which the vehicle moves faster than 1 m/s.
+  first_motion=$(/usr/bin/python3 - "$work/$scenario/ground_truth.csv" <<'PY'
+import csv, sys, math
+rows = list(csv.DictReader(open(sys.argv[1])))
+ve = next(k for k in rows[0] if k.startswith("velocity_e")); vn = next(k for k in rows[0] if k.startswith("velocity_n"))
+tow = next(k for k in rows[0] if "tow" in k)
+print(next((r[tow] for r in rows if math.hypot(float(r[ve]), float(r[vn])) > 1.0), rows[-1][tow]))
+PY
+)
+  for loss in "${losses[@]}"; do
+    "$tools/rfgo_replay" --quiet "${inputs[@]}" --loss "$loss" -o "$work/${scenario}_$loss" 2>/dev/null
+    whole=$(rmse "$truth" "rfgo:$work/${scenario}_$loss.csv" --reference-step 1)
+    moving=$(rmse "$truth" "rfgo:$work/${scenario}_$loss.csv" --reference-step 1 --start-tow "$first_motion")
+    printf "| sim %s | %s (fused %s %% of epochs) | %s (from the first motion: %s) | %s |\n" "$scenario" "$loss" \
+      "$(fused_percent "$work/${scenario}_${loss}_status.csv")" "$whole" "$moving" \
+      "$(solve_times "$work/${scenario}_${loss}_status.csv")"
+  done
+done
