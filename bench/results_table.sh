@@ -50,7 +50,7 @@ PY
 printf "| data | method | 2D RMSE [m] | solve median / p99 [ms] |\n| --- | --- | --- | --- |\n"
 
 tst="$data/urbannav_hk_20190428_tst"
-if [[ -f "$tst/rover_ublox_m8t.obs" ]]; then
+if [[ -f "$tst/rover_ublox_m8t.obs" && -z "${RFGO_RESULTS_SIM_ONLY:-}" ]]; then
   "$tools/rfgo_sim" --reference-imu "span:$tst/ground_truth_span.csv" --output-dir "$work/tst" \
     --noise-yaml "$tst/xsens_imu_noise.yaml" --seed 1 >/dev/null
   span="span:$tst/ground_truth_span.csv"
@@ -80,10 +80,9 @@ for scenario in urban_canyon open_sky tunnel_outage; do
   # The first ground-truth time of week at which the vehicle moves faster than 1 m/s.
   first_motion=$(/usr/bin/python3 - "$work/$scenario/ground_truth.csv" <<'PY'
 import csv, sys, math
-rows = list(csv.DictReader(open(sys.argv[1])))
-ve = next(k for k in rows[0] if k.startswith("velocity_e")); vn = next(k for k in rows[0] if k.startswith("velocity_n"))
-tow = next(k for k in rows[0] if "tow" in k)
-print(next((r[tow] for r in rows if math.hypot(float(r[ve]), float(r[vn])) > 1.0), rows[-1][tow]))
+rows = list(csv.DictReader(line for line in open(sys.argv[1]) if not line.startswith("#")))
+moving = (r for r in rows if math.hypot(float(r["vel_east_m_per_s"]), float(r["vel_north_m_per_s"])) > 1.0)
+print(next(moving, rows[-1])["gps_tow_s"])
 PY
 )
   for loss in "${losses[@]}"; do
