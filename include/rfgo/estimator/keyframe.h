@@ -29,27 +29,42 @@ struct KeyframeBlocks {
   double clock_drift_m_per_s[1] = {0.0};                ///< shared receiver clock drift [m/s]
 };
 
+/// One signal fused at a keyframe: its measurement, its factors, its receiver clock and its report.
+struct UsedSignal {
+  GnssMeasurement measurement;
+  std::unique_ptr<PseudorangeFactor> pseudorange_factor;
+  std::unique_ptr<DopplerFactor> doppler_factor;  ///< nullptr where there is no Doppler
+  /// The receiver clock block the signal's factors use (a constellation index; QZSS may use the GPS clock).
+  int clock_index = 0;
+  /// Index of the signal's entry in the epoch's EpochSolution::residuals.
+  std::size_t report_index = 0;
+};
+
 struct Keyframe {
   gnss::GnssTime time;
   KeyframeBlocks blocks;
 
-  /// The epoch's usable measurements and their factors (same order).
-  std::vector<GnssMeasurement> measurements;
-  std::vector<std::unique_ptr<PseudorangeFactor>> pseudorange_factors;
-  std::vector<std::unique_ptr<DopplerFactor>> doppler_factors;  ///< nullptr where there is no Doppler
+  /// The epoch's fused signals.
+  std::vector<UsedSignal> signals;
 
   /// Link to the previous keyframe (empty for the first keyframe of the window).
   std::shared_ptr<imu::Preintegration> preintegration;
   std::unique_ptr<imu::ImuFactor> imu_factor;
+  /// Clock bias random walk per constellation (ClockModel::kIndependentPerConstellation), or of the reference
+  /// constellation only (kSharedClockWithInterSystemBias).
   std::array<std::unique_ptr<ClockBiasRandomWalkFactor>, gnss::kConstellationCount> clock_bias_factors;
+  /// Inter-system bias random walk of each non-reference constellation (kSharedClockWithInterSystemBias).
+  std::array<std::unique_ptr<InterSystemBiasRandomWalkFactor>, gnss::kConstellationCount> inter_system_bias_factors;
   std::unique_ptr<ClockDriftRandomWalkFactor> clock_drift_factor;
-  /// Clock of a constellation stepped at this keyframe (no random-walk link to the previous one).
+  /// Clock of a constellation stepped at this keyframe (no random-walk link to the previous one). With the
+  /// shared clock, a receiver clock jump resets the reference constellation only (the inter-system biases
+  /// stay linked), and a constellation seen for the first time resets its own clock.
   std::array<bool, gnss::kConstellationCount> clock_reset{};
 
-  /// Whether a constellation has a pseudorange factor at this keyframe.
-  bool observes(gnss::Constellation constellation) const {
-    for (const GnssMeasurement& measurement : measurements) {
-      if (measurement.satellite.constellation == constellation) return true;
+  /// Whether the receiver clock of a constellation (its clock index) has a pseudorange factor at this keyframe.
+  bool observes(gnss::Constellation clock) const {
+    for (const UsedSignal& signal : signals) {
+      if (signal.clock_index == static_cast<int>(clock)) return true;
     }
     return false;
   }

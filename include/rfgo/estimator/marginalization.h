@@ -2,8 +2,11 @@
 /// @file marginalization.h
 /// Marginalization of the oldest keyframe by the Schur complement, and the prior factor it leaves behind.
 ///
-/// The factors that touch the blocks to remove are linearized at the current estimate (robust losses are
-/// applied as the usual sqrt(rho') re-weighting). In the tangent spaces of all involved blocks this gives
+/// The factors that touch the blocks to remove are linearized at the current estimate (call it after the
+/// solve, so that this is the final estimate). Robust losses are applied as the usual sqrt(rho'(s))
+/// re-weighting with rho' evaluated there; a factor whose relative weight rho'(s) / rho'(0) is below
+/// MarginalizationOptions::minimum_robust_weight is an outlier at the final estimate and is left out, so
+/// that it does not become permanent prior information. In the tangent spaces of all involved blocks this gives
 /// the Gauss-Newton system  H dx = -g ; the Schur complement on the removed part leaves
 ///   S = H_kk - H_km H_mm^+ H_mk,   s = g_k - H_km H_mm^+ g_m
 /// on the kept blocks, which the MarginalizationPrior factor represents as a linear residual
@@ -37,10 +40,13 @@ struct MarginalizationFactor {
 /// Options of the Schur-complement step.
 struct MarginalizationOptions {
   double eigenvalue_threshold = 1e-8;  ///< eigenvalues below this (relative to the largest) are dropped
+  /// Factors with a loss whose relative weight rho'(s) / rho'(0) falls below this are left out (0: keep all).
+  double minimum_robust_weight = 0.0;
 };
 
 /// The linear prior on the kept blocks.
 struct LinearizedPrior {
+  std::size_t factors_left_out = 0;                    ///< robust factors below minimum_robust_weight
   std::vector<MarginalizationBlock> blocks;            ///< the kept blocks, in column order
   std::vector<std::vector<double>> linearization_points;  ///< a copy of each kept block at linearization
   Eigen::MatrixXd jacobian;       ///< J, rows x (sum of tangent sizes)

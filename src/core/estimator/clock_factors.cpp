@@ -36,4 +36,23 @@ bool ClockDriftRandomWalkFactor::Evaluate(double const* const* parameters, doubl
   return true;
 }
 
+InterSystemBiasRandomWalkFactor::InterSystemBiasRandomWalkFactor(double dt_s, const ClockModelOptions& options) {
+  const double variance = options.inter_system_bias_noise_density_m2_per_s * std::abs(dt_s);
+  inverse_sigma_ = 1.0 / std::max(std::sqrt(variance), options.minimum_sigma_m);
+}
+
+bool InterSystemBiasRandomWalkFactor::Evaluate(double const* const* parameters, double* residuals,
+                                               double** jacobians) const {
+  const double bias_i = parameters[0][0], reference_i = parameters[1][0];
+  const double bias_j = parameters[2][0], reference_j = parameters[3][0];
+  residuals[0] = ((bias_j - reference_j) - (bias_i - reference_i)) * inverse_sigma_;
+  if (jacobians) {
+    const double signs[4] = {-1.0, 1.0, 1.0, -1.0};
+    for (int b = 0; b < 4; ++b) {
+      if (jacobians[b]) jacobians[b][0] = signs[b] * inverse_sigma_;
+    }
+  }
+  return true;
+}
+
 }  // namespace rfgo::estimator

@@ -42,11 +42,11 @@ EstimatorCore::EstimatorCore(const EstimatorOptions& options)
 void EstimatorCore::updateAdaptiveShape() {
   std::vector<double> whitened;
   for (const auto& keyframe : window_) {
-    for (std::size_t m = 0; m < keyframe->measurements.size(); ++m) {
-      const int s = static_cast<int>(keyframe->measurements[m].satellite.constellation);
-      const double residual = keyframe->pseudorange_factors[m]->residualMetres(
-          keyframe->blocks.position_enu_m, keyframe->blocks.orientation_xyzw, &keyframe->blocks.clock_bias_m[s]);
-      whitened.push_back(residual / keyframe->measurements[m].pseudorange_sigma_m);
+    for (const UsedSignal& signal : keyframe->signals) {
+      const double residual = signal.pseudorange_factor->residualMetres(
+          keyframe->blocks.position_enu_m, keyframe->blocks.orientation_xyzw,
+          &keyframe->blocks.clock_bias_m[signal.clock_index]);
+      whitened.push_back(residual / signal.measurement.pseudorange_sigma_m);
     }
   }
   if (whitened.size() < 8) return;  // too few residuals to say anything about the shape
@@ -199,10 +199,13 @@ void EstimatorCore::addInitialPrior(const AlignmentResult& alignment) {
       Eigen::Vector3d::Constant(init.gyro_bias_std_rad_per_s);
   add(first.blocks.imu_biases, 6, nullptr, bias_sigmas);
   add(first.blocks.clock_drift_m_per_s, 1, nullptr, Eigen::VectorXd::Constant(1, init.clock_drift_std_m_per_s));
+  // The receiver clock's reference: the first constellation (in enum order) with a clock in the fix.
+  reference_clock_ = -1;
   for (int s = 0; s < gnss::kConstellationCount; ++s) {
-    if (alignment.clock_estimated[s] && clockIndex(static_cast<gnss::Constellation>(s)) == s) {
-      add(&first.blocks.clock_bias_m[s], 1, nullptr, Eigen::VectorXd::Constant(1, init.clock_bias_std_m));
-    }
+    const bool estimated = alignment.clock_estimated[s] && clockIndex(static_cast<gnss::Constellation>(s)) == s;
+    if (!estimated) continue;
+    if (reference_clock_ < 0 && options_.clock.model == ClockModel::kSharedClockWithInterSystemBias) reference_clock_ = s;
+    add(&first.blocks.clock_bias_m[s], 1, nullptr, Eigen::VectorXd::Constant(1, init.clock_bias_std_m));
   }
   const int size = static_cast<int>(inverse_sigmas.size());
   prior.jacobian = Eigen::Map<Eigen::VectorXd>(inverse_sigmas.data(), size).asDiagonal();

@@ -76,6 +76,9 @@ class EstimatorCore {
   /// estimated velocity heading, and restarts the prior at the oldest keyframe (one-time heading fix).
   void alignHeadingToVelocity();
   double outage_start_s_ = -1.0;
+  /// Reference constellation of the shared receiver clock (ClockModel::kSharedClockWithInterSystemBias),
+  /// chosen at alignment; -1 with independent clocks or before alignment.
+  int reference_clock_ = -1;
 };
 
 }  // namespace rfgo::estimator::internal

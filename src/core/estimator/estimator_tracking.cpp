@@ -41,14 +41,18 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
   keyframe->imu_factor = std::make_unique<imu::ImuFactor>(keyframe->preintegration, gravity_enu_);
   const double dt = end_s - start_s;
   for (int s = 0; s < gnss::kConstellationCount; ++s) {
-    keyframe->clock_bias_factors[s] = std::make_unique<ClockBiasRandomWalkFactor>(dt, options_.clock);
+    if (reference_clock_ < 0 || s == reference_clock_) {
+      keyframe->clock_bias_factors[s] = std::make_unique<ClockBiasRandomWalkFactor>(dt, options_.clock);
+    } else {
+      keyframe->inter_system_bias_factors[s] = std::make_unique<InterSystemBiasRandomWalkFactor>(dt, options_.clock);
+    }
   }
   keyframe->clock_drift_factor = std::make_unique<ClockDriftRandomWalkFactor>(dt, options_.clock);
 
   const Eigen::Vector3d predicted_ecef = frame_->enuToEcef(Eigen::Map<const Eigen::Vector3d>(keyframe->blocks.position_enu_m));
   gnss::applyReceiverGeometry(predicted_ecef, epoch.time, ephemerides_.ionosphere(), options_.spp.measurement, &prepared);
   attachMeasurements(prepared, &previous, keyframe.get(), &solution.residuals);
-  const int used = static_cast<int>(keyframe->measurements.size());
+  const int used = static_cast<int>(keyframe->signals.size());
   window_.push_back(std::move(keyframe));
 
   if (used < options_.health.minimum_satellites_for_gnss_update) {
@@ -165,14 +169,32 @@ void EstimatorCore::attachMeasurements(const std::vector<gnss::PreparedMeasureme
     candidate_index.push_back(i);
   }
   std::array<double, gnss::kConstellationCount> clock_step{};
+  std::array<bool, gnss::kConstellationCount> continued{};  // tracked before: its clock prediction holds
+  std::vector<double> continued_steps;
   for (int s = 0; s < gnss::kConstellationCount; ++s) {
     if (clock_innovations[s].empty()) continue;
     clock_step[s] = upperMedian(clock_innovations[s]);
-    const bool was_tracked = previous && previous->observes(static_cast<gnss::Constellation>(s));
-    const bool jumped = std::abs(clock_step[s]) > options_.health.clock_jump_threshold_m;
+    const auto constellation = static_cast<gnss::Constellation>(s);
     bool seen_in_window = false;
-    for (const auto& kept : window_) seen_in_window = seen_in_window || kept->observes(static_cast<gnss::Constellation>(s));
-    if (jumped || (!was_tracked && !seen_in_window)) {
+    for (const auto& kept : window_) seen_in_window = seen_in_window || kept->observes(constellation);
+    continued[s] = (previous && previous->observes(constellation)) || seen_in_window;
+    if (continued[s]) continued_steps.push_back(clock_step[s]);
+  }
+  if (reference_clock_ >= 0 && !continued_steps.empty() &&
+      std::abs(upperMedian(continued_steps)) > options_.health.clock_jump_threshold_m) {
+    // One receiver clock: a jump (u-blox millisecond steps) moves every constellation's bias alike. The
+    // reference clock's random walk is cut; the inter-system biases stay linked.
+    const double jump_m = upperMedian(continued_steps);
+    for (int s = 0; s < gnss::kConstellationCount; ++s) {
+      keyframe->blocks.clock_bias_m[s] += jump_m;
+      clock_step[s] -= jump_m;
+    }
+    keyframe->clock_reset[reference_clock_] = true;
+  }
+  for (int s = 0; s < gnss::kConstellationCount; ++s) {
+    if (clock_innovations[s].empty()) continue;
+    const bool jumped = reference_clock_ < 0 && std::abs(clock_step[s]) > options_.health.clock_jump_threshold_m;
+    if (jumped || !continued[s]) {
       keyframe->clock_reset[s] = true;
       keyframe->blocks.clock_bias_m[s] += clock_step[s];
       clock_step[s] = 0.0;
@@ -183,20 +205,20 @@ void EstimatorCore::attachMeasurements(const std::vector<gnss::PreparedMeasureme
     const int s = clockIndex(measurement.satellite.constellation);
     const double range = sagnacCorrectedRange(measurement.satellite_position_ecef_m, antenna_ecef);
     const double innovation = measurement.correctedPseudorange() - range - keyframe->blocks.clock_bias_m[s];
-    SatelliteResidualReport& report = (*reports)[reports->size() - prepared.size() + candidate_index[c]];
+    const std::size_t report_index = reports->size() - prepared.size() + candidate_index[c];
+    SatelliteResidualReport& report = (*reports)[report_index];
     if (std::abs(innovation - clock_step[s]) > options_.health.gross_error_threshold_m) {
       report.usage = SignalUsage::kRejected;
       report.reason = "gross error of " + std::to_string(innovation - clock_step[s]) + " m at the prediction";
       continue;
     }
-    GnssMeasurement stored = measurement;
-    // The clock index may differ from the constellation (QZSS on the GPS clock): factors use the index.
-    stored.satellite.constellation = static_cast<gnss::Constellation>(s);
-    keyframe->measurements.push_back(stored);
-    keyframe->pseudorange_factors.push_back(
-        std::make_unique<PseudorangeFactor>(stored, *frame_, options_.antenna_lever_arm_body_m));
-    keyframe->doppler_factors.push_back(stored.hasRangeRate() ? std::make_unique<DopplerFactor>(stored, *frame_)
-                                                              : nullptr);
+    UsedSignal signal;
+    signal.measurement = measurement;
+    signal.clock_index = s;
+    signal.report_index = report_index;
+    signal.pseudorange_factor = std::make_unique<PseudorangeFactor>(measurement, *frame_, options_.antenna_lever_arm_body_m);
+    if (measurement.hasRangeRate()) signal.doppler_factor = std::make_unique<DopplerFactor>(measurement, *frame_);
+    keyframe->signals.push_back(std::move(signal));
   }
 }
 
@@ -214,7 +236,7 @@ void EstimatorCore::solveWindow(EpochSolution* solution) {
   const int solves = 1 + (options_.adaptive_shape.enabled ? options_.adaptive_shape.resolves : 0);
   ceres::Solver::Summary summary;
   for (int pass = 0; pass < solves; ++pass) {
-    const ClockActivity activity = computeClockActivity(window_, prior_.get());
+    const ClockActivity activity = computeClockActivity(window_, prior_.get(), reference_clock_);
     ceres::Problem::Options problem_options;
     problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -239,28 +261,23 @@ void EstimatorCore::solveWindow(EpochSolution* solution) {
 
   // Residuals of the newest keyframe at the solution.
   Keyframe& newest = *window_.back();
-  std::size_t factor_index = 0;
-  for (SatelliteResidualReport& report : solution->residuals) {
-    if (report.usage != SignalUsage::kUsed) continue;
-    if (factor_index >= newest.measurements.size()) break;
-    const GnssMeasurement& measurement = newest.measurements[factor_index];
-    const int s = static_cast<int>(measurement.satellite.constellation);
-    const double residual = newest.pseudorange_factors[factor_index]->residualMetres(
-        newest.blocks.position_enu_m, newest.blocks.orientation_xyzw, &newest.blocks.clock_bias_m[s]);
+  for (const UsedSignal& signal : newest.signals) {
+    SatelliteResidualReport& report = solution->residuals.at(signal.report_index);
+    const double residual = signal.pseudorange_factor->residualMetres(
+        newest.blocks.position_enu_m, newest.blocks.orientation_xyzw, &newest.blocks.clock_bias_m[signal.clock_index]);
     report.pseudorange_residual_m = residual;
-    report.pseudorange_sigma_m = measurement.pseudorange_sigma_m;
-    report.whitened_residual = residual / measurement.pseudorange_sigma_m;
+    report.pseudorange_sigma_m = signal.measurement.pseudorange_sigma_m;
+    report.whitened_residual = residual / signal.measurement.pseudorange_sigma_m;
     double rho[3], rho_at_zero[3];
     pseudorange_loss_.Evaluate(report.whitened_residual * report.whitened_residual, rho);
     pseudorange_loss_.Evaluate(0.0, rho_at_zero);
     report.robust_weight = rho[1] / rho_at_zero[1];  // 1 = the weight of a zero residual
-    if (newest.doppler_factors[factor_index]) {
-      report.doppler_residual_m_per_s = newest.doppler_factors[factor_index]->residualMetresPerSecond(
+    if (signal.doppler_factor) {
+      report.doppler_residual_m_per_s = signal.doppler_factor->residualMetresPerSecond(
           newest.blocks.position_enu_m, newest.blocks.velocity_enu_m_per_s, newest.blocks.clock_drift_m_per_s);
     }
     ++solution->satellites_used;
     if (report.robust_weight < options_.downweight_threshold) ++solution->satellites_downweighted;
-    ++factor_index;
   }
   solution->loss_name = robust::kernelName(pseudorange_loss_.options().type);
   solution->robust_scale = pseudorange_loss_.options().scale;
@@ -287,6 +304,7 @@ void EstimatorCore::alignHeadingToVelocity() {
   oldest.imu_factor.reset();
   oldest.preintegration.reset();
   for (auto& factor : oldest.clock_bias_factors) factor.reset();
+  for (auto& factor : oldest.inter_system_bias_factors) factor.reset();
   oldest.clock_drift_factor.reset();
   prior_.reset();
   AlignmentResult restart;
@@ -305,15 +323,20 @@ void EstimatorCore::alignHeadingToVelocity() {
 
 void EstimatorCore::marginalizeOldest() {
   const SharedLosses losses{&pseudorange_loss_, &doppler_loss_, &orientation_manifold_};
-  const ClockActivity activity = computeClockActivity(window_, prior_.get());
+  const ClockActivity activity = computeClockActivity(window_, prior_.get(), reference_clock_);
   const MarginalizationInput input = collectOldestKeyframe(window_, prior_.get(), activity, losses);
-  LinearizedPrior linearized = marginalize(input.factors, input.known_blocks, input.removed);
+  // Robust factors are linearized with their weight at the final estimate of the window; those down-weighted
+  // below the threshold (outliers as far as the window can tell) are left out of the prior altogether.
+  MarginalizationOptions marginalization_options;
+  marginalization_options.minimum_robust_weight = options_.downweight_threshold;
+  LinearizedPrior linearized = marginalize(input.factors, input.known_blocks, input.removed, marginalization_options);
   prior_ = std::make_unique<MarginalizationPrior>(std::move(linearized));
   window_.pop_front();
   Keyframe& oldest = *window_.front();
   oldest.imu_factor.reset();
   oldest.preintegration.reset();
   for (auto& factor : oldest.clock_bias_factors) factor.reset();
+  for (auto& factor : oldest.inter_system_bias_factors) factor.reset();
   oldest.clock_drift_factor.reset();
 }
 
@@ -335,7 +358,7 @@ void EstimatorCore::fillSolution(const Keyframe& keyframe, EpochSolution* soluti
   solution->orientation_body_to_enu = Eigen::Map<const Eigen::Quaterniond>(keyframe.blocks.orientation_xyzw).normalized();
   solution->accelerometer_bias_m_per_s2 = Eigen::Map<const Eigen::Vector3d>(keyframe.blocks.imu_biases);
   solution->gyro_bias_rad_per_s = Eigen::Map<const Eigen::Vector3d>(keyframe.blocks.imu_biases + 3);
-  const ClockActivity activity = computeClockActivity(window_, prior_.get());
+  const ClockActivity activity = computeClockActivity(window_, prior_.get(), reference_clock_);
   for (int s = 0; s < gnss::kConstellationCount; ++s) {
     solution->receiver_clock_bias_m[s] =
         activity.active.back()[s] ? keyframe.blocks.clock_bias_m[s] : std::numeric_limits<double>::quiet_NaN();

@@ -50,6 +50,7 @@ LinearizedPrior marginalize(const std::vector<MarginalizationFactor>& factors,
     for (double* data : factor.parameter_blocks) place(data);
   }
 
+  std::size_t factors_left_out = 0;
   Eigen::MatrixXd hessian = Eigen::MatrixXd::Zero(total_size, total_size);
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(total_size);
   for (const MarginalizationFactor& factor : factors) {
@@ -67,8 +68,14 @@ LinearizedPrior marginalize(const std::vector<MarginalizationFactor>& factors,
     }
     double weight = 1.0;
     if (factor.loss_function) {
-      double rho[3];
+      double rho[3], rho_at_zero[3];
       factor.loss_function->Evaluate(residual.squaredNorm(), rho);
+      factor.loss_function->Evaluate(0.0, rho_at_zero);
+      const double relative_weight = rho_at_zero[1] > 0.0 ? rho[1] / rho_at_zero[1] : rho[1];
+      if (relative_weight < options.minimum_robust_weight) {
+        ++factors_left_out;
+        continue;
+      }
       weight = std::sqrt(std::max(rho[1], 0.0));
     }
     residual *= weight;
@@ -88,6 +95,7 @@ LinearizedPrior marginalize(const std::vector<MarginalizationFactor>& factors,
 
   const int kept_size = total_size - removed_size;
   LinearizedPrior prior;
+  prior.factors_left_out = factors_left_out;
   if (kept_size == 0) return prior;
   // Pseudo-inverse of the removed block (it may be rank deficient, e.g. an unobserved clock).
   const Eigen::MatrixXd h_mm = 0.5 * (hessian.topLeftCorner(removed_size, removed_size) +

@@ -15,6 +15,33 @@ bool priorHolds(const MarginalizationPrior* prior, const double* block) {
   return false;
 }
 
+struct ClockLink {
+  ceres::CostFunction* factor = nullptr;
+  std::vector<double*> blocks;
+};
+
+// The clock random-walk factors between keyframes index-1 (previous) and index (current) whose blocks are active.
+std::vector<ClockLink> clockLinks(Keyframe& current, Keyframe& previous, const ClockActivity& activity,
+                                  std::size_t index) {
+  std::vector<ClockLink> links;
+  const auto active_in_both = [&](int s) { return activity.active[index][s] && activity.active[index - 1][s]; };
+  for (int s = 0; s < kClockCount; ++s) {
+    if (current.clock_reset[s] || !active_in_both(s)) continue;
+    if (current.clock_bias_factors[s]) {
+      links.push_back({current.clock_bias_factors[s].get(),
+                       {&previous.blocks.clock_bias_m[s], previous.blocks.clock_drift_m_per_s,
+                        &current.blocks.clock_bias_m[s]}});
+    }
+    const int r = activity.reference;
+    if (current.inter_system_bias_factors[s] && r >= 0 && r != s && active_in_both(r)) {
+      links.push_back({current.inter_system_bias_factors[s].get(),
+                       {&previous.blocks.clock_bias_m[s], &previous.blocks.clock_bias_m[r],
+                        &current.blocks.clock_bias_m[s], &current.blocks.clock_bias_m[r]}});
+    }
+  }
+  return links;
+}
+
 void addImuAndClockLinks(Keyframe& current, Keyframe& previous, const ClockActivity& activity, std::size_t index,
                          ceres::Problem* problem) {
   const Keyframe& keyframe = current;
@@ -25,12 +52,8 @@ void addImuAndClockLinks(Keyframe& current, Keyframe& previous, const ClockActiv
                                current.blocks.position_enu_m, current.blocks.orientation_xyzw,
                                current.blocks.velocity_enu_m_per_s, current.blocks.imu_biases});
   }
-  for (int s = 0; s < kClockCount; ++s) {
-    if (!keyframe.clock_bias_factors[s] || keyframe.clock_reset[s]) continue;
-    if (!activity.active[index][s] || !activity.active[index - 1][s]) continue;
-    problem->AddResidualBlock(keyframe.clock_bias_factors[s].get(), nullptr,
-                              {&previous.blocks.clock_bias_m[s], previous.blocks.clock_drift_m_per_s,
-                               &current.blocks.clock_bias_m[s]});
+  for (const ClockLink& link : clockLinks(current, previous, activity, index)) {
+    problem->AddResidualBlock(link.factor, nullptr, link.blocks);
   }
   if (keyframe.clock_drift_factor) {
     problem->AddResidualBlock(keyframe.clock_drift_factor.get(), nullptr,
@@ -40,10 +63,15 @@ void addImuAndClockLinks(Keyframe& current, Keyframe& previous, const ClockActiv
 
 }  // namespace
 
-ClockActivity computeClockActivity(const Window& window, const MarginalizationPrior* prior) {
+ClockActivity computeClockActivity(const Window& window, const MarginalizationPrior* prior, int reference_clock) {
   ClockActivity activity;
+  activity.reference = reference_clock;
   activity.active.assign(window.size(), {});
   for (int s = 0; s < kClockCount; ++s) {
+    if (s == reference_clock) {
+      for (auto& keyframe_activity : activity.active) keyframe_activity[s] = true;
+      continue;
+    }
     std::size_t segment_start = 0;
     for (std::size_t k = 0; k <= window.size(); ++k) {
       const bool segment_ends = k == window.size() || (k > 0 && window[k]->clock_reset[s]);
@@ -80,13 +108,12 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
   }
   for (std::size_t k = 0; k < window.size(); ++k) {
     Keyframe& keyframe = *window[k];
-    for (std::size_t m = 0; m < keyframe.measurements.size(); ++m) {
-      const int s = static_cast<int>(keyframe.measurements[m].satellite.constellation);
-      problem->AddResidualBlock(keyframe.pseudorange_factors[m].get(), losses.pseudorange,
+    for (UsedSignal& signal : keyframe.signals) {
+      problem->AddResidualBlock(signal.pseudorange_factor.get(), losses.pseudorange,
                                 {keyframe.blocks.position_enu_m, keyframe.blocks.orientation_xyzw,
-                                 &keyframe.blocks.clock_bias_m[s]});
-      if (keyframe.doppler_factors[m]) {
-        problem->AddResidualBlock(keyframe.doppler_factors[m].get(), losses.doppler,
+                                 &keyframe.blocks.clock_bias_m[signal.clock_index]});
+      if (signal.doppler_factor) {
+        problem->AddResidualBlock(signal.doppler_factor.get(), losses.doppler,
                                   {keyframe.blocks.position_enu_m, keyframe.blocks.velocity_enu_m_per_s,
                                    keyframe.blocks.clock_drift_m_per_s});
       }
@@ -122,13 +149,12 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
     for (const MarginalizationBlock& block : prior->prior().blocks) factor.parameter_blocks.push_back(block.data);
     input.factors.push_back(factor);
   }
-  for (std::size_t m = 0; m < oldest.measurements.size(); ++m) {
-    const int s = static_cast<int>(oldest.measurements[m].satellite.constellation);
-    input.factors.push_back({oldest.pseudorange_factors[m].get(), losses.pseudorange,
+  for (UsedSignal& signal : oldest.signals) {
+    input.factors.push_back({signal.pseudorange_factor.get(), losses.pseudorange,
                              {oldest.blocks.position_enu_m, oldest.blocks.orientation_xyzw,
-                              &oldest.blocks.clock_bias_m[s]}});
-    if (oldest.doppler_factors[m]) {
-      input.factors.push_back({oldest.doppler_factors[m].get(), losses.doppler,
+                              &oldest.blocks.clock_bias_m[signal.clock_index]}});
+    if (signal.doppler_factor) {
+      input.factors.push_back({signal.doppler_factor.get(), losses.doppler,
                                {oldest.blocks.position_enu_m, oldest.blocks.velocity_enu_m_per_s,
                                 oldest.blocks.clock_drift_m_per_s}});
     }
@@ -140,13 +166,8 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
                               next.blocks.position_enu_m, next.blocks.orientation_xyzw,
                               next.blocks.velocity_enu_m_per_s, next.blocks.imu_biases}});
   }
-  for (int s = 0; s < kClockCount; ++s) {
-    if (!next.clock_bias_factors[s] || next.clock_reset[s] || !activity.active[0][s] || !activity.active[1][s]) {
-      continue;
-    }
-    input.factors.push_back({next.clock_bias_factors[s].get(), nullptr,
-                             {&oldest.blocks.clock_bias_m[s], oldest.blocks.clock_drift_m_per_s,
-                              &next.blocks.clock_bias_m[s]}});
+  for (const ClockLink& link : clockLinks(next, oldest, activity, 1)) {
+    input.factors.push_back({link.factor, nullptr, link.blocks});
   }
   if (next.clock_drift_factor) {
     input.factors.push_back({next.clock_drift_factor.get(), nullptr,

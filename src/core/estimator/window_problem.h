@@ -19,11 +19,15 @@ using Window = std::deque<std::unique_ptr<Keyframe>>;
 struct ClockActivity {
   /// active[k][s]: keyframe k's clock block of constellation s is in the problem.
   std::vector<std::array<bool, gnss::kConstellationCount>> active;
+  /// The reference constellation of the shared receiver clock, or -1 (independent clocks).
+  int reference = -1;
 };
 
 /// A clock block is active when its chain segment (between resets) has a pseudorange of its constellation,
-/// or it is the first segment and the prior holds the oldest keyframe's block.
-ClockActivity computeClockActivity(const Window& window, const MarginalizationPrior* prior);
+/// or it is the first segment and the prior holds the oldest keyframe's block. With a shared clock
+/// (`reference_clock` >= 0) the reference constellation's block is active on every keyframe: it is the
+/// receiver clock, which the other constellations' inter-system bias links refer to.
+ClockActivity computeClockActivity(const Window& window, const MarginalizationPrior* prior, int reference_clock);
 
 /// The losses and manifold shared by all factors (owned by the estimator).
 struct SharedLosses {

@@ -39,6 +39,9 @@ struct SyntheticDrive {
   /// A receiver clock step (u-blox style millisecond jump) from this time on [s after start]; < 0: none.
   double clock_step_at_s = -1.0;
   double clock_step_m = 0.0;
+  /// GNSS antenna in the body frame (forward-left-up, x along the velocity) [m]: the observations are made
+  /// at the antenna, which moves with v + R (omega x l) on the circle.
+  Eigen::Vector3d antenna_lever_arm_body_m = Eigen::Vector3d::Zero();
   unsigned seed = 1;
 
   std::vector<gnss::KeplerEphemeris> ephemerides;
@@ -54,6 +57,12 @@ struct SyntheticDrive {
   Eigen::Vector3d velocityEnu(double t) const {
     const double w = yawRate();
     return {speed_m_per_s * std::cos(w * t), speed_m_per_s * std::sin(w * t), 0.0};
+  }
+  /// Body to ENU: a yaw of w t about the vertical.
+  Eigen::Matrix3d orientation(double t) const { return Eigen::AngleAxisd(yawRate() * t, Eigen::Vector3d::UnitZ()).matrix(); }
+  Eigen::Vector3d antennaPositionEnu(double t) const { return positionEnu(t) + orientation(t) * antenna_lever_arm_body_m; }
+  Eigen::Vector3d antennaVelocityEnu(double t) const {
+    return velocityEnu(t) + orientation(t) * Eigen::Vector3d(0.0, 0.0, yawRate()).cross(antenna_lever_arm_body_m);
   }
 
   void generate() {
@@ -74,8 +83,8 @@ struct SyntheticDrive {
       const gnss::GnssTime true_time = start + t;
       const double clock_m = receiver_clock_m + receiver_clock_drift_m_per_s * t +
                              (clock_step_at_s >= 0.0 && t >= clock_step_at_s ? clock_step_m : 0.0);
-      const Eigen::Vector3d receiver = frame.enuToEcef(positionEnu(t));
-      const Eigen::Vector3d receiver_velocity = frame.rotateEnuToEcef(velocityEnu(t));
+      const Eigen::Vector3d receiver = frame.enuToEcef(antennaPositionEnu(t));
+      const Eigen::Vector3d receiver_velocity = frame.rotateEnuToEcef(antennaVelocityEnu(t));
       gnss::ObservationEpoch epoch;
       epoch.time = true_time + clock_m / gnss::kSpeedOfLightMPerS;  // receiver clock reading
       for (const gnss::KeplerEphemeris& ephemeris : ephemerides) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 
+#include <cmath>
 #include <random>
 
 #include "rfgo/estimator/marginalization.h"
@@ -230,6 +231,51 @@ TEST(Marginalization, ManifoldBlocksUseTheirTangentSpace) {
   EXPECT_NEAR(information(0, 0), 9.0, 1e-9);
   EXPECT_NEAR(information(2, 2), 0.0, 1e-9);
   EXPECT_NEAR(information(1, 1), 0.0, 1e-12);
+}
+
+
+// A 1-D "pseudorange" z = x0 + x1 (two blocks), marginalizing x0 which also has a plain prior. With a
+// robust loss the factor enters the prior with its weight rho'(s) at the estimate passed in, computed here
+// from the Cauchy formula rho(s) = c^2 log(1 + s / c^2), rho'(s) = 1 / (1 + s / c^2), independently of the
+// loss implementation; below MarginalizationOptions::minimum_robust_weight it is left out entirely.
+TEST(Marginalization, RobustFactorsCarryTheirWeightAtTheEstimateOrAreLeftOut) {
+  std::vector<double> x0{0.0}, x1{0.0};
+  LinearFactor prior_on_x0({Eigen::MatrixXd::Constant(1, 1, 2.0)}, Eigen::VectorXd::Zero(1));  // information 4
+  LinearFactor range({Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Ones(1, 1)}, Eigen::VectorXd::Constant(1, 10.0));
+  constexpr double kScale = 1.0;
+  ceres::CauchyLoss cauchy(kScale);
+  const std::vector<MarginalizationBlock> known{{x0.data(), 1, nullptr}, {x1.data(), 1, nullptr}};
+  const std::vector<MarginalizationFactor> factors{{&prior_on_x0, nullptr, {x0.data()}},
+                                                   {&range, &cauchy, {x0.data(), x1.data()}}};
+
+  // Information on x1 left by marginalizing x0 from factors with information a (prior) and w (range):
+  // the Schur complement of [[a + w, w], [w, w]] is w - w^2 / (a + w) = a w / (a + w).
+  const auto expected_information = [](double w) { return 4.0 * w / (4.0 + w); };
+  for (const double estimate_x1 : {9.0, 7.0, 0.0}) {  // residuals -1, -3, -10 with x0 = 0
+    x1[0] = estimate_x1;
+    const double squared_residual = std::pow(estimate_x1 - 10.0, 2);
+    const double weight = 1.0 / (1.0 + squared_residual / (kScale * kScale));
+    const LinearizedPrior prior = marginalize(factors, known, {x0.data()});
+    ASSERT_EQ(prior.blocks.size(), 1u);
+    const double information = (prior.jacobian.transpose() * prior.jacobian)(0, 0);
+    EXPECT_NEAR(information, expected_information(weight), 1e-12) << "x1 = " << estimate_x1;
+    EXPECT_EQ(prior.factors_left_out, 0u);
+  }
+
+  // At x1 = 0 the weight is 1/101: with a threshold of 0.5 the range factor is an outlier and is left out,
+  // and nothing is known about x1 any more (the prior on x0 alone says nothing about it).
+  MarginalizationOptions options;
+  options.minimum_robust_weight = 0.5;
+  x1[0] = 0.0;
+  const LinearizedPrior without_outlier = marginalize(factors, known, {x0.data()}, options);
+  EXPECT_EQ(without_outlier.factors_left_out, 1u);
+  EXPECT_TRUE(without_outlier.empty());
+  // Near the solution (weight 1/2 at |r| = 1 is not below 0.5) the same factor is kept.
+  x1[0] = 9.0;
+  const LinearizedPrior with_inlier = marginalize(factors, known, {x0.data()}, options);
+  EXPECT_EQ(with_inlier.factors_left_out, 0u);
+  ASSERT_FALSE(with_inlier.empty());
+  EXPECT_NEAR((with_inlier.jacobian.transpose() * with_inlier.jacobian)(0, 0), expected_information(0.5), 1e-12);
 }
 
 }  // namespace
