@@ -94,6 +94,11 @@ struct EstimatorOptions {
   AdaptiveShapeOptions adaptive_shape;
   /// Used signals whose robust weight rho'(s) falls below this count as down-weighted.
   double downweight_threshold = 0.5;
+  /// Pseudorange factors whose robust weight rho'(s) / rho'(0) at the final estimate is below this are left out
+  /// of the marginalization prior (outliers are not made permanent). Measured on UrbanNav TST (Barron): 0.1
+  /// keeps the 2D RMSE at 6.11 m; the down-weight threshold 0.5 (|r| > 1.6 sigma) drops inliers too and gives
+  /// 6.23 m; simulated urban_canyon 6.80 / 6.79 m.
+  double marginalization_minimum_robust_weight = 0.1;
 
   gnss::SppOptions spp;                          ///< measurement model, masks and the SPP used to align
   gnss::EphemerisSelectionOptions ephemeris;     ///< ephemeris selection

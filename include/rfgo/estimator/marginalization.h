@@ -4,8 +4,8 @@
 ///
 /// The factors that touch the blocks to remove are linearized at the current estimate (call it after the
 /// solve, so that this is the final estimate). Robust losses are applied as the usual sqrt(rho'(s))
-/// re-weighting with rho' evaluated there; a factor whose relative weight rho'(s) / rho'(0) is below
-/// MarginalizationOptions::minimum_robust_weight is an outlier at the final estimate and is left out, so
+/// re-weighting with rho' evaluated there; a factor whose relative weight rho'(s) / rho'(0) is below its
+/// MarginalizationFactor::minimum_robust_weight is an outlier at the final estimate and is left out, so
 /// that it does not become permanent prior information. In the tangent spaces of all involved blocks this gives
 /// the Gauss-Newton system  H dx = -g ; the Schur complement on the removed part leaves
 ///   S = H_kk - H_km H_mm^+ H_mk,   s = g_k - H_km H_mm^+ g_m
@@ -35,18 +35,19 @@ struct MarginalizationFactor {
   const ceres::CostFunction* cost_function = nullptr;
   const ceres::LossFunction* loss_function = nullptr;  ///< nullptr = plain squared loss
   std::vector<double*> parameter_blocks;               ///< in the cost function's order
+  /// With a loss: the factor is left out when its relative weight rho'(s) / rho'(0) at the current estimate
+  /// is below this (0: always kept). The estimator sets its down-weight threshold on pseudorange factors.
+  double minimum_robust_weight = 0.0;
 };
 
 /// Options of the Schur-complement step.
 struct MarginalizationOptions {
   double eigenvalue_threshold = 1e-8;  ///< eigenvalues below this (relative to the largest) are dropped
-  /// Factors with a loss whose relative weight rho'(s) / rho'(0) falls below this are left out (0: keep all).
-  double minimum_robust_weight = 0.0;
 };
 
 /// The linear prior on the kept blocks.
 struct LinearizedPrior {
-  std::size_t factors_left_out = 0;                    ///< robust factors below minimum_robust_weight
+  std::size_t factors_left_out = 0;                    ///< robust factors below their minimum_robust_weight
   std::vector<MarginalizationBlock> blocks;            ///< the kept blocks, in column order
   std::vector<std::vector<double>> linearization_points;  ///< a copy of each kept block at linearization
   Eigen::MatrixXd jacobian;       ///< J, rows x (sum of tangent sizes)

@@ -324,12 +324,13 @@ void EstimatorCore::alignHeadingToVelocity() {
 void EstimatorCore::marginalizeOldest() {
   const SharedLosses losses{&pseudorange_loss_, &doppler_loss_, &orientation_manifold_};
   const ClockActivity activity = computeClockActivity(window_, prior_.get(), reference_clock_);
-  const MarginalizationInput input = collectOldestKeyframe(window_, prior_.get(), activity, losses);
-  // Robust factors are linearized with their weight at the final estimate of the window; those down-weighted
-  // below the threshold (outliers as far as the window can tell) are left out of the prior altogether.
-  MarginalizationOptions marginalization_options;
-  marginalization_options.minimum_robust_weight = options_.downweight_threshold;
-  LinearizedPrior linearized = marginalize(input.factors, input.known_blocks, input.removed, marginalization_options);
+  MarginalizationInput input = collectOldestKeyframe(window_, prior_.get(), activity, losses);
+  // Pseudorange factors are linearized with their robust weight at the final estimate of the window; those
+  // down-weighted below the threshold (outliers as far as the window can tell) are left out of the prior.
+  for (MarginalizationFactor& factor : input.factors) {
+    if (factor.loss_function == &pseudorange_loss_) factor.minimum_robust_weight = options_.marginalization_minimum_robust_weight;
+  }
+  LinearizedPrior linearized = marginalize(input.factors, input.known_blocks, input.removed);
   prior_ = std::make_unique<MarginalizationPrior>(std::move(linearized));
   window_.pop_front();
   Keyframe& oldest = *window_.front();

@@ -72,7 +72,7 @@ LinearizedPrior marginalize(const std::vector<MarginalizationFactor>& factors,
       factor.loss_function->Evaluate(residual.squaredNorm(), rho);
       factor.loss_function->Evaluate(0.0, rho_at_zero);
       const double relative_weight = rho_at_zero[1] > 0.0 ? rho[1] / rho_at_zero[1] : rho[1];
-      if (relative_weight < options.minimum_robust_weight) {
+      if (relative_weight < factor.minimum_robust_weight) {
         ++factors_left_out;
         continue;
       }

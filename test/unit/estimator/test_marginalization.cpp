@@ -245,8 +245,8 @@ TEST(Marginalization, RobustFactorsCarryTheirWeightAtTheEstimateOrAreLeftOut) {
   constexpr double kScale = 1.0;
   ceres::CauchyLoss cauchy(kScale);
   const std::vector<MarginalizationBlock> known{{x0.data(), 1, nullptr}, {x1.data(), 1, nullptr}};
-  const std::vector<MarginalizationFactor> factors{{&prior_on_x0, nullptr, {x0.data()}},
-                                                   {&range, &cauchy, {x0.data(), x1.data()}}};
+  std::vector<MarginalizationFactor> factors{{&prior_on_x0, nullptr, {x0.data()}},
+                                             {&range, &cauchy, {x0.data(), x1.data()}}};
 
   // Information on x1 left by marginalizing x0 from factors with information a (prior) and w (range):
   // the Schur complement of [[a + w, w], [w, w]] is w - w^2 / (a + w) = a w / (a + w).
@@ -264,15 +264,14 @@ TEST(Marginalization, RobustFactorsCarryTheirWeightAtTheEstimateOrAreLeftOut) {
 
   // At x1 = 0 the weight is 1/101: with a threshold of 0.5 the range factor is an outlier and is left out,
   // and nothing is known about x1 any more (the prior on x0 alone says nothing about it).
-  MarginalizationOptions options;
-  options.minimum_robust_weight = 0.5;
+  factors[1].minimum_robust_weight = 0.5;
   x1[0] = 0.0;
-  const LinearizedPrior without_outlier = marginalize(factors, known, {x0.data()}, options);
+  const LinearizedPrior without_outlier = marginalize(factors, known, {x0.data()});
   EXPECT_EQ(without_outlier.factors_left_out, 1u);
   EXPECT_TRUE(without_outlier.empty());
   // Near the solution (weight 1/2 at |r| = 1 is not below 0.5) the same factor is kept.
   x1[0] = 9.0;
-  const LinearizedPrior with_inlier = marginalize(factors, known, {x0.data()}, options);
+  const LinearizedPrior with_inlier = marginalize(factors, known, {x0.data()});
   EXPECT_EQ(with_inlier.factors_left_out, 0u);
   ASSERT_FALSE(with_inlier.empty());
   EXPECT_NEAR((with_inlier.jacobian.transpose() * with_inlier.jacobian)(0, 0), expected_information(0.5), 1e-12);
