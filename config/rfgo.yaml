@@ -1,93 +1,152 @@
-# rfgo configuration: every key with its default. rfgo_node (param `config_file`) and rfgo_replay (--config)
-# read this same format (src/core/estimator/config_loader.cpp). Every key is optional; an unknown key, a wrong
-# type or an out-of-range value is an error that names this file, the line and the key.
+# rfgo configuration: every key with its default, unit and allowed range (printed by `rfgo_config`; the
+# keys are defined in include/rfgo/estimator/estimator_options_schema.h). rfgo_node (param `config_file`)
+# and rfgo_replay (--config) read this format. Every key is optional; an unknown key, a wrong type or an
+# out-of-range value is an error that names the file, the line and the key.
 
-window_size: 20                 # keyframes in the sliding window (one per GNSS epoch); the oldest is marginalized
-use_doppler: true               # Doppler (range-rate) factors
-
+window_size: 20                             # keyframes in the sliding window (one per GNSS epoch); [2, 500]
+use_doppler: true                           # Doppler (range-rate) factors
+# robust losses on the whitened residuals
 robust:
-  # Loss on the whitened pseudorange residuals: l2, huber, cauchy, tukey, geman_mcclure, welsch, pseudo_huber,
-  # barron. `scale` is in whitened units (sigmas); `alpha` is Barron's shape (2 = L2, 0 = Cauchy, -2 =
-  # Geman-McClure, -inf = Welsch). Paper values: Barron alpha -0.75, c 1.2. barron_scaling: unit_curvature
-  # (rho'(0) = 1, inliers keep their 1/sigma^2) or paper (the cost is exactly the paper's zeta(r, alpha, c)).
-  pseudorange: {loss: barron, alpha: -0.75, scale: 1.2, barron_scaling: unit_curvature}
-  doppler: {loss: huber, scale: 3.0}
+  # paper: Barron alpha -0.75, c 1.2
+  pseudorange:
+    loss: barron                            # kernel; l2, huber, cauchy, tukey, geman_mcclure, welsch, pseudo_huber, barron
+    alpha: -0.75                            # Barron shape (2 = L2, 0 = Cauchy, -2 = Geman-McClure, -.inf = Welsch); other kernels ignore it; any number or +-.inf
+    scale: 1.2                              # threshold / Barron c, in sigmas of the whitened residual; > 0
+    barron_scaling: unit_curvature          # Barron only: unit_curvature (rho'(0) = 1, inliers keep 1/sigma^2) or paper (cost = the paper's zeta); unit_curvature, paper
+  doppler:
+    loss: huber                             # kernel; l2, huber, cauchy, tukey, geman_mcclure, welsch, pseudo_huber, barron
+    alpha: 2                                # Barron shape (2 = L2, 0 = Cauchy, -2 = Geman-McClure, -.inf = Welsch); other kernels ignore it; any number or +-.inf
+    scale: 3                                # threshold / Barron c, in sigmas of the whitened residual; > 0
+    barron_scaling: unit_curvature          # Barron only: unit_curvature (rho'(0) = 1, inliers keep 1/sigma^2) or paper (cost = the paper's zeta); unit_curvature, paper
+  # online Barron alpha
   adaptive:
-    enabled: false              # re-estimate alpha after each solve (Chebrolu et al. 2021)
-    alpha_min: -4.0
-    alpha_max: 2.0
-    resolves: 1                 # extra solves per epoch with the new alpha
-  downweight_threshold: 0.5     # robust weight below which a used signal counts as down-weighted
-
+    enabled: false                          # re-estimate the Barron alpha after each solve (Chebrolu et al. 2021)
+    alpha_min: -4                           # lower end of the alpha search range
+    alpha_max: 2                            # upper end of the alpha search range
+    resolves: 1                             # solves per epoch with the new alpha (0: from the next epoch); >= 0
+  downweight_threshold: 0.5                 # robust weight below which a signal counts as down-weighted; [0, 1]
+# measurement model, masks, variances, single-point positioning, ephemeris selection
 gnss:
-  constellations: [GPS, GLONASS, Galileo, BeiDou, QZSS]
-  elevation_mask_deg: 10
-  minimum_cn0_dbhz: 0           # 0: no C/N0 mask
-  ionosphere: true              # broadcast Klobuchar (GPS, BeiDou coefficients)
-  troposphere: true             # Saastamoinen, standard atmosphere
-  raim_fde: false               # chi-square RAIM FDE in single-point positioning
-  # signal_priority: {G: [1C, 1W], C: [2I, 1I], E: [1C, 1X], R: [1C], J: [1C]}
-  variance:                     # sigma^2 = a^2 + b^2/sin(E)^p + c^2 10^((C_ref - C/N0)/10) + URA^2 + ...
-    constant_std_m: 0.3                 # a
-    elevation_std_m: 0.3                # b
-    elevation_exponent: 1.0             # p
-    cn0_std_m: 1.0                      # c
-    cn0_reference_dbhz: 45.0            # C_ref
-    include_ephemeris_variance: true    # URA / SISA
-    code_bias_std_m: 0.3
-    ionosphere_model_fraction: 0.5
-    troposphere_model_std_m: 0.3
-    doppler_constant_std_m_per_s: 0.05
-    doppler_elevation_std_m_per_s: 0.05
-    doppler_cn0_std_m_per_s: 0.1
+  constellations: [GPS, GLONASS, Galileo, BeiDou, QZSS]  # constellations used; any of GPS, GLONASS, Galileo, BeiDou, QZSS, SBAS, NavIC
+  # RINEX 3 codes per constellation, first present is used
+  signal_priority:
+    G: [1C, 1W, 1P, 1X, 1L, 1S, 2W, 2L, 2S, 2X, 5Q, 5X, 5I]  # GPS
+    R: [1C, 1P, 2C, 2P]                     # GLONASS
+    E: [1C, 1X, 1B, 5Q, 5X, 5I, 7Q, 7X, 7I]  # Galileo
+    C: [2I, 1I, 2Q, 2X, 7I, 7Q, 6I, 1P, 1D, 1X, 5P, 5X]  # BeiDou
+    J: [1C, 1X, 1L, 1S, 2L, 2X, 5Q, 5X]     # QZSS
+    S: [1C]                                 # SBAS
+    I: [5A]                                 # NavIC
+  elevation_mask_deg: 10                    # satellites below are not used [deg]; [0, 90]
+  minimum_cn0_dbhz: 0                       # C/N0 mask, 0: none [dB-Hz]; >= 0
+  ionosphere: true                          # broadcast Klobuchar correction
+  ionosphere_source: native                 # native: BDS Klobuchar for BeiDou, GPS for the others; gps_for_all: RTKLIB 2.4.3; native, gps_for_all
+  # GPS Klobuchar set used when the navigation data has none
+  fallback_gps_klobuchar:
+    valid: false                            # false: no correction without broadcast coefficients
+    alpha: [0, 0, 0, 0]                     # alpha_0..3 [s, s/semicircle, s/semicircle^2, s/semicircle^3]
+    beta: [0, 0, 0, 0]                      # beta_0..3 [s, s/semicircle, s/semicircle^2, s/semicircle^3]
+  troposphere: true                         # Saastamoinen correction, standard atmosphere
+  # Saastamoinen model
+  troposphere_model:
+    relative_humidity: 0.7                  # of the standard atmosphere; [0, 1]
+    zero_outside_heights: false             # RTKLIB: no delay below -100 m or above 10 km
+  transmit_time_iterations: 3               # iterations of t_tx = t_rx - P/c - dt_sat(t_tx); [1, 20]
+  # sigma^2 = k_sys^2 (a^2 + b^2/sin(E)^p) + c^2 10^((C_ref - C/N0)/10) + URA^2 + bias^2 + iono + tropo
+  variance:
+    constant_std_m: 0.3                     # a [m]; >= 0
+    elevation_std_m: 0.3                    # b [m]; >= 0
+    elevation_exponent: 1                   # p (1: RTKLIB's 1/sin E, 2: 1/sin^2 E); > 0
+    cn0_std_m: 1                            # c [m], the C/N0 term at C = C_ref; >= 0
+    cn0_reference_dbhz: 45                  # C_ref [dB-Hz]
+    glonass_factor: 1.5                     # k_sys for GLONASS; > 0
+    sbas_factor: 3                          # k_sys for SBAS; > 0
+    include_ephemeris_variance: true        # add the broadcast URA / SISA
+    code_bias_std_m: 0.3                    # TGD/DCB error [m]; >= 0
+    ionosphere_model_fraction: 0.5          # broadcast-ionosphere error / delay; >= 0
+    troposphere_model_std_m: 0.3            # zenith troposphere model error [m]; >= 0
+    doppler_constant_std_m_per_s: 0.05      # d_0 [m/s]; >= 0
+    doppler_elevation_std_m_per_s: 0.05     # d_E [m/s]; >= 0
+    doppler_cn0_std_m_per_s: 0.1            # d_C [m/s]; >= 0
+    doppler_std_hz: 0                       # > 0: constant Doppler sigma in Hz instead of d_0, d_E, d_C [Hz]; >= 0
+    minimum_elevation_deg: 5                # floor on E in the variance [deg]; [0, 90]
+  raim_fde: false                           # chi-square RAIM fault detection and exclusion in single-point positioning
+  raim_false_alarm_probability: 0.001       # of the chi-square test; (0, 1)
+  raim_max_exclusions: 3                    # satellites RAIM may exclude per epoch; >= 0
+  # the single-point solver
+  spp:
+    max_iterations: 10                      # Gauss-Newton iterations; >= 1
+    convergence_threshold_m: 0.0001         # stop when |dx| is below [m]; > 0
+    qzss_shares_gps_clock: true             # QZSS uses the GPS receiver clock
+    solve_velocity: true                    # Doppler velocity and clock drift
+    default_initial_position_m: [0, 0, 0]   # ECEF start without a prior fix (0: the Earth's centre) [m]
+  # ephemeris selection
   ephemeris:
-    allow_unhealthy: false
-    require_transmitted: false  # real time: use only ephemerides transmitted before the epoch
-
+    gps_max_age_s: 7200                     # GPS |t - toe| limit without a fit interval [s]; > 0
+    qzss_max_age_s: 7200                    # QZSS |t - toe| limit without a fit interval [s]; > 0
+    galileo_max_age_s: 14400                # Galileo |t - toe| limit [s]; > 0
+    beidou_max_age_s: 21600                 # BeiDou |t - toe| limit [s]; > 0
+    glonass_max_age_s: 1800                 # GLONASS |t - tb| limit [s]; > 0
+    use_fit_interval: true                  # GPS/QZSS: half the broadcast fit interval replaces the limit
+    allow_unhealthy: false                  # use satellites flagged unhealthy
+    check_gps_iode_iodc: true               # reject GPS/QZSS ephemerides with IODE != IODC mod 256
+    require_transmitted: false              # real time: only ephemerides transmitted before the epoch
+    prefer_galileo_inav: true               # prefer I/NAV over F/NAV
+    glonass_integration_step_s: 60          # RK4 step of the GLONASS orbit [s]; > 0
 imu:
-  # noise_file: imu_noise.yaml  # keys as below (relative to this file); `noise` then overrides single keys
+  # noise_file: <file>  # IMU noise YAML with the keys of `noise`, relative to this file; `noise` overrides
+  # continuous-time noise densities, per axis
   noise:
-    gyro_noise_density: 1.0e-3          # rad/s/sqrt(Hz)
-    gyro_random_walk: 1.0e-5            # rad/s^2/sqrt(Hz)
-    accel_noise_density: 1.0e-2         # m/s^2/sqrt(Hz)
-    accel_random_walk: 1.0e-4           # m/s^3/sqrt(Hz)
-    rate_hz: 100
-  imu_to_body_rpy_deg: [0.0, 0.0, 0.0]  # IMU axes -> rfgo body (forward-left-up): R = Rz(y) Ry(p) Rx(r)
-  antenna_lever_arm_body_m: [0.0, 0.0, 0.0]
-  gravity_m_per_s2: 0                   # 0: WGS-84 normal gravity at the ENU origin
-
+    gyro_noise_density: 0.001               # angle random walk [rad/s/sqrt(Hz)]; > 0
+    gyro_random_walk: 1e-05                 # gyro bias random walk [rad/s^2/sqrt(Hz)]; > 0
+    accel_noise_density: 0.01               # velocity random walk [m/s^2/sqrt(Hz)]; > 0
+    accel_random_walk: 0.0001               # accelerometer bias random walk [m/s^3/sqrt(Hz)]; > 0
+    rate_hz: 100                            # nominal sample rate [Hz]; > 0
+  preintegration:
+    scheme: midpoint                        # integration scheme; midpoint, euler
+    duplicate_tolerance_s: 1e-06            # samples closer than this to the newest are duplicates [s]; > 0
+    max_sample_interval_s: 0.05             # longer intervals are counted as gaps [s]; > 0
+    repropagation_threshold_accelerometer_m_per_s2: 0.05  # re-integrate when the accelerometer bias moved more [m/s^2]; > 0
+    repropagation_threshold_gyroscope_rad_per_s: 0.002  # re-integrate when the gyro bias moved more [rad/s]; > 0
+  imu_to_body_rpy_deg: [0, 0, 0]            # IMU axes -> body (forward-left-up): R = Rz(yaw) Ry(pitch) Rx(roll) [deg]
+  antenna_lever_arm_body_m: [0, 0, 0]       # antenna in the body frame [m]
+  gravity_m_per_s2: 0                       # 0: WGS-84 normal gravity at the ENU origin [m/s^2]; >= 0
+  time_offset_s: 0                          # added to every IMU stamp: GNSS time = IMU stamp + this [s]
+# receiver clock random walk
 clock:
-  bias_noise_density_m2_per_s: 0.1      # receiver clock random walk (two-state model)
-  drift_noise_density_m2_per_s3: 0.1
-
+  bias_noise_density_m2_per_s: 0.1          # q_bias of the two-state clock [m^2/s]; > 0
+  drift_noise_density_m2_per_s3: 0.1        # q_drift [m^2/s^3]; > 0
+  minimum_sigma_m: 0.001                    # floor on the bias step sigma [m]; > 0
 solver:
-  max_iterations: 10
-  max_solver_time_s: 0.1
-  linear_solver: sparse_normal_cholesky # or dense_schur, sparse_schur, dense_qr, dense_normal_cholesky
-  threads: 1
-
+  max_iterations: 10                        # Levenberg-Marquardt iterations per epoch; >= 1
+  max_solver_time_s: 0.1                    # wall-time budget of one solve [s]; > 0
+  linear_solver: sparse_normal_cholesky     # Ceres linear solver; sparse_normal_cholesky, dense_schur, sparse_schur, dense_qr, dense_normal_cholesky
+  threads: 1                                # Ceres threads; >= 1
 initialization:
-  minimum_satellites: 5
-  minimum_speed_for_yaw_m_per_s: 2.0    # yaw from the Doppler velocity heading above this speed
-  maximum_horizontal_std_m: 30.0
-  raim_fde: false                       # RAIM FDE in the aligning fix
-  static_alignment: false               # also align at rest (yaw fixed when the vehicle moves)
-  static_gyro_threshold_rad_per_s: 0.02
-  static_accelerometer_std_m_per_s2: 0.3
-  heading_fix_position_std_m: 10.0
-  position_std_floor_m: 3.0
-  velocity_std_m_per_s: 0.5
-  roll_pitch_std_rad: 0.05
-  yaw_std_floor_rad: 0.1
-  accelerometer_bias_std_m_per_s2: 0.2
-  gyro_bias_std_rad_per_s: 0.01
-
+  minimum_satellites: 5                     # satellites of the SPP fix needed to align; >= 4
+  minimum_speed_for_yaw_m_per_s: 2          # yaw from the Doppler velocity heading above this speed [m/s]; >= 0
+  maximum_horizontal_std_m: 30              # SPP fixes worse than this are not used [m]; > 0
+  raim_fde: false                           # RAIM FDE in the aligning fix
+  accelerometer_averaging_s: 1              # window for roll/pitch from gravity [s]; > 0
+  static_alignment: false                   # also align at rest (yaw fixed when the vehicle moves)
+  static_gyro_threshold_rad_per_s: 0.02     # |mean rate| below: not rotating [rad/s]; > 0
+  static_accelerometer_std_m_per_s2: 0.3    # specific-force spread below: not accelerating [m/s^2]; > 0
+  heading_fix_position_std_m: 10            # position prior at the heading restart [m]; > 0
+  position_std_floor_m: 3                   # first-keyframe prior sigma, floor [m]; > 0
+  velocity_std_m_per_s: 0.5                 # first-keyframe prior sigma [m/s]; > 0
+  roll_pitch_std_rad: 0.05                  # first-keyframe prior sigma [rad]; > 0
+  yaw_std_floor_rad: 0.1                    # first-keyframe prior sigma, plus sigma_v / speed [rad]; > 0
+  accelerometer_bias_std_m_per_s2: 0.2      # first-keyframe prior sigma [m/s^2]; > 0
+  gyro_bias_std_rad_per_s: 0.01             # first-keyframe prior sigma [rad/s]; > 0
+  clock_bias_std_m: 100                     # first-keyframe prior sigma [m]; > 0
+  clock_drift_std_m_per_s: 10               # first-keyframe prior sigma [m/s]; > 0
+# divergence detection and recovery
 health:
-  minimum_satellites_for_gnss_update: 1 # fewer: IMU-only propagation (DEGRADED)
-  divergence_median_whitened_residual: 15.0
-  divergence_epochs: 5
-  maximum_speed_m_per_s: 120.0
-  maximum_imu_gap_s: 1.0
-  maximum_outage_s: 120.0
-  clock_jump_threshold_m: 3000.0
-  gross_error_threshold_m: 1000.0
+  minimum_satellites_for_gnss_update: 1     # fewer: IMU-only propagation (DEGRADED); >= 1
+  divergence_median_whitened_residual: 15   # re-initialize when the median |whitened residual| exceeds this ...; > 0
+  divergence_epochs: 5                      # ... for this many consecutive epochs; >= 1
+  maximum_speed_m_per_s: 120                # a faster estimate is divergence [m/s]; > 0
+  maximum_imu_gap_s: 1                      # a larger IMU gap re-initializes [s]; > 0
+  maximum_outage_s: 120                     # longer IMU-only bridging re-initializes [s]; > 0
+  clock_jump_threshold_m: 3000              # a larger receiver clock step drops the clock random walk for that step [m]; > 0
+  gross_error_threshold_m: 1000             # pseudorange residuals above are rejected [m]; > 0

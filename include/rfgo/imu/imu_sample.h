@@ -27,7 +27,8 @@ struct ImuNoiseParameters {
 
 /// Reads an IMU noise YAML with the keys gyro_noise_density, gyro_random_walk, accel_noise_density,
 /// accel_random_walk (and optionally rate_hz), as in UrbanNav's xsens_imu_noise.yaml.
-/// Throws rfgo::InputError naming the file and the missing or malformed key.
+/// The keys are defined once in imu_options_schema.h. Throws rfgo::InputError naming the file, the line and
+/// the missing, malformed, out-of-range or unknown key.
 ImuNoiseParameters loadImuNoiseYaml(const std::string& path);
 
 }  // namespace rfgo::imu

@@ -16,7 +16,8 @@
 ///
 /// Conventions (see robust_kernels.h and barron_loss.h): every kernel is a function ρ(s) of the squared
 /// whitened residual, the Ceres cost is ½ρ(s); for the m-estimators that is exactly the paper's ζ(r)
-/// (eqs. 3-5); for Barron it is ζ(r, α, c) of eq. 23 (BarronScaling::kPaper) or c²·ζ (kUnitCurvature).
+/// (eqs. 3-5); for Barron it is c²·ζ(r, α, c) (BarronScaling::kUnitCurvature, the default everywhere) or the
+/// paper's ζ of eq. 23 (kPaper, explicitly requested).
 
 #include <ceres/loss_function.h>
 
@@ -39,8 +40,9 @@ struct RobustKernelOptions {
   double scale = 1.0;
   /// Barron shape α (any real or ±infinity); ignored by the other kernels. Paper's tuned value: −0.75.
   double alpha = 2.0;
-  /// Barron only: whether the cost is the paper's ζ or c²·ζ (barron_loss.h).
-  BarronScaling barron_scaling = BarronScaling::kPaper;
+  /// Barron only: whether the cost is the paper's ζ or c²·ζ (barron_loss.h). Default unit curvature
+  /// (ρ'(0) = 1), as every other kernel and the estimator: inliers keep the information 1/σ².
+  BarronScaling barron_scaling = BarronScaling::kUnitCurvature;
 };
 
 /// Kernel name <-> type. Names (case-insensitive): "l2" (also "none", "trivial", "squared"), "huber",
@@ -54,7 +56,7 @@ std::vector<std::string> kernelNames();
 /// Builds validated options from a name and its parameters; throws std::invalid_argument for an unknown
 /// name, a scale that is not finite and > 0, or a NaN α.
 RobustKernelOptions makeKernelOptions(const std::string& name, double alpha = 2.0, double scale = 1.0,
-                                      BarronScaling barron_scaling = BarronScaling::kPaper);
+                                      BarronScaling barron_scaling = BarronScaling::kUnitCurvature);
 
 /// ρ(s), ρ'(s), ρ''(s) of the configured kernel.
 void evaluateKernel(const RobustKernelOptions& options, double squared_residual, double out[3]);
@@ -79,7 +81,7 @@ class RobustLoss final : public ceres::LossFunction {
 
 /// The factory: a RobustLoss for kernel `name` with its parameters (see makeKernelOptions).
 std::unique_ptr<RobustLoss> makeRobustLoss(const std::string& name, double alpha = 2.0, double scale = 1.0,
-                                           BarronScaling barron_scaling = BarronScaling::kPaper);
+                                           BarronScaling barron_scaling = BarronScaling::kUnitCurvature);
 
 /// Validates the options (the checks of makeKernelOptions); throws std::invalid_argument.
 void validateKernelOptions(const RobustKernelOptions& options);

@@ -1,43 +1,23 @@
-#include <yaml-cpp/yaml.h>
+#include <filesystem>
 
 #include "rfgo/common/input_error.h"
+#include "rfgo/common/yaml_options.h"
+#include "rfgo/common/yaml_section.h"
+#include "rfgo/imu/imu_options_schema.h"
 #include "rfgo/imu/imu_sample.h"
 
 namespace rfgo::imu {
-namespace {
-
-double readPositive(const YAML::Node& root, const std::string& path, const std::string& key) {
-  const YAML::Node node = root[key];
-  if (!node) throw InputError({path, 0, key, "missing key"});
-  double value = 0.0;
-  try {
-    value = node.as<double>();
-  } catch (const YAML::Exception&) {
-    throw InputError({path, static_cast<std::size_t>(node.Mark().line + 1), key, "not a number"});
-  }
-  if (!(value > 0.0)) {
-    throw InputError({path, static_cast<std::size_t>(node.Mark().line + 1), key, "must be positive"});
-  }
-  return value;
-}
-
-}  // namespace
 
 ImuNoiseParameters loadImuNoiseYaml(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError({path, 0, "", "cannot open IMU noise file"});
-  } catch (const YAML::ParserException& error) {
-    throw InputError({path, static_cast<std::size_t>(error.mark.line + 1), "", error.msg});
-  }
+  const YAML::Node root = yaml::loadFile(path, "IMU noise file");
   ImuNoiseParameters noise;
-  noise.gyro_noise_density_rad_per_s_sqrt_hz = readPositive(root, path, "gyro_noise_density");
-  noise.gyro_bias_random_walk_rad_per_s2_sqrt_hz = readPositive(root, path, "gyro_random_walk");
-  noise.accel_noise_density_m_per_s2_sqrt_hz = readPositive(root, path, "accel_noise_density");
-  noise.accel_bias_random_walk_m_per_s3_sqrt_hz = readPositive(root, path, "accel_random_walk");
-  if (root["rate_hz"]) noise.rate_hz = readPositive(root, path, "rate_hz");
+  schema::YamlOptionsReader reader(yaml::Section(root, path, ""), std::filesystem::path(path).parent_path());
+  visit(reader, noise);
+  // The densities describe one sensor: none may silently fall back to a default. The rate may.
+  for (const std::string& key : reader.missingKeys()) {
+    if (key != "rate_hz") reader.yamlSection().failHere(key, "missing key");
+  }
+  reader.finish();
   return noise;
 }
 

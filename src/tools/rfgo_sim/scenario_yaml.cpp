@@ -1,9 +1,8 @@
 #include "scenario_yaml.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
 
+#include "rfgo/common/yaml_section.h"
 #include "rfgo/gnss/rinex_nav_reader.h"
 #include "rfgo/imu/imu_sample.h"
 
@@ -12,192 +11,204 @@ namespace {
 
 constexpr double kDeg = geodesy::kPi / 180.0;
 
-struct Reader {
-  std::string path;
+std::string resolve(const std::string& scenario_path, const std::string& relative) {
+  const std::filesystem::path candidate(relative);
+  if (candidate.is_absolute()) return relative;
+  return (std::filesystem::path(scenario_path).parent_path() / candidate).string();
+}
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& message) const {
-    const std::size_t line = node.IsDefined() && node.Mark().line >= 0 ? static_cast<std::size_t>(node.Mark().line + 1) : 0;
-    throw InputError({path, line, key, message});
-  }
-  double number(const YAML::Node& parent, const std::string& key, double fallback) const {
-    const YAML::Node node = parent[key];
-    if (!node) return fallback;
-    try {
-      return node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, key, "not a number");
-    }
-  }
-  double required(const YAML::Node& parent, const std::string& key) const {
-    if (!parent[key]) fail(parent, key, "missing key");
-    return number(parent, key, 0.0);
-  }
-  bool flag(const YAML::Node& parent, const std::string& key, bool fallback) const {
-    const YAML::Node node = parent[key];
-    if (!node) return fallback;
-    try {
-      return node.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(node, key, "not a boolean");
-    }
-  }
-  std::string text(const YAML::Node& parent, const std::string& key, const std::string& fallback) const {
-    const YAML::Node node = parent[key];
-    return node ? node.as<std::string>() : fallback;
-  }
-  std::string resolve(const std::string& relative) const {
-    const std::filesystem::path candidate(relative);
-    if (candidate.is_absolute()) return relative;
-    return (std::filesystem::path(path).parent_path() / candidate).string();
-  }
-};
+/// Reads `key` into `value` when given.
+template <typename T>
+void optional(yaml::Section& section, const std::string& key, T* value) {
+  section.read(key, value);
+}
 
-sim::RouteSegment readSegment(const Reader& reader, const YAML::Node& node) {
+sim::RouteSegment readSegment(const yaml::Section& segments, const YAML::Node& node, const std::string& path) {
+  yaml::Section item(node, segments.source(), path);
   sim::RouteSegment segment;
-  if (node["stop"]) {
+  if (item.has("stop")) {
     segment.type = sim::RouteSegment::Type::kStop;
-    segment.stop_duration_s = node["stop"].IsMap() ? reader.required(node["stop"], "duration_s") : reader.number(node, "stop", 0.0);
-  } else if (node["straight"]) {
-    const YAML::Node body = node["straight"];
+    if (item.get("stop").IsMap()) {
+      yaml::Section stop = item.child("stop");
+      segment.stop_duration_s = stop.required<double>("duration_s");
+      stop.finish();
+    } else {
+      segment.stop_duration_s = item.required<double>("stop");
+    }
+  } else if (item.has("straight")) {
+    yaml::Section body = item.child("straight");
     segment.type = sim::RouteSegment::Type::kStraight;
-    segment.length_m = reader.required(body, "length_m");
-    segment.speed_m_per_s = reader.required(body, "speed_kmh") / 3.6;
-    segment.grade = reader.number(body, "grade_percent", 0.0) / 100.0;
-  } else if (node["turn"]) {
-    const YAML::Node body = node["turn"];
+    segment.length_m = body.required<double>("length_m");
+    segment.speed_m_per_s = body.required<double>("speed_kmh") / 3.6;
+    double grade_percent = 0.0;
+    optional(body, "grade_percent", &grade_percent);
+    segment.grade = grade_percent / 100.0;
+    body.finish();
+  } else if (item.has("turn")) {
+    yaml::Section body = item.child("turn");
     segment.type = sim::RouteSegment::Type::kTurn;
-    segment.turn_angle_rad = reader.required(body, "angle_deg") * kDeg;
-    segment.radius_m = reader.required(body, "radius_m");
-    segment.speed_m_per_s = reader.required(body, "speed_kmh") / 3.6;
+    segment.turn_angle_rad = body.required<double>("angle_deg") * kDeg;
+    segment.radius_m = body.required<double>("radius_m");
+    segment.speed_m_per_s = body.required<double>("speed_kmh") / 3.6;
+    body.finish();
   } else {
-    reader.fail(node, "route/segments", "a segment is one of stop, straight, turn");
+    item.fail(node, "", "a segment is one of stop, straight, turn");
   }
+  item.finish();  // a segment holds exactly one of them
   return segment;
 }
 
-gnss::Constellation constellationFromName(const Reader& reader, const YAML::Node& node) {
-  const std::string name = node.as<std::string>();
+gnss::Constellation constellationFromName(const yaml::Section& section, const YAML::Node& node) {
+  const std::string name = section.as<std::string>(node, "constellations");
   if (name == "GPS" || name == "G") return gnss::Constellation::kGps;
   if (name == "Galileo" || name == "E") return gnss::Constellation::kGalileo;
   if (name == "BeiDou" || name == "C") return gnss::Constellation::kBeidou;
   if (name == "GLONASS" || name == "R") return gnss::Constellation::kGlonass;
   if (name == "QZSS" || name == "J") return gnss::Constellation::kQzss;
-  reader.fail(node, "gnss/constellations", "unknown constellation " + name);
+  section.fail(node, "constellations", "unknown constellation " + name + " (GPS, Galileo, BeiDou, GLONASS, QZSS)");
 }
 
-void readErrors(const Reader& r, const YAML::Node& node, sim::GnssErrorOptions* e) {
-  if (!node) return;
-  e->elevation_mask_deg = r.number(node, "elevation_mask_deg", e->elevation_mask_deg);
-  e->cn0_zenith_dbhz = r.number(node, "cn0_zenith_dbhz", e->cn0_zenith_dbhz);
-  e->cn0_horizon_dbhz = r.number(node, "cn0_horizon_dbhz", e->cn0_horizon_dbhz);
-  e->cn0_fluctuation_std_dbhz = r.number(node, "cn0_fluctuation_std_dbhz", e->cn0_fluctuation_std_dbhz);
-  e->cn0_fluctuation_time_s = r.number(node, "cn0_fluctuation_time_s", e->cn0_fluctuation_time_s);
-  e->tracking_threshold_dbhz = r.number(node, "tracking_threshold_dbhz", e->tracking_threshold_dbhz);
-  e->nlos_cn0_loss_db = r.number(node, "nlos_cn0_loss_db", e->nlos_cn0_loss_db);
-  e->cn0_reference_dbhz = r.number(node, "cn0_reference_dbhz", e->cn0_reference_dbhz);
-  e->pseudorange_noise_std_m = r.number(node, "pseudorange_noise_std_m", e->pseudorange_noise_std_m);
-  e->doppler_noise_std_hz = r.number(node, "doppler_noise_std_hz", e->doppler_noise_std_hz);
-  e->multipath_std_m = r.number(node, "multipath_std_m", e->multipath_std_m);
-  e->multipath_elevation_scale_deg = r.number(node, "multipath_elevation_scale_deg", e->multipath_elevation_scale_deg);
-  e->multipath_time_s = r.number(node, "multipath_time_s", e->multipath_time_s);
-  e->ionosphere_residual_fraction_std = r.number(node, "ionosphere_residual_fraction_std", e->ionosphere_residual_fraction_std);
-  e->troposphere_zenith_residual_std_m = r.number(node, "troposphere_zenith_residual_std_m", e->troposphere_zenith_residual_std_m);
-  e->ephemeris_range_error_std_m = r.number(node, "ephemeris_range_error_std_m", e->ephemeris_range_error_std_m);
-  e->ephemeris_error_time_s = r.number(node, "ephemeris_error_time_s", e->ephemeris_error_time_s);
-  e->clock_initial_bias_m = r.number(node, "clock_initial_bias_m", e->clock_initial_bias_m);
-  e->clock_initial_drift_m_per_s = r.number(node, "clock_initial_drift_m_per_s", e->clock_initial_drift_m_per_s);
-  e->clock_bias_random_walk_m_per_sqrt_s = r.number(node, "clock_bias_random_walk_m_per_sqrt_s", e->clock_bias_random_walk_m_per_sqrt_s);
-  e->clock_drift_random_walk_m_per_s_per_sqrt_s =
-      r.number(node, "clock_drift_random_walk_m_per_s_per_sqrt_s", e->clock_drift_random_walk_m_per_s_per_sqrt_s);
+void readErrors(yaml::Section s, sim::GnssErrorOptions* e) {
+  optional(s, "elevation_mask_deg", &e->elevation_mask_deg);
+  optional(s, "cn0_zenith_dbhz", &e->cn0_zenith_dbhz);
+  optional(s, "cn0_horizon_dbhz", &e->cn0_horizon_dbhz);
+  optional(s, "cn0_fluctuation_std_dbhz", &e->cn0_fluctuation_std_dbhz);
+  optional(s, "cn0_fluctuation_time_s", &e->cn0_fluctuation_time_s);
+  optional(s, "tracking_threshold_dbhz", &e->tracking_threshold_dbhz);
+  optional(s, "nlos_cn0_loss_db", &e->nlos_cn0_loss_db);
+  optional(s, "cn0_reference_dbhz", &e->cn0_reference_dbhz);
+  optional(s, "pseudorange_noise_std_m", &e->pseudorange_noise_std_m);
+  optional(s, "doppler_noise_std_hz", &e->doppler_noise_std_hz);
+  optional(s, "multipath_std_m", &e->multipath_std_m);
+  optional(s, "multipath_elevation_scale_deg", &e->multipath_elevation_scale_deg);
+  optional(s, "multipath_time_s", &e->multipath_time_s);
+  optional(s, "ionosphere_residual_fraction_std", &e->ionosphere_residual_fraction_std);
+  optional(s, "troposphere_zenith_residual_std_m", &e->troposphere_zenith_residual_std_m);
+  optional(s, "ephemeris_range_error_std_m", &e->ephemeris_range_error_std_m);
+  optional(s, "ephemeris_error_time_s", &e->ephemeris_error_time_s);
+  optional(s, "clock_initial_bias_m", &e->clock_initial_bias_m);
+  optional(s, "clock_initial_drift_m_per_s", &e->clock_initial_drift_m_per_s);
+  optional(s, "clock_bias_random_walk_m_per_sqrt_s", &e->clock_bias_random_walk_m_per_sqrt_s);
+  optional(s, "clock_drift_random_walk_m_per_s_per_sqrt_s", &e->clock_drift_random_walk_m_per_s_per_sqrt_s);
+  s.finish();
 }
 
-void readCanyon(const Reader& r, const YAML::Node& node, sim::UrbanCanyonOptions* c) {
-  if (!node) return;
-  c->enabled = r.flag(node, "enabled", true);
-  c->street_width_m = r.number(node, "street_width_m", c->street_width_m);
-  c->lateral_offset_m = r.number(node, "lateral_offset_m", c->lateral_offset_m);
-  c->antenna_height_m = r.number(node, "antenna_height_m", c->antenna_height_m);
-  c->block_length_m = r.number(node, "block_length_m", c->block_length_m);
-  c->gap_probability = r.number(node, "gap_probability", c->gap_probability);
-  c->height_min_m = r.number(node, "height_min_m", c->height_min_m);
-  c->height_max_m = r.number(node, "height_max_m", c->height_max_m);
-  c->height_scale = r.number(node, "height_scale", c->height_scale);
-  c->max_ray_distance_m = r.number(node, "max_ray_distance_m", c->max_ray_distance_m);
-  c->seed = static_cast<std::uint64_t>(r.number(node, "seed", static_cast<double>(c->seed)));
+void readCanyon(yaml::Section s, sim::UrbanCanyonOptions* c) {
+  if (!s.present()) return;
+  c->enabled = true;
+  optional(s, "enabled", &c->enabled);
+  optional(s, "street_width_m", &c->street_width_m);
+  optional(s, "lateral_offset_m", &c->lateral_offset_m);
+  optional(s, "antenna_height_m", &c->antenna_height_m);
+  optional(s, "block_length_m", &c->block_length_m);
+  optional(s, "gap_probability", &c->gap_probability);
+  optional(s, "height_min_m", &c->height_min_m);
+  optional(s, "height_max_m", &c->height_max_m);
+  optional(s, "height_scale", &c->height_scale);
+  optional(s, "max_ray_distance_m", &c->max_ray_distance_m);
+  double seed = static_cast<double>(c->seed);
+  optional(s, "seed", &seed);
+  c->seed = static_cast<std::uint64_t>(seed);
+  s.finish();
+}
+
+YAML::Node requiredList(yaml::Section& section, const std::string& key) {
+  const YAML::Node list = section.get(key);
+  if (list.IsDefined() && !list.IsSequence()) section.fail(list, key, "must be a list");
+  return list;
 }
 
 }  // namespace
 
 sim::Scenario loadScenarioYaml(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError({path, 0, "", "cannot open scenario file"});
-  } catch (const YAML::ParserException& error) {
-    throw InputError({path, static_cast<std::size_t>(error.mark.line + 1), "", error.msg});
-  }
-  const Reader r{path};
+  yaml::Section root(yaml::loadFile(path, "scenario file"), path, "");
   sim::Scenario scenario;
-  scenario.name = r.text(root, "name", std::filesystem::path(path).stem().string());
-  const auto seed = static_cast<std::uint64_t>(r.number(root, "seed", 1.0));
-  const YAML::Node start = root["start"];
-  if (!start) r.fail(root, "start", "missing (gps_week, gps_tow_s)");
+  scenario.name = std::filesystem::path(path).stem().string();
+  optional(root, "name", &scenario.name);
+  double seed_value = 1.0;
+  optional(root, "seed", &seed_value);
+  const auto seed = static_cast<std::uint64_t>(seed_value);
+  if (!root.has("start")) root.fail(root.node(), "start", "missing (gps_week, gps_tow_s)");
+  yaml::Section start = root.child("start");
   scenario.route.start_time_s =
-      gnss::GnssTime::fromGpsWeekSeconds(static_cast<int>(r.required(start, "gps_week")), r.required(start, "gps_tow_s")).gpsSeconds();
-  const YAML::Node origin = root["origin"];
-  if (!origin) r.fail(root, "origin", "missing (lat_deg, lon_deg, height_m)");
-  scenario.route.origin = {r.required(origin, "lat_deg") * kDeg, r.required(origin, "lon_deg") * kDeg,
-                           r.required(origin, "height_m")};
-  scenario.route.initial_heading_rad = r.number(root, "initial_heading_deg", 0.0) * kDeg;
+      gnss::GnssTime::fromGpsWeekSeconds(static_cast<int>(start.required<double>("gps_week")), start.required<double>("gps_tow_s"))
+          .gpsSeconds();
+  start.finish();
+  if (!root.has("origin")) root.fail(root.node(), "origin", "missing (lat_deg, lon_deg, height_m)");
+  yaml::Section origin = root.child("origin");
+  scenario.route.origin = {origin.required<double>("lat_deg") * kDeg, origin.required<double>("lon_deg") * kDeg,
+                           origin.required<double>("height_m")};
+  origin.finish();
+  double initial_heading_deg = 0.0;
+  optional(root, "initial_heading_deg", &initial_heading_deg);
+  scenario.route.initial_heading_rad = initial_heading_deg * kDeg;
 
-  const YAML::Node route = root["route"];
-  if (!route || !route["segments"] || !route["segments"].IsSequence()) r.fail(root, "route/segments", "missing list");
-  scenario.route.max_acceleration_m_per_s2 = r.number(route, "max_acceleration_m_per_s2", scenario.route.max_acceleration_m_per_s2);
-  scenario.route.max_deceleration_m_per_s2 = r.number(route, "max_deceleration_m_per_s2", scenario.route.max_deceleration_m_per_s2);
-  scenario.route.max_lateral_acceleration_m_per_s2 =
-      r.number(route, "max_lateral_acceleration_m_per_s2", scenario.route.max_lateral_acceleration_m_per_s2);
-  scenario.route.transition_length_m = r.number(route, "transition_length_m", scenario.route.transition_length_m);
-  scenario.route.antenna_height_m = r.number(route, "antenna_height_m", scenario.route.antenna_height_m);
-  for (const YAML::Node& segment : route["segments"]) scenario.route.segments.push_back(readSegment(r, segment));
-
-  const YAML::Node imu = root["imu"];
-  scenario.imu.seed = seed * 7919u + 3u;
-  if (imu) {
-    scenario.imu.rate_hz = r.number(imu, "rate_hz", scenario.imu.rate_hz);
-    if (imu["noise_yaml"]) scenario.imu.noise = imu::loadImuNoiseYaml(r.resolve(imu["noise_yaml"].as<std::string>()));
-    scenario.imu.add_noise = r.flag(imu, "add_noise", true);
-    scenario.imu.initial_gyro_bias_std_rad_per_s = r.number(imu, "initial_gyro_bias_std_deg_per_s", 0.0) * kDeg;
-    scenario.imu.initial_accel_bias_std_m_per_s2 = r.number(imu, "initial_accel_bias_std_m_per_s2", 0.0);
+  yaml::Section route = root.child("route");
+  const YAML::Node segments = requiredList(route, "segments");
+  if (!segments.IsDefined()) root.failHere("route", "missing list route.segments");
+  optional(route, "max_acceleration_m_per_s2", &scenario.route.max_acceleration_m_per_s2);
+  optional(route, "max_deceleration_m_per_s2", &scenario.route.max_deceleration_m_per_s2);
+  optional(route, "max_lateral_acceleration_m_per_s2", &scenario.route.max_lateral_acceleration_m_per_s2);
+  optional(route, "transition_length_m", &scenario.route.transition_length_m);
+  optional(route, "antenna_height_m", &scenario.route.antenna_height_m);
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    scenario.route.segments.push_back(readSegment(route, segments[i], route.qualified("segments[" + std::to_string(i) + "]")));
   }
-  const YAML::Node gnss_node = root["gnss"];
+  route.finish();
+
+  yaml::Section imu = root.child("imu");
+  scenario.imu.seed = seed * 7919u + 3u;
+  if (imu.present()) {
+    optional(imu, "rate_hz", &scenario.imu.rate_hz);
+    std::string noise_yaml;
+    if (imu.read("noise_yaml", &noise_yaml)) scenario.imu.noise = imu::loadImuNoiseYaml(resolve(path, noise_yaml));
+    scenario.imu.add_noise = true;
+    optional(imu, "add_noise", &scenario.imu.add_noise);
+    double gyro_bias_std_deg_per_s = 0.0, accel_bias_std_m_per_s2 = 0.0;
+    optional(imu, "initial_gyro_bias_std_deg_per_s", &gyro_bias_std_deg_per_s);
+    optional(imu, "initial_accel_bias_std_m_per_s2", &accel_bias_std_m_per_s2);
+    scenario.imu.initial_gyro_bias_std_rad_per_s = gyro_bias_std_deg_per_s * kDeg;
+    scenario.imu.initial_accel_bias_std_m_per_s2 = accel_bias_std_m_per_s2;
+  }
+  imu.finish();
+
+  yaml::Section gnss_section = root.child("gnss");
   scenario.gnss.seed = seed * 104729u + 5u;
   scenario.nominal.seed = seed * 1299709u + 7u;
-  if (gnss_node) {
-    scenario.gnss.rate_hz = r.number(gnss_node, "rate_hz", 1.0);
-    if (gnss_node["constellations"]) {
+  if (gnss_section.present()) {
+    scenario.gnss.rate_hz = 1.0;
+    optional(gnss_section, "rate_hz", &scenario.gnss.rate_hz);
+    const YAML::Node constellations = requiredList(gnss_section, "constellations");
+    if (constellations.IsDefined()) {
       scenario.gnss.constellations.clear();
-      for (const YAML::Node& name : gnss_node["constellations"]) scenario.gnss.constellations.push_back(constellationFromName(r, name));
-    }
-    readErrors(r, gnss_node["errors"], &scenario.gnss.errors);
-    readCanyon(r, gnss_node["canyon"], &scenario.gnss.canyon);
-    scenario.gnss.canyon.seed = seed * 15485863u + scenario.gnss.canyon.seed;
-    scenario.gnss.target_nlos_fraction = r.number(gnss_node, "target_nlos_fraction", -1.0);
-    if (gnss_node["outages"]) {
-      for (const YAML::Node& outage : gnss_node["outages"]) {
-        const double begin = scenario.route.start_time_s + r.required(outage, "start_s");
-        scenario.gnss.outages.push_back({begin, begin + r.required(outage, "duration_s")});
+      for (const YAML::Node& name : constellations) {
+        scenario.gnss.constellations.push_back(constellationFromName(gnss_section, name));
       }
     }
-    if (gnss_node["navigation"] && gnss_node["navigation"].IsSequence()) {
+    readErrors(gnss_section.child("errors"), &scenario.gnss.errors);
+    readCanyon(gnss_section.child("canyon"), &scenario.gnss.canyon);
+    scenario.gnss.canyon.seed = seed * 15485863u + scenario.gnss.canyon.seed;
+    scenario.gnss.target_nlos_fraction = -1.0;
+    optional(gnss_section, "target_nlos_fraction", &scenario.gnss.target_nlos_fraction);
+    const YAML::Node outages = requiredList(gnss_section, "outages");
+    for (std::size_t i = 0; outages.IsDefined() && i < outages.size(); ++i) {
+      yaml::Section outage(outages[i], path, gnss_section.qualified("outages[" + std::to_string(i) + "]"));
+      const double begin = scenario.route.start_time_s + outage.required<double>("start_s");
+      scenario.gnss.outages.push_back({begin, begin + outage.required<double>("duration_s")});
+      outage.finish();
+    }
+    const YAML::Node navigation_files = requiredList(gnss_section, "navigation");
+    if (navigation_files.IsDefined()) {
       gnss::NavigationData navigation;
-      for (const YAML::Node& file : gnss_node["navigation"]) {
-        navigation.merge(gnss::readRinexNavigation(r.resolve(file.as<std::string>())).data);
+      for (const YAML::Node& file : navigation_files) {
+        navigation.merge(gnss::readRinexNavigation(resolve(path, gnss_section.as<std::string>(file, "navigation"))).data);
       }
       scenario.navigation = navigation;
     }
   }
-  scenario.ground_truth_rate_hz = r.number(root, "ground_truth_rate_hz", scenario.ground_truth_rate_hz);
+  gnss_section.finish();
+  optional(root, "ground_truth_rate_hz", &scenario.ground_truth_rate_hz);
+  root.finish();
   return scenario;
 }
 

@@ -74,7 +74,7 @@ TEST(RobustKernels, DerivativesMatchFiniteDifferencesAndStayFinite) {
       }
       if (s == 0.0) {
         EXPECT_EQ(out[0], 0.0) << name;
-        EXPECT_NEAR(out[1], name == "barron" ? 1.0 / (1.3 * 1.3) : 1.0, 1e-15) << name;
+        EXPECT_NEAR(out[1], 1.0, 1e-15) << name;  // unit curvature: Barron is scaled like every kernel
         continue;
       }
       const double a2 = 1.3 * 1.3;

@@ -502,8 +502,15 @@ TEST(SimulatedDataset, BadScenarioFilesNameFileLineAndKey) {
   const std::string header = "name: bad\nstart: {gps_week: 2300, gps_tow_s: 0}\norigin: {lat_deg: 22.3, lon_deg: 114.1, height_m: 5}\n";
   const std::vector<std::pair<std::string, std::string>> cases{
       {"name: bad\norigin: {lat_deg: 22.3, lon_deg: 114.1, height_m: 5}\nroute: {segments: [{stop: 5}]}\n", ":1: start: missing"},
-      {header + "route:\n  segments:\n    - straight: {length_m: abc, speed_kmh: 30}\n", ":6: length_m: not a number"},
-      {header + "route:\n  segments:\n    - fly: {length_m: 3}\n", ":6: route/segments: a segment is one of"},
+      {header + "route:\n  segments:\n    - straight: {length_m: abc, speed_kmh: 30}\n",
+       ":6: route.segments[0].straight.length_m: not a number"},
+      {header + "route:\n  segments:\n    - fly: {length_m: 3}\n", ":6: route.segments[0]: a segment is one of"},
+      // Unknown keys are rejected with their line, at every level.
+      {header + "route:\n  segments: [{stop: 5}]\nspeed: 3\n", ":6: speed: unknown key"},
+      {header + "route:\n  segments:\n    - straight: {length_m: 10, speed_kmh: 30, grade: 2}\n",
+       ":6: route.segments[0].straight.grade: unknown key"},
+      {header + "route:\n  segments: [{stop: 5}]\ngnss:\n  errors:\n    multipath_sd_m: 2\n",
+       ":8: gnss.errors.multipath_sd_m: unknown key"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const fs::path file = directory / ("bad" + std::to_string(i) + ".yaml");

@@ -1,0 +1,139 @@
+#pragma once
+/// @file estimator_options_schema.h
+/// The configuration schema of the estimator: visit() for every options struct of estimator_options.h,
+/// which lays out config/rfgo.yaml (see common/options_schema.h for the Visitor members). The GNSS, IMU
+/// and robust-loss keys come from the visit() of their modules.
+///
+/// To add an option: one line in the visit() of its struct, e.g.
+///   v.number("maximum_gap_s", o.maximum_gap_s, "longest bridged gap [s]", Range::positive());
+/// and the same key with its default in config/rfgo.yaml (`rfgo_config` prints the whole file).
+
+#include <ceres/types.h>
+
+#include "rfgo/common/options_schema.h"
+#include "rfgo/estimator/estimator_options.h"
+#include "rfgo/gnss/gnss_options_schema.h"
+#include "rfgo/imu/imu_options_schema.h"
+#include "rfgo/robust/robust_options_schema.h"
+
+namespace rfgo::estimator {
+
+inline const schema::Choices<ceres::LinearSolverType>& linearSolverChoices() {
+  static const schema::Choices<ceres::LinearSolverType> kChoices{
+      {"sparse_normal_cholesky", ceres::SPARSE_NORMAL_CHOLESKY}, {"dense_schur", ceres::DENSE_SCHUR},
+      {"sparse_schur", ceres::SPARSE_SCHUR},                     {"dense_qr", ceres::DENSE_QR},
+      {"dense_normal_cholesky", ceres::DENSE_NORMAL_CHOLESKY}};
+  return kChoices;
+}
+
+template <typename Visitor>
+void visit(Visitor& v, SolverOptions& o) {
+  using schema::Range;
+  v.integer("max_iterations", o.max_iterations, "Levenberg-Marquardt iterations per epoch", Range::atLeast(1));
+  v.number("max_solver_time_s", o.max_solver_time_s, "wall-time budget of one solve [s]", Range::positive());
+  v.choice("linear_solver", o.linear_solver, "Ceres linear solver", linearSolverChoices());
+  v.integer("threads", o.threads, "Ceres threads", Range::atLeast(1));
+}
+
+template <typename Visitor>
+void visit(Visitor& v, AdaptiveShapeOptions& o) {
+  using schema::Range;
+  v.flag("enabled", o.enabled, "re-estimate the Barron alpha after each solve (Chebrolu et al. 2021)");
+  v.number("alpha_min", o.alpha_min, "lower end of the alpha search range");
+  v.number("alpha_max", o.alpha_max, "upper end of the alpha search range");
+  v.integer("resolves", o.resolves, "solves per epoch with the new alpha (0: from the next epoch)", Range::atLeast(0));
+  v.check(o.alpha_min < o.alpha_max, "alpha_min", "must be below alpha_max");
+}
+
+template <typename Visitor>
+void visit(Visitor& v, InitializationOptions& o) {
+  using schema::Range;
+  v.integer("minimum_satellites", o.minimum_satellites, "satellites of the SPP fix needed to align", Range::atLeast(4));
+  v.number("minimum_speed_for_yaw_m_per_s", o.minimum_speed_for_yaw_m_per_s,
+           "yaw from the Doppler velocity heading above this speed [m/s]", Range::nonNegative());
+  v.number("maximum_horizontal_std_m", o.maximum_horizontal_std_m, "SPP fixes worse than this are not used [m]",
+           Range::positive());
+  v.flag("raim_fde", o.raim_fde, "RAIM FDE in the aligning fix");
+  v.number("accelerometer_averaging_s", o.accelerometer_averaging_s, "window for roll/pitch from gravity [s]",
+           Range::positive());
+  v.flag("static_alignment", o.static_alignment, "also align at rest (yaw fixed when the vehicle moves)");
+  v.number("static_gyro_threshold_rad_per_s", o.static_gyro_threshold_rad_per_s, "|mean rate| below: not rotating [rad/s]",
+           Range::positive());
+  v.number("static_accelerometer_std_m_per_s2", o.static_accelerometer_std_m_per_s2,
+           "specific-force spread below: not accelerating [m/s^2]", Range::positive());
+  v.number("heading_fix_position_std_m", o.heading_fix_position_std_m, "position prior at the heading restart [m]",
+           Range::positive());
+  v.number("position_std_floor_m", o.position_std_floor_m, "first-keyframe prior sigma, floor [m]", Range::positive());
+  v.number("velocity_std_m_per_s", o.velocity_std_m_per_s, "first-keyframe prior sigma [m/s]", Range::positive());
+  v.number("roll_pitch_std_rad", o.roll_pitch_std_rad, "first-keyframe prior sigma [rad]", Range::positive());
+  v.number("yaw_std_floor_rad", o.yaw_std_floor_rad, "first-keyframe prior sigma, plus sigma_v / speed [rad]",
+           Range::positive());
+  v.number("accelerometer_bias_std_m_per_s2", o.accelerometer_bias_std_m_per_s2, "first-keyframe prior sigma [m/s^2]",
+           Range::positive());
+  v.number("gyro_bias_std_rad_per_s", o.gyro_bias_std_rad_per_s, "first-keyframe prior sigma [rad/s]", Range::positive());
+  v.number("clock_bias_std_m", o.clock_bias_std_m, "first-keyframe prior sigma [m]", Range::positive());
+  v.number("clock_drift_std_m_per_s", o.clock_drift_std_m_per_s, "first-keyframe prior sigma [m/s]", Range::positive());
+}
+
+template <typename Visitor>
+void visit(Visitor& v, HealthOptions& o) {
+  using schema::Range;
+  v.integer("minimum_satellites_for_gnss_update", o.minimum_satellites_for_gnss_update,
+            "fewer: IMU-only propagation (DEGRADED)", Range::atLeast(1));
+  v.number("divergence_median_whitened_residual", o.divergence_median_whitened_residual,
+           "re-initialize when the median |whitened residual| exceeds this ...", Range::positive());
+  v.integer("divergence_epochs", o.divergence_epochs, "... for this many consecutive epochs", Range::atLeast(1));
+  v.number("maximum_speed_m_per_s", o.maximum_speed_m_per_s, "a faster estimate is divergence [m/s]", Range::positive());
+  v.number("maximum_imu_gap_s", o.maximum_imu_gap_s, "a larger IMU gap re-initializes [s]", Range::positive());
+  v.number("maximum_outage_s", o.maximum_outage_s, "longer IMU-only bridging re-initializes [s]", Range::positive());
+  v.number("clock_jump_threshold_m", o.clock_jump_threshold_m,
+           "a larger receiver clock step drops the clock random walk for that step [m]", Range::positive());
+  v.number("gross_error_threshold_m", o.gross_error_threshold_m, "pseudorange residuals above are rejected [m]",
+           Range::positive());
+}
+
+template <typename Visitor>
+void visit(Visitor& v, ClockModelOptions& o) {
+  using schema::Range;
+  v.number("bias_noise_density_m2_per_s", o.bias_noise_density_m2_per_s, "q_bias of the two-state clock [m^2/s]",
+           Range::positive());
+  v.number("drift_noise_density_m2_per_s3", o.drift_noise_density_m2_per_s3, "q_drift [m^2/s^3]", Range::positive());
+  v.number("minimum_sigma_m", o.minimum_sigma_m, "floor on the bias step sigma [m]", Range::positive());
+}
+
+/// The whole configuration file.
+template <typename Visitor>
+void visit(Visitor& v, EstimatorOptions& o) {
+  using schema::Range;
+  v.integer("window_size", o.window_size, "keyframes in the sliding window (one per GNSS epoch)", Range::between(2, 500));
+  v.flag("use_doppler", o.use_doppler, "Doppler (range-rate) factors");
+  v.section("robust", "robust losses on the whitened residuals", [&](auto& r) {
+    schema::nested(r, "pseudorange", "paper: Barron alpha -0.75, c 1.2", o.pseudorange_loss);
+    schema::nested(r, "doppler", "", o.doppler_loss);
+    schema::nested(r, "adaptive", "online Barron alpha", o.adaptive_shape);
+    r.number("downweight_threshold", o.downweight_threshold, "robust weight below which a signal counts as down-weighted",
+             Range::between(0.0, 1.0));
+  });
+  v.section("gnss", "measurement model, masks, variances, single-point positioning, ephemeris selection", [&](auto& g) {
+    visit(g, o.spp);
+    schema::nested(g, "ephemeris", "ephemeris selection", o.ephemeris);
+  });
+  v.section("imu", "", [&](auto& i) {
+    i.include("noise_file", o.imu_noise, "IMU noise YAML with the keys of `noise`, relative to this file; `noise` overrides",
+              [](const std::string& path) { return imu::loadImuNoiseYaml(path); });
+    schema::nested(i, "noise", "continuous-time noise densities, per axis", o.imu_noise);
+    schema::nested(i, "preintegration", "", o.preintegration);
+    i.rotationRpyDegrees("imu_to_body_rpy_deg", o.imu_to_body_rotation,
+                         "IMU axes -> body (forward-left-up): R = Rz(yaw) Ry(pitch) Rx(roll) [deg]");
+    i.numberList("antenna_lever_arm_body_m", o.antenna_lever_arm_body_m.data(), 3, "antenna in the body frame [m]");
+    i.number("gravity_m_per_s2", o.gravity_m_per_s2, "0: WGS-84 normal gravity at the ENU origin [m/s^2]",
+             Range::nonNegative());
+    i.number("time_offset_s", o.imu_time_offset_s, "added to every IMU stamp: GNSS time = IMU stamp + this [s]");
+  });
+  schema::nested(v, "clock", "receiver clock random walk", o.clock);
+  schema::nested(v, "solver", "", o.solver);
+  schema::nested(v, "initialization", "", o.initialization);
+  schema::nested(v, "health", "divergence detection and recovery", o.health);
+}
+
+}  // namespace rfgo::estimator
