@@ -25,6 +25,7 @@ robust:
     alpha_max: 2                            # upper end of the alpha search range
     resolves: 1                             # solves per epoch with the new alpha (0: from the next epoch); >= 0
   downweight_threshold: 0.5                 # robust weight below which a signal counts as down-weighted; [0, 1]
+  marginalization_minimum_weight: 0.1       # pseudoranges whose robust weight at the final estimate is below this are left out of the prior; [0, 1]
 # measurement model, masks, variances, single-point positioning, ephemeris selection
 gnss:
   constellations: [GPS, GLONASS, Galileo, BeiDou, QZSS]  # constellations used; any of GPS, GLONASS, Galileo, BeiDou, QZSS, SBAS, NavIC
@@ -114,8 +115,10 @@ imu:
   time_offset_s: 0                          # added to every IMU stamp: GNSS time = IMU stamp + this [s]
 # receiver clock random walk
 clock:
+  model: shared_with_inter_system_bias      # shared_with_inter_system_bias (one receiver clock, slow inter-system biases) or independent_per_constellation; shared_with_inter_system_bias, independent_per_constellation
   bias_noise_density_m2_per_s: 0.1          # q_bias of the two-state clock [m^2/s]; > 0
   drift_noise_density_m2_per_s3: 0.1        # q_drift [m^2/s^3]; > 0
+  inter_system_bias_noise_density_m2_per_s: 0.001  # q_isb: random walk of each inter-system bias [m^2/s] (shared model); > 0
   minimum_sigma_m: 0.001                    # floor on the bias step sigma [m]; > 0
 solver:
   max_iterations: 10                        # Levenberg-Marquardt iterations per epoch; >= 1

@@ -95,9 +95,17 @@ void visit(Visitor& v, HealthOptions& o) {
 template <typename Visitor>
 void visit(Visitor& v, ClockModelOptions& o) {
   using schema::Range;
+  static const schema::Choices<ClockModel> kModels{
+      {"shared_with_inter_system_bias", ClockModel::kSharedClockWithInterSystemBias},
+      {"independent_per_constellation", ClockModel::kIndependentPerConstellation}};
+  v.choice("model", o.model,
+           "shared_with_inter_system_bias (one receiver clock, slow inter-system biases) or independent_per_constellation",
+           kModels);
   v.number("bias_noise_density_m2_per_s", o.bias_noise_density_m2_per_s, "q_bias of the two-state clock [m^2/s]",
            Range::positive());
   v.number("drift_noise_density_m2_per_s3", o.drift_noise_density_m2_per_s3, "q_drift [m^2/s^3]", Range::positive());
+  v.number("inter_system_bias_noise_density_m2_per_s", o.inter_system_bias_noise_density_m2_per_s,
+           "q_isb: random walk of each inter-system bias [m^2/s] (shared model)", Range::positive());
   v.number("minimum_sigma_m", o.minimum_sigma_m, "floor on the bias step sigma [m]", Range::positive());
 }
 
@@ -112,6 +120,9 @@ void visit(Visitor& v, EstimatorOptions& o) {
     schema::nested(r, "doppler", "", o.doppler_loss);
     schema::nested(r, "adaptive", "online Barron alpha", o.adaptive_shape);
     r.number("downweight_threshold", o.downweight_threshold, "robust weight below which a signal counts as down-weighted",
+             Range::between(0.0, 1.0));
+    r.number("marginalization_minimum_weight", o.marginalization_minimum_robust_weight,
+             "pseudoranges whose robust weight at the final estimate is below this are left out of the prior",
              Range::between(0.0, 1.0));
   });
   v.section("gnss", "measurement model, masks, variances, single-point positioning, ephemeris selection", [&](auto& g) {
