@@ -71,7 +71,7 @@ initialization:
   minimum_speed_for_yaw_m_per_s: 2.0    # yaw from the Doppler velocity heading above this speed
   maximum_horizontal_std_m: 30.0
   raim_fde: false                       # RAIM FDE in the aligning fix
-  static_alignment: false               # also align at rest (yaw fixed when the vehicle moves)
+  static_alignment: true                # also align at rest (yaw fixed when the vehicle moves); false: wait for motion
   static_gyro_threshold_rad_per_s: 0.02
   static_accelerometer_std_m_per_s2: 0.3
   heading_fix_position_std_m: 10.0

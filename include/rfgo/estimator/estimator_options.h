@@ -40,16 +40,29 @@ struct InitializationOptions {
   double minimum_speed_for_yaw_m_per_s = 2.0;  ///< yaw from the Doppler velocity heading above this speed
   double maximum_horizontal_std_m = 30.0;   ///< SPP fixes worse than this are not used to align
   bool raim_fde = false;                    ///< RAIM fault detection and exclusion in the aligning fix
-  double accelerometer_averaging_s = 1.0;   ///< window for roll/pitch from gravity [s]
-  /// Align a standing vehicle too: roll/pitch from gravity, yaw unknown (prior sigma pi) until the
-  /// vehicle first moves faster than minimum_speed_for_yaw_m_per_s, when the window restarts at the
-  /// velocity heading. Off by default: at rest in a canyon, one static geometry cannot separate NLOS biases
-  /// from a position offset, and the fused state then starts the drive from that offset (urban_canyon:
-  /// 2D RMSE 7.8 m with it, 6.8 m without); before alignment the epochs get GNSS-only fixes instead.
-  bool static_alignment = false;
+  double accelerometer_averaging_s = 1.0;   ///< window before the epoch for roll/pitch from gravity [s]
+  /// An epoch is aligned or fused only when the IMU samples reach to within this of its time [s]; when the
+  /// IMU stream stops, the estimator re-initializes and reports GNSS-only fixes instead of a fused state.
+  double maximum_imu_lag_s = 0.1;
+  /// Align a standing vehicle too (the default): roll/pitch from gravity, yaw unknown (prior sigma pi)
+  /// until the vehicle first moves faster than minimum_speed_for_yaw_m_per_s; then every keyframe and the
+  /// prior's linearization point are turned about the vertical to the velocity heading, keeping all the
+  /// information of the stop. false: wait for motion (GNSS-only fixes until then).
+  bool static_alignment = true;
   double static_gyro_threshold_rad_per_s = 0.02;     ///< |mean angular rate| below this: not rotating
   double static_accelerometer_std_m_per_s2 = 0.3;    ///< specific-force spread below this: not accelerating
-  double heading_fix_position_std_m = 10.0;  ///< position prior when the window restarts at the heading fix [m]
+  /// A keyframe is at a standstill when the IMU shows rest (the two thresholds above) over the interval to
+  /// it and the estimated speed at both of its ends is below this [m/s]. It then gets a zero-velocity
+  /// factor and a zero-rotation link to its predecessor.
+  double static_speed_threshold_m_per_s = 0.5;
+  double zero_velocity_std_m_per_s = 0.02;   ///< 1-sigma of the zero-velocity factor per axis [m/s]
+  double zero_rotation_std_rad = 0.002;      ///< 1-sigma of the zero-rotation link per axis and keyframe [rad]
+  /// Correlation time of the pseudorange errors at a standstill [s]: a standing keyframe's pseudoranges
+  /// count as dt / this of an independent epoch (robust loss scaled by it), so that a stop with NLOS biases
+  /// does not become a confident, biased position prior for the drive after it. <= 0: no scaling.
+  double standstill_pseudorange_correlation_s = 100.0;
+  /// Unused since the heading fix keeps the stop's information (kept for the YAML schema) [m].
+  double heading_fix_position_std_m = 10.0;
   // Initial 1-sigma of the prior on the first keyframe.
   double position_std_floor_m = 3.0;
   double velocity_std_m_per_s = 0.5;

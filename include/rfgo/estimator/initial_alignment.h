@@ -2,9 +2,11 @@
 /// @file initial_alignment.h
 /// GNSS-only initialization of the first keyframe:
 ///   - position and receiver clocks from single-point positioning, velocity and clock drift from Doppler;
-///   - roll and pitch from gravity: the mean specific force over the last `accelerometer_averaging_s`,
-///     minus the acceleration from two consecutive Doppler velocities, gives the up direction in the body
-///     frame (so alignment needs two consecutive fixes);
+///   - roll and pitch from gravity: the mean specific force over the `accelerometer_averaging_s` before the
+///     epoch, minus the acceleration from two consecutive Doppler velocities, gives the up direction in the
+///     body frame (so alignment needs two consecutive fixes). Samples older than that window are dropped,
+///     and an epoch the IMU data does not reach (within `maximum_imu_lag_s`) is not aligned: a stopped IMU
+///     stream leaves the estimator in GNSS-only fixes instead of aligning on stale samples;
 ///   - yaw from the velocity heading once the speed exceeds `minimum_speed_for_yaw_m_per_s`
 ///     (body x = forward along the velocity, no sideslip); a vehicle at rest (IMU and Doppler agree) is
 ///     aligned with an unknown yaw that the estimator fixes when it starts moving (static_alignment).
@@ -13,6 +15,7 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rfgo/common/geodesy.h"
 #include "rfgo/estimator/estimator_options.h"
@@ -20,6 +23,11 @@
 #include "rfgo/gnss/spp.h"
 
 namespace rfgo::estimator {
+
+/// Whether IMU samples (body frame) show a vehicle at rest: the mean angular rate (not the mean of |rate|,
+/// which white noise alone would push up) below static_gyro_threshold_rad_per_s and the spread of the
+/// specific force below static_accelerometer_std_m_per_s2. Needs at least 10 samples.
+bool imuShowsRest(const std::vector<imu::ImuSample>& samples, const InitializationOptions& options);
 
 /// The aligned first keyframe and the 1-sigma of its prior.
 struct AlignmentResult {
@@ -30,6 +38,8 @@ struct AlignmentResult {
   std::array<bool, gnss::kConstellationCount> clock_estimated{};
   /// Aligned standing still: the yaw is arbitrary (0) until the vehicle moves.
   bool heading_unknown = false;
+  /// The IMU showed rest at the aligning epoch (the first keyframe is at a standstill).
+  bool at_rest = false;
 };
 
 class InitialAlignment {
@@ -48,10 +58,13 @@ class InitialAlignment {
   /// Forgets the accumulated velocity history (after a re-initialization).
   void reset();
 
-  /// Whether the recent IMU samples show a vehicle at rest (static_* thresholds).
-  bool imuShowsRest() const;
+  /// Whether the IMU samples of the averaging window before `time_s` show a vehicle at rest.
+  bool imuShowsRestAt(double time_s) const;
 
  private:
+  /// Drops the samples older than the averaging window before `time_s`.
+  void dropSamplesBefore(double time_s);
+
   InitializationOptions options_;
   std::deque<imu::ImuSample> recent_samples_;
   bool have_previous_velocity_ = false;

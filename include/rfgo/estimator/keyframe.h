@@ -4,6 +4,8 @@
 /// that connect it to its predecessor. Keyframes are held by pointer so that the block addresses, which
 /// are the blocks' identities in Ceres and in the marginalization prior, never move.
 
+#include <ceres/loss_function.h>
+
 #include <array>
 #include <memory>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "rfgo/estimator/doppler_factor.h"
 #include "rfgo/estimator/gnss_measurement.h"
 #include "rfgo/estimator/pseudorange_factor.h"
+#include "rfgo/estimator/zero_velocity_factor.h"
 #include "rfgo/gnss/gnss_time.h"
 #include "rfgo/imu/imu_factor.h"
 #include "rfgo/imu/preintegration.h"
@@ -43,6 +46,14 @@ struct Keyframe {
   std::unique_ptr<imu::ImuFactor> imu_factor;
   std::array<std::unique_ptr<ClockBiasRandomWalkFactor>, gnss::kConstellationCount> clock_bias_factors;
   std::unique_ptr<ClockDriftRandomWalkFactor> clock_drift_factor;
+  /// Standstill (IMU at rest, estimated speed ~0): a zero-velocity factor on this keyframe, and, when the
+  /// interval from the previous keyframe is at rest too, a zero-rotation link to it (null otherwise).
+  std::unique_ptr<ZeroVelocityFactor> zero_velocity_factor;
+  std::unique_ptr<ZeroRotationFactor> zero_rotation_factor;
+  /// At a standstill the pseudorange errors (multipath, NLOS) repeat instead of averaging out: the
+  /// pseudorange factors of such a keyframe use the robust loss scaled by the fraction of an independent
+  /// epoch that it adds (null: the plain robust loss).
+  std::unique_ptr<ceres::LossFunction> standstill_pseudorange_loss;
   /// Clock of a constellation stepped at this keyframe (no random-walk link to the previous one).
   std::array<bool, gnss::kConstellationCount> clock_reset{};
 

@@ -148,6 +148,10 @@ EpochSolution EstimatorCore::align(const gnss::ObservationEpoch& epoch, std::vec
   auto keyframe = std::make_unique<Keyframe>();
   keyframe->time = epoch.time;
   keyframe->blocks = aligned->blocks;
+  if (aligned->at_rest) {
+    keyframe->zero_velocity_factor =
+        std::make_unique<ZeroVelocityFactor>(options_.initialization.zero_velocity_std_m_per_s);
+  }
   window_.push_back(std::move(keyframe));
   addInitialPrior(*aligned);
   heading_unknown_ = aligned->heading_unknown;

@@ -72,9 +72,14 @@ class EstimatorCore {
   std::size_t rejected_imu_samples_ = 0;
   int divergent_epochs_ = 0;
   bool heading_unknown_ = false;   ///< aligned at rest: yaw to be set when the vehicle moves
-  /// Turns every keyframe of the window about the vertical so that the newest body x axis follows the
-  /// estimated velocity heading, and restarts the prior at the oldest keyframe (one-time heading fix).
+  /// Turns every keyframe of the window (and the prior's orientation linearization points) about the
+  /// vertical so that the newest body x axis follows the estimated velocity heading (one-time heading fix
+  /// of a vehicle aligned at rest; the information of the stop is kept).
   void alignHeadingToVelocity();
+  /// Zero-velocity factor and zero-rotation link on a keyframe at a standstill: the IMU shows rest over
+  /// the interval and the estimated speed is below static_speed_threshold_m_per_s at both ends.
+  void attachStandstillFactors(const std::vector<imu::ImuSample>& samples, const Keyframe& previous,
+                               Keyframe* keyframe) const;
   double outage_start_s_ = -1.0;
 };
 

@@ -26,8 +26,10 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
   for (std::size_t i = 1; i < samples.size(); ++i) {
     largest_gap_s = std::max(largest_gap_s, samples[i].time_s - samples[i - 1].time_s);
   }
+  // The IMU data must reach the epoch (a stream that stopped is not a gap to bridge by holding its last sample).
+  const double maximum_lag_s = std::min(options_.health.maximum_imu_gap_s, options_.initialization.maximum_imu_lag_s);
   if (samples.size() < 2 || samples.front().time_s > start_s + options_.health.maximum_imu_gap_s ||
-      samples.back().time_s < end_s - options_.health.maximum_imu_gap_s ||
+      samples.back().time_s < end_s - maximum_lag_s ||
       largest_gap_s > options_.health.maximum_imu_gap_s) {
     reinitialize("IMU gap of " + std::to_string(largest_gap_s) + " s before the epoch");
     return align(epoch, std::move(prepared), std::move(solution));
@@ -44,6 +46,7 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
     keyframe->clock_bias_factors[s] = std::make_unique<ClockBiasRandomWalkFactor>(dt, options_.clock);
   }
   keyframe->clock_drift_factor = std::make_unique<ClockDriftRandomWalkFactor>(dt, options_.clock);
+  attachStandstillFactors(samples, previous, keyframe.get());
 
   const Eigen::Vector3d predicted_ecef = frame_->enuToEcef(Eigen::Map<const Eigen::Vector3d>(keyframe->blocks.position_enu_m));
   gnss::applyReceiverGeometry(predicted_ecef, epoch.time, ephemerides_.ionosphere(), options_.spp.measurement, &prepared);
@@ -269,36 +272,45 @@ void EstimatorCore::solveWindow(EpochSolution* solution) {
                                : std::numeric_limits<double>::quiet_NaN();
 }
 
+void EstimatorCore::attachStandstillFactors(const std::vector<imu::ImuSample>& samples, const Keyframe& previous,
+                                            Keyframe* keyframe) const {
+  const InitializationOptions& init = options_.initialization;
+  const double previous_speed = Eigen::Map<const Eigen::Vector3d>(previous.blocks.velocity_enu_m_per_s).norm();
+  const double predicted_speed = Eigen::Map<const Eigen::Vector3d>(keyframe->blocks.velocity_enu_m_per_s).norm();
+  if (previous_speed >= init.static_speed_threshold_m_per_s || predicted_speed >= init.static_speed_threshold_m_per_s ||
+      !imuShowsRest(samples, init)) {
+    return;
+  }
+  keyframe->zero_velocity_factor = std::make_unique<ZeroVelocityFactor>(init.zero_velocity_std_m_per_s);
+  keyframe->zero_rotation_factor = std::make_unique<ZeroRotationFactor>(init.zero_rotation_std_rad);
+  const double dt = keyframe->time - previous.time;
+  if (init.standstill_pseudorange_correlation_s > dt) {
+    keyframe->standstill_pseudorange_loss = std::make_unique<ceres::ScaledLoss>(
+        &pseudorange_loss_, dt / init.standstill_pseudorange_correlation_s, ceres::DO_NOT_TAKE_OWNERSHIP);
+  }
+}
+
 void EstimatorCore::alignHeadingToVelocity() {
   Keyframe& newest = *window_.back();
   const Eigen::Map<const Eigen::Vector3d> velocity(newest.blocks.velocity_enu_m_per_s);
   const Eigen::Vector3d forward = Eigen::Map<const Eigen::Quaterniond>(newest.blocks.orientation_xyzw) * Eigen::Vector3d::UnitX();
   const double correction = std::atan2(velocity.y(), velocity.x()) - std::atan2(forward.y(), forward.x());
   const Eigen::Quaterniond turn(Eigen::AngleAxisd(correction, Eigen::Vector3d::UnitZ()));
-  for (auto& keyframe : window_) {
-    Eigen::Map<Eigen::Quaterniond> orientation(keyframe->blocks.orientation_xyzw);
+  auto turn_orientation = [&turn](double* orientation_xyzw) {
+    Eigen::Map<Eigen::Quaterniond> orientation(orientation_xyzw);
     orientation = (turn * orientation).normalized();
+  };
+  for (auto& keyframe : window_) turn_orientation(keyframe->blocks.orientation_xyzw);
+  // The prior keeps everything the stop measured (position, clocks, biases, tilt): only its orientation
+  // linearization points turn with the keyframes. Its right-perturbation residual Log(q_lin^-1 q) is
+  // unchanged by turning both, and the yaw it held at rest was the arbitrary one of the alignment.
+  if (prior_) {
+    LinearizedPrior turned = prior_->prior();
+    for (std::size_t b = 0; b < turned.blocks.size(); ++b) {
+      if (turned.blocks[b].manifold == &orientation_manifold_) turn_orientation(turned.linearization_points[b].data());
+    }
+    prior_ = std::make_unique<MarginalizationPrior>(std::move(turned));
   }
-  // The old prior was linearized at the arbitrary heading, and the keyframes at rest saw one static geometry
-  // whose NLOS biases no loss can separate from a position offset: restart the window at the newest
-  // keyframe, with a loose position prior, as if aligned on the move.
-  while (window_.size() > 1) window_.pop_front();
-  Keyframe& oldest = *window_.front();
-  oldest.imu_factor.reset();
-  oldest.preintegration.reset();
-  for (auto& factor : oldest.clock_bias_factors) factor.reset();
-  oldest.clock_drift_factor.reset();
-  prior_.reset();
-  AlignmentResult restart;
-  restart.blocks = oldest.blocks;
-  restart.position_std_m.setConstant(options_.initialization.heading_fix_position_std_m);
-  restart.velocity_std_m_per_s.setConstant(options_.initialization.velocity_std_m_per_s);
-  restart.attitude_std_rad << options_.initialization.roll_pitch_std_rad, options_.initialization.roll_pitch_std_rad,
-      options_.initialization.yaw_std_floor_rad + options_.initialization.velocity_std_m_per_s / velocity.head<2>().norm();
-  for (int s = 0; s < gnss::kConstellationCount; ++s) {
-    restart.clock_estimated[s] = oldest.observes(static_cast<gnss::Constellation>(s));
-  }
-  addInitialPrior(restart);
   heading_unknown_ = false;
   state_reason_ = "heading aligned to the velocity (turned by " + std::to_string(geodesy::radToDeg(correction)) + " deg)";
 }
@@ -315,6 +327,7 @@ void EstimatorCore::marginalizeOldest() {
   oldest.preintegration.reset();
   for (auto& factor : oldest.clock_bias_factors) factor.reset();
   oldest.clock_drift_factor.reset();
+  oldest.zero_rotation_factor.reset();
 }
 
 void EstimatorCore::reinitialize(const std::string& reason) {

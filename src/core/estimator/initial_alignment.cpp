@@ -6,29 +6,39 @@
 
 namespace rfgo::estimator {
 
+bool imuShowsRest(const std::vector<imu::ImuSample>& samples, const InitializationOptions& options) {
+  if (samples.size() < 10) return false;
+  Eigen::Vector3d mean_force = Eigen::Vector3d::Zero(), mean_rate_vector = Eigen::Vector3d::Zero();
+  for (const imu::ImuSample& sample : samples) {
+    mean_force += sample.specific_force_m_per_s2;
+    mean_rate_vector += sample.angular_rate_rad_per_s;
+  }
+  const double count = static_cast<double>(samples.size());
+  mean_force /= count;
+  const double mean_rate = (mean_rate_vector / count).norm();
+  double spread = 0.0;
+  for (const imu::ImuSample& sample : samples) spread += (sample.specific_force_m_per_s2 - mean_force).squaredNorm();
+  spread = std::sqrt(spread / count);
+  return mean_rate < options.static_gyro_threshold_rad_per_s && spread < options.static_accelerometer_std_m_per_s2;
+}
+
 void InitialAlignment::addImuSample(const imu::ImuSample& body_sample) {
   recent_samples_.push_back(body_sample);
-  while (!recent_samples_.empty() &&
-         recent_samples_.front().time_s < body_sample.time_s - options_.accelerometer_averaging_s) {
+  dropSamplesBefore(body_sample.time_s);
+}
+
+void InitialAlignment::dropSamplesBefore(double time_s) {
+  while (!recent_samples_.empty() && recent_samples_.front().time_s < time_s - options_.accelerometer_averaging_s) {
     recent_samples_.pop_front();
   }
 }
 
-bool InitialAlignment::imuShowsRest() const {
-  if (recent_samples_.size() < 10) return false;
-  // The mean rate (not the mean of |rate|, which white noise alone would push up) and the spread of the
-  // specific force over the averaging window.
-  Eigen::Vector3d mean_force = Eigen::Vector3d::Zero(), mean_rate_vector = Eigen::Vector3d::Zero();
+bool InitialAlignment::imuShowsRestAt(double time_s) const {
+  std::vector<imu::ImuSample> window;
   for (const imu::ImuSample& sample : recent_samples_) {
-    mean_force += sample.specific_force_m_per_s2;
-    mean_rate_vector += sample.angular_rate_rad_per_s;
+    if (sample.time_s >= time_s - options_.accelerometer_averaging_s) window.push_back(sample);
   }
-  mean_force /= static_cast<double>(recent_samples_.size());
-  const double mean_rate = (mean_rate_vector / static_cast<double>(recent_samples_.size())).norm();
-  double spread = 0.0;
-  for (const imu::ImuSample& sample : recent_samples_) spread += (sample.specific_force_m_per_s2 - mean_force).squaredNorm();
-  spread = std::sqrt(spread / static_cast<double>(recent_samples_.size()));
-  return mean_rate < options_.static_gyro_threshold_rad_per_s && spread < options_.static_accelerometer_std_m_per_s2;
+  return imuShowsRest(window, options_);
 }
 
 void InitialAlignment::reset() {
@@ -58,10 +68,10 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
     *reason = "aligning: no Doppler velocity (" + fix.velocity_failure_reason + ")";
     return std::nullopt;
   }
-  if (recent_samples_.empty()) {
-    *reason = "aligning: no IMU samples yet";
-    return std::nullopt;
-  }
+  // Only the IMU data of the averaging window before the epoch counts, and it must reach the epoch.
+  dropSamplesBefore(time_s);
+  const bool imu_reaches_epoch =
+      !recent_samples_.empty() && recent_samples_.back().time_s >= time_s - options_.maximum_imu_lag_s;
   if (!frame->has_value()) frame->emplace(fix.position_ecef_m);
   const geodesy::LocalEnuFrame& enu = frame->value();
   const Eigen::Vector3d velocity_enu = enu.rotateEcefToEnu(fix.velocity_ecef_m_per_s);
@@ -74,6 +84,11 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
   previous_velocity_enu_ = velocity_enu;
   previous_time_s_ = time_s;
   have_previous_velocity_ = true;
+  if (!imu_reaches_epoch) {
+    *reason = recent_samples_.empty() ? "aligning: no IMU samples in the averaging window before the epoch"
+                                      : "aligning: the IMU data does not reach the epoch";
+    return std::nullopt;
+  }
   if (!acceleration_known) {
     *reason = "aligning: measuring the vehicle acceleration";
     return std::nullopt;
@@ -81,7 +96,8 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
 
   const double speed = velocity_enu.head<2>().norm();
   const bool moving = speed >= options_.minimum_speed_for_yaw_m_per_s;
-  const bool at_rest = !moving && options_.static_alignment && imuShowsRest();
+  const bool imu_at_rest = imuShowsRestAt(time_s);
+  const bool at_rest = !moving && options_.static_alignment && imu_at_rest;
   if (!moving && !at_rest) {
     *reason = "aligning: waiting for motion to observe the heading";
     return std::nullopt;
@@ -123,6 +139,7 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
   result.blocks.clock_drift_m_per_s[0] = fix.clock_drift_m_per_s;
   result.velocity_std_m_per_s.setConstant(options_.velocity_std_m_per_s);
   result.heading_unknown = !moving;
+  result.at_rest = imu_at_rest && speed < options_.static_speed_threshold_m_per_s;
   result.attitude_std_rad << options_.roll_pitch_std_rad, options_.roll_pitch_std_rad,
       moving ? options_.yaw_std_floor_rad + options_.velocity_std_m_per_s / speed : geodesy::kPi;
   return result;

@@ -7,6 +7,10 @@ namespace {
 
 constexpr int kClockCount = gnss::kConstellationCount;
 
+ceres::LossFunction* pseudorangeLossOf(const Keyframe& keyframe, const SharedLosses& losses) {
+  return keyframe.standstill_pseudorange_loss ? keyframe.standstill_pseudorange_loss.get() : losses.pseudorange;
+}
+
 bool priorHolds(const MarginalizationPrior* prior, const double* block) {
   if (!prior) return false;
   for (const MarginalizationBlock& kept : prior->prior().blocks) {
@@ -35,6 +39,10 @@ void addImuAndClockLinks(Keyframe& current, Keyframe& previous, const ClockActiv
   if (keyframe.clock_drift_factor) {
     problem->AddResidualBlock(keyframe.clock_drift_factor.get(), nullptr,
                               {previous.blocks.clock_drift_m_per_s, current.blocks.clock_drift_m_per_s});
+  }
+  if (keyframe.zero_rotation_factor) {
+    problem->AddResidualBlock(keyframe.zero_rotation_factor.get(), nullptr,
+                              {previous.blocks.orientation_xyzw, current.blocks.orientation_xyzw});
   }
 }
 
@@ -82,7 +90,7 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
     Keyframe& keyframe = *window[k];
     for (std::size_t m = 0; m < keyframe.measurements.size(); ++m) {
       const int s = static_cast<int>(keyframe.measurements[m].satellite.constellation);
-      problem->AddResidualBlock(keyframe.pseudorange_factors[m].get(), losses.pseudorange,
+      problem->AddResidualBlock(keyframe.pseudorange_factors[m].get(), pseudorangeLossOf(keyframe, losses),
                                 {keyframe.blocks.position_enu_m, keyframe.blocks.orientation_xyzw,
                                  &keyframe.blocks.clock_bias_m[s]});
       if (keyframe.doppler_factors[m]) {
@@ -90,6 +98,9 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
                                   {keyframe.blocks.position_enu_m, keyframe.blocks.velocity_enu_m_per_s,
                                    keyframe.blocks.clock_drift_m_per_s});
       }
+    }
+    if (keyframe.zero_velocity_factor) {
+      problem->AddResidualBlock(keyframe.zero_velocity_factor.get(), nullptr, {keyframe.blocks.velocity_enu_m_per_s});
     }
     if (k > 0) addImuAndClockLinks(keyframe, *window[k - 1], activity, k, problem);
   }
@@ -124,7 +135,7 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
   }
   for (std::size_t m = 0; m < oldest.measurements.size(); ++m) {
     const int s = static_cast<int>(oldest.measurements[m].satellite.constellation);
-    input.factors.push_back({oldest.pseudorange_factors[m].get(), losses.pseudorange,
+    input.factors.push_back({oldest.pseudorange_factors[m].get(), pseudorangeLossOf(oldest, losses),
                              {oldest.blocks.position_enu_m, oldest.blocks.orientation_xyzw,
                               &oldest.blocks.clock_bias_m[s]}});
     if (oldest.doppler_factors[m]) {
@@ -151,6 +162,13 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
   if (next.clock_drift_factor) {
     input.factors.push_back({next.clock_drift_factor.get(), nullptr,
                              {oldest.blocks.clock_drift_m_per_s, next.blocks.clock_drift_m_per_s}});
+  }
+  if (oldest.zero_velocity_factor) {
+    input.factors.push_back({oldest.zero_velocity_factor.get(), nullptr, {oldest.blocks.velocity_enu_m_per_s}});
+  }
+  if (next.zero_rotation_factor) {
+    input.factors.push_back({next.zero_rotation_factor.get(), nullptr,
+                             {oldest.blocks.orientation_xyzw, next.blocks.orientation_xyzw}});
   }
   return input;
 }
