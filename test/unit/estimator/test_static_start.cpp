@@ -1,0 +1,68 @@
+// A receiver standing still for its whole log (config/sim/static.yaml, 10 minutes under open sky, generated
+// by rfgo_sim at test time): it is fused from the first epochs (roll/pitch from gravity, yaw unknown,
+// zero-velocity constraints), not left ALIGNING with single-point fixes.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "rfgo/estimator/config_loader.h"
+#include "rfgo/estimator/offline_replay.h"
+#include "rfgo/estimator/solution_trajectory.h"
+#include "rfgo/eval/error_metrics.h"
+#include "rfgo/eval/trajectory_io.h"
+#include "test_support.h"
+
+namespace rfgo::estimator {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(StaticStart, TenMinuteStandstillIsFused) {
+  const fs::path directory = fs::temp_directory_path() / ("rfgo_scenario_static_" + std::to_string(::getpid()));
+  fs::create_directories(directory);
+  const std::string command = test::toolPath("rfgo_sim").string() + " --scenario " +
+                              (fs::path(RFGO_SOURCE_DIR) / "config" / "sim" / "static.yaml").string() +
+                              " --output-dir " + directory.string() + " > " + (directory / "sim.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+
+  const EstimatorOptions options =
+      loadEstimatorOptions((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+  ReplayInputs inputs;
+  inputs.observation_path = (directory / "static.obs").string();
+  inputs.navigation_paths = {(directory / "static.nav").string()};
+  inputs.imu_path = (directory / "imu.csv").string();
+  const ReplayResult replay = runReplay(inputs, options);
+  ASSERT_EQ(replay.solutions.size(), 600u);
+
+  std::size_t fused = 0;
+  double largest_speed = 0.0;
+  for (const EpochSolution& solution : replay.solutions) {
+    if (solution.valid && !solution.gnss_only && solution.state == EstimatorState::kRunning) {
+      ++fused;
+      largest_speed = std::max(largest_speed, solution.velocity_enu_m_per_s.norm());
+    }
+  }
+  InputReport report;
+  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
+  eval::MatchOptions match_options;
+  match_options.reference_step_s = 1.0;
+  const eval::MatchResult match = eval::matchToReference(toTrajectory(replay.solutions, "barron"), truth, match_options);
+  const eval::MethodMetrics metrics = eval::computeMetrics("barron", match);
+  const double fused_percent = 100.0 * static_cast<double>(fused) / static_cast<double>(replay.solutions.size());
+  std::printf("static 10 min: %zu of %zu epochs fused (%.1f %%), 2D RMSE %.3f m, max %.3f m, largest fused speed %.3f m/s\n",
+              fused, replay.solutions.size(), fused_percent, metrics.horizontal.rmse_m, metrics.horizontal.max_m,
+              largest_speed);
+  EXPECT_GE(fused_percent, 99.0);
+  EXPECT_GT(metrics.availability_percent, 99.0);
+  // The single-point fixes of this log have a 2D RMSE of 0.65 m; averaging at a standstill does better.
+  EXPECT_LT(metrics.horizontal.rmse_m, 0.6);
+  EXPECT_LT(largest_speed, 0.05) << "the zero-velocity constraints keep a standing receiver standing";
+  fs::remove_all(directory);
+}
+
+}  // namespace
+}  // namespace rfgo::estimator
