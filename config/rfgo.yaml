@@ -131,10 +131,14 @@ initialization:
   maximum_horizontal_std_m: 30              # SPP fixes worse than this are not used [m]; > 0
   raim_fde: false                           # RAIM FDE in the aligning fix
   accelerometer_averaging_s: 1              # window for roll/pitch from gravity [s]; > 0
-  static_alignment: false                   # also align at rest (yaw fixed when the vehicle moves)
+  maximum_imu_lag_s: 0.1                    # an epoch is fused only if the IMU data reaches it within this [s]; > 0
+  static_alignment: true                    # also align at rest (yaw fixed when the vehicle moves)
   static_gyro_threshold_rad_per_s: 0.02     # |mean rate| below: not rotating [rad/s]; > 0
   static_accelerometer_std_m_per_s2: 0.3    # specific-force spread below: not accelerating [m/s^2]; > 0
-  heading_fix_position_std_m: 10            # position prior at the heading restart [m]; > 0
+  static_speed_threshold_m_per_s: 0.5       # estimated speed below which an IMU-at-rest keyframe is standing [m/s]; > 0
+  zero_velocity_std_m_per_s: 0.02           # zero-velocity factor sigma per axis [m/s]; > 0
+  zero_rotation_std_rad: 0.002              # zero-rotation link sigma per axis [rad]; > 0
+  standstill_pseudorange_correlation_s: 100  # pseudorange error correlation time at a standstill: losses scaled by dt / this (0: none) [s]; >= 0
   position_std_floor_m: 3                   # first-keyframe prior sigma, floor [m]; > 0
   velocity_std_m_per_s: 0.5                 # first-keyframe prior sigma [m/s]; > 0
   roll_pitch_std_rad: 0.05                  # first-keyframe prior sigma [rad]; > 0

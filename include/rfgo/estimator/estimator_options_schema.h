@@ -56,13 +56,22 @@ void visit(Visitor& v, InitializationOptions& o) {
   v.flag("raim_fde", o.raim_fde, "RAIM FDE in the aligning fix");
   v.number("accelerometer_averaging_s", o.accelerometer_averaging_s, "window for roll/pitch from gravity [s]",
            Range::positive());
+  v.number("maximum_imu_lag_s", o.maximum_imu_lag_s,
+           "an epoch is fused only if the IMU data reaches it within this [s]", Range::positive());
   v.flag("static_alignment", o.static_alignment, "also align at rest (yaw fixed when the vehicle moves)");
   v.number("static_gyro_threshold_rad_per_s", o.static_gyro_threshold_rad_per_s, "|mean rate| below: not rotating [rad/s]",
            Range::positive());
   v.number("static_accelerometer_std_m_per_s2", o.static_accelerometer_std_m_per_s2,
            "specific-force spread below: not accelerating [m/s^2]", Range::positive());
-  v.number("heading_fix_position_std_m", o.heading_fix_position_std_m, "position prior at the heading restart [m]",
+  v.number("static_speed_threshold_m_per_s", o.static_speed_threshold_m_per_s,
+           "estimated speed below which an IMU-at-rest keyframe is standing [m/s]", Range::positive());
+  v.number("zero_velocity_std_m_per_s", o.zero_velocity_std_m_per_s, "zero-velocity factor sigma per axis [m/s]",
            Range::positive());
+  v.number("zero_rotation_std_rad", o.zero_rotation_std_rad, "zero-rotation link sigma per axis [rad]",
+           Range::positive());
+  v.number("standstill_pseudorange_correlation_s", o.standstill_pseudorange_correlation_s,
+           "pseudorange error correlation time at a standstill: losses scaled by dt / this (0: none) [s]",
+           Range::nonNegative());
   v.number("position_std_floor_m", o.position_std_floor_m, "first-keyframe prior sigma, floor [m]", Range::positive());
   v.number("velocity_std_m_per_s", o.velocity_std_m_per_s, "first-keyframe prior sigma [m/s]", Range::positive());
   v.number("roll_pitch_std_rad", o.roll_pitch_std_rad, "first-keyframe prior sigma [rad]", Range::positive());

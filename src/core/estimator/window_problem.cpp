@@ -7,6 +7,10 @@ namespace {
 
 constexpr int kClockCount = gnss::kConstellationCount;
 
+ceres::LossFunction* pseudorangeLossOf(const Keyframe& keyframe, const SharedLosses& losses) {
+  return keyframe.standstill_pseudorange_loss ? keyframe.standstill_pseudorange_loss.get() : losses.pseudorange;
+}
+
 bool priorHolds(const MarginalizationPrior* prior, const double* block) {
   if (!prior) return false;
   for (const MarginalizationBlock& kept : prior->prior().blocks) {
@@ -59,6 +63,10 @@ void addImuAndClockLinks(Keyframe& current, Keyframe& previous, const ClockActiv
     problem->AddResidualBlock(keyframe.clock_drift_factor.get(), nullptr,
                               {previous.blocks.clock_drift_m_per_s, current.blocks.clock_drift_m_per_s});
   }
+  if (keyframe.zero_rotation_factor) {
+    problem->AddResidualBlock(keyframe.zero_rotation_factor.get(), nullptr,
+                              {previous.blocks.orientation_xyzw, current.blocks.orientation_xyzw});
+  }
 }
 
 }  // namespace
@@ -109,7 +117,7 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
   for (std::size_t k = 0; k < window.size(); ++k) {
     Keyframe& keyframe = *window[k];
     for (UsedSignal& signal : keyframe.signals) {
-      problem->AddResidualBlock(signal.pseudorange_factor.get(), losses.pseudorange,
+      problem->AddResidualBlock(signal.pseudorange_factor.get(), pseudorangeLossOf(keyframe, losses),
                                 {keyframe.blocks.position_enu_m, keyframe.blocks.orientation_xyzw,
                                  &keyframe.blocks.clock_bias_m[signal.clock_index]});
       if (signal.doppler_factor) {
@@ -117,6 +125,9 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
                                   {keyframe.blocks.position_enu_m, keyframe.blocks.velocity_enu_m_per_s,
                                    keyframe.blocks.clock_drift_m_per_s});
       }
+    }
+    if (keyframe.zero_velocity_factor) {
+      problem->AddResidualBlock(keyframe.zero_velocity_factor.get(), nullptr, {keyframe.blocks.velocity_enu_m_per_s});
     }
     if (k > 0) addImuAndClockLinks(keyframe, *window[k - 1], activity, k, problem);
   }
@@ -150,9 +161,11 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
     input.factors.push_back(factor);
   }
   for (UsedSignal& signal : oldest.signals) {
-    input.factors.push_back({signal.pseudorange_factor.get(), losses.pseudorange,
+    // Linearized with its robust weight at the final estimate; left out below the floor (an outlier).
+    input.factors.push_back({signal.pseudorange_factor.get(), pseudorangeLossOf(oldest, losses),
                              {oldest.blocks.position_enu_m, oldest.blocks.orientation_xyzw,
-                              &oldest.blocks.clock_bias_m[signal.clock_index]}});
+                              &oldest.blocks.clock_bias_m[signal.clock_index]},
+                             losses.pseudorange_prior_minimum_weight});
     if (signal.doppler_factor) {
       input.factors.push_back({signal.doppler_factor.get(), losses.doppler,
                                {oldest.blocks.position_enu_m, oldest.blocks.velocity_enu_m_per_s,
@@ -172,6 +185,13 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
   if (next.clock_drift_factor) {
     input.factors.push_back({next.clock_drift_factor.get(), nullptr,
                              {oldest.blocks.clock_drift_m_per_s, next.blocks.clock_drift_m_per_s}});
+  }
+  if (oldest.zero_velocity_factor) {
+    input.factors.push_back({oldest.zero_velocity_factor.get(), nullptr, {oldest.blocks.velocity_enu_m_per_s}});
+  }
+  if (next.zero_rotation_factor) {
+    input.factors.push_back({next.zero_rotation_factor.get(), nullptr,
+                             {oldest.blocks.orientation_xyzw, next.blocks.orientation_xyzw}});
   }
   return input;
 }

@@ -34,6 +34,8 @@ struct SharedLosses {
   robust::RobustLoss* pseudorange = nullptr;
   robust::RobustLoss* doppler = nullptr;
   imu::OrientationManifold* orientation_manifold = nullptr;
+  /// Pseudorange factors whose relative robust weight is below this are left out of the prior.
+  double pseudorange_prior_minimum_weight = 0.0;
 };
 
 /// Adds every factor of the window (and the prior) to `problem`.
