@@ -20,7 +20,7 @@ FusionNode::FusionNode(ros::NodeHandle& node, ros::NodeHandle& private_node)
   const estimator::EstimatorOptions options = parameters_.config_file.empty()
                                                   ? estimator::EstimatorOptions()
                                                   : estimator::loadEstimatorOptions(parameters_.config_file);
-  estimator_ = std::make_unique<estimator::SlidingWindowEstimator>(options);
+  sequencer_ = std::make_unique<estimator::EpochSequencer>(options, parameters_.sequencing);
   ROS_INFO_STREAM("rfgo_node: configuration " << (parameters_.config_file.empty() ? "built-in defaults" : parameters_.config_file)
                   << ", loss " << robust::kernelName(options.pseudorange_loss.type) << ", window "
                   << options.window_size);
@@ -54,29 +54,30 @@ void FusionNode::onImu(const sensor_msgs::Imu::ConstPtr& message) {
     warnAbout(input_report_, issues);
     return;
   }
-  if (sample.time_s <= newest_imu_time_s_) {
+  if (!sequencer_->addImuSample(sample)) {
     imu_monitor_.recordRejected(ros::Time::now(), "IMU stamp not after the previous one");
     ROS_WARN_THROTTLE(5.0, "rfgo_node: IMU message older than the previous one, dropped");
     return;
   }
   imu_monitor_.recordAccepted(ros::Time::now());
-  newest_imu_time_s_ = sample.time_s;
-  estimator_->addImuSample(sample);
   processReadyEpochs();
 }
 
 void FusionNode::onGnssEpoch(const rfgo::GnssEpoch::ConstPtr& message) {
   const std::size_t issues = input_report_.issues.size();
-  PendingEpoch pending;
-  pending.received = ros::WallTime::now();
-  if (!toObservationEpoch(*message, gnss_monitor_.topic(), &pending.epoch, &input_report_)) {
+  gnss::ObservationEpoch epoch;
+  if (!toObservationEpoch(*message, gnss_monitor_.topic(), &epoch, &input_report_)) {
     gnss_monitor_.recordRejected(ros::Time::now(), input_report_.issues.back().toString());
     warnAbout(input_report_, issues);
     return;
   }
   warnAbout(input_report_, issues);
+  if (!sequencer_->addEpoch(epoch, ros::WallTime::now().toSec())) {
+    gnss_monitor_.recordRejected(ros::Time::now(), "GNSS epoch not after the last processed one");
+    ROS_WARN_THROTTLE(5.0, "rfgo_node: GNSS epoch late or repeated, dropped");
+    return;
+  }
   gnss_monitor_.recordAccepted(ros::Time::now());
-  pending_epochs_.push_back(std::move(pending));
   processReadyEpochs();
 }
 
@@ -85,7 +86,7 @@ void FusionNode::addEphemerisMessage(const Message& message, Convert convert) {
   const std::size_t issues = input_report_.issues.size();
   Ephemeris ephemeris;
   if (convert(message, ephemeris_monitor_.topic(), &ephemeris, &input_report_)) {
-    estimator_->addEphemeris(ephemeris);
+    sequencer_->addEphemeris(ephemeris);
     ephemeris_monitor_.recordAccepted(ros::Time::now());
   } else {
     ephemeris_monitor_.recordRejected(ros::Time::now(), input_report_.issues.back().toString());
@@ -102,19 +103,11 @@ void FusionNode::onGlonass(const rfgo::GlonassEphemeris::ConstPtr& message) {
 }
 
 void FusionNode::onIonosphere(const rfgo::IonosphereParameters::ConstPtr& message) {
-  estimator_->setIonosphere(toIonosphereCoefficients(*message));
+  sequencer_->setIonosphere(toIonosphereCoefficients(*message));
 }
 
 void FusionNode::processReadyEpochs() {
-  const ros::WallTime now = ros::WallTime::now();
-  while (!pending_epochs_.empty()) {
-    const PendingEpoch& pending = pending_epochs_.front();
-    const bool imu_passed = newest_imu_time_s_ >= pending.epoch.time.gpsSeconds() + parameters_.imu_lead_s;
-    const bool waited_too_long = (now - pending.received).toSec() > parameters_.imu_wait_s;
-    if (!imu_passed && !waited_too_long) return;
-    const estimator::EpochSolution solution = estimator_->processEpoch(pending.epoch);
-    pending_epochs_.pop_front();
-    ++epochs_processed_;
+  for (const estimator::EpochSolution& solution : sequencer_->release(ros::WallTime::now().toSec())) {
     last_solution_ = solution;
     publish(solution);
   }
@@ -180,7 +173,7 @@ void FusionNode::reportInputs(diagnostic_updater::DiagnosticStatusWrapper& statu
 }
 
 void FusionNode::reportStatus(diagnostic_updater::DiagnosticStatusWrapper& status) {
-  const estimator::EstimatorState state = estimator_->state();
+  const estimator::EstimatorState state = sequencer_->estimator().state();
   const std::string name = estimator::estimatorStateName(state);
   const auto level = state == estimator::EstimatorState::kRunning ? diagnostic_msgs::DiagnosticStatus::OK
                      : state == estimator::EstimatorState::kDegraded ||
@@ -188,13 +181,15 @@ void FusionNode::reportStatus(diagnostic_updater::DiagnosticStatusWrapper& statu
                          ? diagnostic_msgs::DiagnosticStatus::WARN
                          : diagnostic_msgs::DiagnosticStatus::OK;
   status.summary(level, name + ": " + last_solution_.state_reason);
-  status.add("epochs processed", epochs_processed_);
-  status.add("epochs waiting for IMU", pending_epochs_.size());
+  status.add("epochs processed", sequencer_->processedEpochs());
+  status.add("IMU-only outputs across GNSS gaps", sequencer_->predictions());
+  status.add("epochs waiting for IMU", sequencer_->pendingEpochs());
+  status.add("epochs dropped as late", sequencer_->droppedEpochs());
   status.add("satellites used", last_solution_.satellites_used);
   status.add("satellites down-weighted", last_solution_.satellites_downweighted);
   status.add("solve time [s]", last_solution_.solve_time_s);
   status.add("robust alpha", last_solution_.robust_alpha);
-  status.add("IMU samples rejected by the estimator", estimator_->rejectedImuSamples());
+  status.add("IMU samples rejected by the estimator", sequencer_->estimator().rejectedImuSamples());
 }
 
 }  // namespace rfgo::ros_adapter

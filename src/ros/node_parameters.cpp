@@ -10,8 +10,8 @@ NodeParameters loadNodeParameters(const ros::NodeHandle& private_node) {
   private_node.param("publish_tf", parameters.publish_tf, parameters.publish_tf);
   private_node.param("imu_stale_after_s", parameters.imu_stale_after_s, parameters.imu_stale_after_s);
   private_node.param("gnss_stale_after_s", parameters.gnss_stale_after_s, parameters.gnss_stale_after_s);
-  private_node.param("imu_wait_s", parameters.imu_wait_s, parameters.imu_wait_s);
-  private_node.param("imu_lead_s", parameters.imu_lead_s, parameters.imu_lead_s);
+  private_node.param("imu_wait_s", parameters.sequencing.imu_wait_s, parameters.sequencing.imu_wait_s);
+  private_node.param("imu_lead_s", parameters.sequencing.imu_lead_s, parameters.sequencing.imu_lead_s);
   private_node.param("hardware_id", parameters.hardware_id, parameters.hardware_id);
   return parameters;
 }

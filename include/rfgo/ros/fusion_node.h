@@ -8,7 +8,8 @@
 /// Publishes, once per GNSS epoch:
 ///   odometry (nav_msgs/Odometry, map_frame -> base_frame, twist in base_frame), fix (sensor_msgs/NavSatFix),
 ///   fusion_status (rfgo/FusionStatus), TF map_frame -> base_frame, and diagnostics.
-/// A GNSS epoch waits until the IMU stream has passed its time (imu_lead_s), at most imu_wait_s of wall time.
+/// Sequencing (IMU lead, wall-time wait limit, IMU-only outputs across GNSS gaps) is the core's
+/// estimator::EpochSequencer, the same rules as the offline replay; the node passes it wall time.
 /// Bad messages are left out, counted per topic, warned about (throttled) and reported in diagnostics.
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -16,7 +17,6 @@
 #include <sensor_msgs/Imu.h>
 #include <tf2_ros/transform_broadcaster.h>
 
-#include <deque>
 #include <memory>
 
 #include "rfgo/GlonassEphemeris.h"
@@ -24,7 +24,7 @@
 #include "rfgo/IonosphereParameters.h"
 #include "rfgo/KeplerEphemeris.h"
 #include "rfgo/common/input_error.h"
-#include "rfgo/estimator/sliding_window_estimator.h"
+#include "rfgo/estimator/epoch_sequencer.h"
 #include "rfgo/ros/input_monitor.h"
 #include "rfgo/ros/node_parameters.h"
 
@@ -36,10 +36,6 @@ class FusionNode {
   FusionNode(ros::NodeHandle& node, ros::NodeHandle& private_node);
 
  private:
-  struct PendingEpoch {
-    gnss::ObservationEpoch epoch;
-    ros::WallTime received;
-  };
   void onImu(const sensor_msgs::Imu::ConstPtr& message);
   void onGnssEpoch(const rfgo::GnssEpoch::ConstPtr& message);
   void onKepler(const rfgo::KeplerEphemeris::ConstPtr& message);
@@ -48,7 +44,7 @@ class FusionNode {
   /// Converts, validates and adds one ephemeris message (Kepler or GLONASS).
   template <typename Message, typename Ephemeris, typename Convert>
   void addEphemerisMessage(const Message& message, Convert convert);
-  /// Processes the pending epochs the IMU has passed (or that waited too long).
+  /// Runs the sequencer at the current wall time and publishes what it released.
   void processReadyEpochs();
   void publish(const estimator::EpochSolution& solution);
   void reportStatus(diagnostic_updater::DiagnosticStatusWrapper& status);
@@ -57,12 +53,9 @@ class FusionNode {
 
   NodeParameters parameters_;
   gnss::LeapSecondTable leap_seconds_;
-  std::unique_ptr<estimator::SlidingWindowEstimator> estimator_;
-  std::deque<PendingEpoch> pending_epochs_;
-  double newest_imu_time_s_ = -1e300;
+  std::unique_ptr<estimator::EpochSequencer> sequencer_;
   InputReport input_report_;
   estimator::EpochSolution last_solution_;
-  std::size_t epochs_processed_ = 0;
 
   InputMonitor imu_monitor_;
   InputMonitor gnss_monitor_;

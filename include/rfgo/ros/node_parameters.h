@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "rfgo/estimator/epoch_sequencer.h"
+
 namespace rfgo::ros_adapter {
 
 struct NodeParameters {
@@ -17,9 +19,9 @@ struct NodeParameters {
   bool publish_tf = true;               ///< ~publish_tf: map_frame -> base_frame
   double imu_stale_after_s = 0.5;       ///< ~imu_stale_after_s: diagnostics warn beyond [s]
   double gnss_stale_after_s = 3.0;      ///< ~gnss_stale_after_s [s]
-  /// ~imu_wait_s: an epoch waits for the IMU to pass its time by `imu_lead_s`, at most this long [s] (wall).
-  double imu_wait_s = 0.5;
-  double imu_lead_s = 0.02;             ///< ~imu_lead_s [s]
+  /// ~imu_lead_s, ~imu_wait_s: the epoch sequencer's IMU lead and wall-time wait limit [s]
+  /// (estimator/epoch_sequencer.h; defaults there, the same as the offline replay's).
+  estimator::EpochSequencerOptions sequencing;
   std::string hardware_id = "rfgo";     ///< ~hardware_id for diagnostics
 };
 

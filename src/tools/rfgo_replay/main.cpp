@@ -4,19 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <string>
-#include <vector>
 
 #include <unistd.h>
 
+#include "rfgo/app/offline_replay.h"
+#include "rfgo/app/replay_outputs.h"
 #include "rfgo/estimator/config_loader.h"
-#include "rfgo/estimator/offline_replay.h"
-#include "rfgo/estimator/solution_trajectory.h"
-#include "rfgo/eval/rtklib_pos.h"
-#include "rfgo/eval/trajectory_io.h"
 #include "rfgo/gnss/rinex_obs_reader.h"
 
 namespace {
@@ -32,16 +27,19 @@ void printUsage() {
       "  --linear-solver NAME sparse_normal_cholesky, dense_schur, sparse_schur, dense_qr\n"
       "  --no-doppler         no Doppler factors\n"
       "  --start S --end S    GPST seconds of week range (same week as the first epoch)\n"
-      "  --imu-offset S       seconds added to the IMU time tags\n"
+      "  --imu-offset S       seconds added to the IMU time tags (overrides imu_time_offset_s of the config)\n"
+      "  --wall-time-budget   apply solver.max_solver_time_s as the node does (default: iteration limit only,\n"
+      "                       so that the output does not depend on the machine's load)\n"
       "  --residuals          also write OUT_PREFIX_residuals.csv (every satellite of every epoch)\n"
       "  --quiet              no progress bar\n"
       "writes OUT_PREFIX.csv (rfgo trajectory), OUT_PREFIX.pos (RTKLIB), OUT_PREFIX.tum, OUT_PREFIX_status.csv\n";
 }
 
 struct Arguments {
-  rfgo::estimator::ReplayInputs inputs;
+  rfgo::app::ReplayInputs inputs;
+  rfgo::app::ReplayOptions replay;
   std::string config_path, output_prefix, loss, linear_solver;
-  double alpha = NAN, scale = NAN, start_tow = NAN, end_tow = NAN;
+  double alpha = NAN, scale = NAN, start_tow = NAN, end_tow = NAN, imu_offset_s = NAN;
   int window = 0;
   bool adaptive = false, no_doppler = false, quiet = false, residuals = false;
 };
@@ -65,7 +63,8 @@ bool parseArguments(int argc, char** argv, Arguments* args) {
     else if (key == "--linear-solver") args->linear_solver = value();
     else if (key == "--start") args->start_tow = std::stod(value());
     else if (key == "--end") args->end_tow = std::stod(value());
-    else if (key == "--imu-offset") args->inputs.imu_time_offset_s = std::stod(value());
+    else if (key == "--imu-offset") args->imu_offset_s = std::stod(value());
+    else if (key == "--wall-time-budget") args->replay.wall_time_budget = true;
     else if (key == "--adaptive") args->adaptive = true;
     else if (key == "--no-doppler") args->no_doppler = true;
     else if (key == "--quiet") args->quiet = true;
@@ -78,12 +77,6 @@ bool parseArguments(int argc, char** argv, Arguments* args) {
     throw std::invalid_argument("--obs, --nav, --imu and -o are required");
   }
   return true;
-}
-
-double percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return NAN;
-  std::sort(values.begin(), values.end());
-  return values[static_cast<std::size_t>(std::min<double>(values.size() - 1, std::floor(fraction * values.size())))];
 }
 
 }  // namespace
@@ -116,6 +109,7 @@ int main(int argc, char** argv) {
       options.solver.linear_solver = rfgo::estimator::parseEstimatorOptions(text, "--linear-solver").solver.linear_solver;
     }
     if (args.no_doppler) options.use_doppler = false;
+    if (std::isfinite(args.imu_offset_s)) options.imu_time_offset_s = args.imu_offset_s;
 
     // Read the observation header's week to turn the time-of-week range into GPST seconds.
     if (std::isfinite(args.start_tow) || std::isfinite(args.end_tow)) {
@@ -138,79 +132,22 @@ int main(int argc, char** argv) {
                    std::string(bar, '#').c_str(), percent, done, total);
       if (terminal && done == total) std::fprintf(stderr, "\n");
     };
-    const rfgo::estimator::ReplayResult result = rfgo::estimator::runReplay(args.inputs, options, progress);
+    const rfgo::app::ReplayResult result = rfgo::app::runReplay(args.inputs, options, args.replay, progress);
     for (const rfgo::InputReport* report : {&result.observation_report, &result.navigation_report, &result.imu_report}) {
       for (std::size_t i = 0; i < std::min<std::size_t>(report->issues.size(), 5); ++i) {
         std::cerr << "rfgo_replay: warning: " << report->issues[i].toString() << "\n";
       }
       if (report->issues.size() > 5) std::cerr << "rfgo_replay: ... " << report->issues.size() - 5 << " more issues\n";
     }
-
-    rfgo::eval::Trajectory trajectory;
-    trajectory.name = "rfgo";
-    std::ofstream pos_file(args.output_prefix + ".pos");
-    rfgo::eval::writeRtklibPosHeader(pos_file, {"rfgo_replay: tightly coupled GNSS/IMU, loss " +
-                                                    rfgo::robust::kernelName(options.pseudorange_loss.type),
-                                                "Q: 5 = GNSS-only fix (aligning), 4 = fused GNSS/IMU, 3 = IMU-only (GNSS outage)"});
-    std::ofstream status_file(args.output_prefix + "_status.csv");
-    status_file << "gps_week,gps_tow_s,state,valid,gnss_only,solve_time_s,iterations,initial_cost,final_cost,converged,"
-                   "window_keyframes,window_span_s,satellites_received,satellites_used,satellites_downweighted,"
-                   "loss,alpha,scale,state_reason\n";
-    std::vector<double> solve_times;
-    std::size_t valid = 0;
-    for (const rfgo::estimator::EpochSolution& solution : result.solutions) {
-      char line[512];
-      std::snprintf(line, sizeof(line), "%d,%.3f,%s,%d,%d,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%s,%.4f,%.4f,\"%s\"\n",
-                    solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(),
-                    rfgo::estimator::estimatorStateName(solution.state).c_str(), solution.valid ? 1 : 0,
-                    solution.gnss_only ? 1 : 0, solution.solve_time_s, solution.iterations, solution.initial_cost, solution.final_cost,
-                    solution.converged ? 1 : 0, solution.window_keyframes, solution.window_span_s,
-                    solution.satellites_received, solution.satellites_used, solution.satellites_downweighted,
-                    solution.loss_name.c_str(), solution.robust_alpha, solution.robust_scale, solution.state_reason.c_str());
-      status_file << line;
-      if (!solution.valid) continue;
-      ++valid;
-      if (solution.state == rfgo::estimator::EstimatorState::kRunning || solution.state == rfgo::estimator::EstimatorState::kDegraded) {
-        if (solution.solve_time_s > 0.0) solve_times.push_back(solution.solve_time_s);
-      }
-      trajectory.points.push_back(rfgo::estimator::toTrajectoryPoint(solution));
-      // Q column (documented in the header): 5 GNSS-only fix, 4 fused GNSS/IMU, 3 IMU-only propagation.
-      const int quality = solution.gnss_only ? rfgo::eval::kQualitySingle
-                          : solution.state == rfgo::estimator::EstimatorState::kDegraded ? rfgo::eval::kQualitySbas
-                                                                                         : rfgo::eval::kQualityDgps;
-      rfgo::eval::writeRtklibPosRecord(
-          pos_file, rfgo::eval::makeRtklibPosRecord(solution.time, rfgo::geodesy::radToDeg(solution.position_geodetic.latitude_rad),
-                                                    rfgo::geodesy::radToDeg(solution.position_geodetic.longitude_rad),
-                                                    solution.position_geodetic.height_m, quality, solution.satellites_used,
-                                                    Eigen::Matrix3d::Zero()));
-    }
-    rfgo::eval::writeRfgoTrajectoryCsv(args.output_prefix + ".csv", trajectory);
-    if (args.residuals) {
-      std::ofstream residual_file(args.output_prefix + "_residuals.csv");
-      residual_file << "gps_week,gps_tow_s,satellite,signal,usage,elevation_deg,azimuth_deg,cn0_dbhz,residual_m,sigma_m,"
-                       "whitened,robust_weight,doppler_residual_m_per_s,reason\n";
-      for (const rfgo::estimator::EpochSolution& solution : result.solutions) {
-        for (const rfgo::estimator::SatelliteResidualReport& report : solution.residuals) {
-          char line[512];
-          std::snprintf(line, sizeof(line), "%d,%.3f,%s,%s,%d,%.2f,%.2f,%.1f,%.4f,%.4f,%.4f,%.4f,%.4f,\"%s\"\n",
-                        solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(), report.satellite.toString().c_str(),
-                        report.signal_code.c_str(), static_cast<int>(report.usage),
-                        rfgo::geodesy::radToDeg(report.elevation_rad), rfgo::geodesy::radToDeg(report.azimuth_rad),
-                        report.cn0_dbhz, report.pseudorange_residual_m, report.pseudorange_sigma_m,
-                        report.whitened_residual, report.robust_weight, report.doppler_residual_m_per_s,
-                        report.reason.c_str());
-          residual_file << line;
-        }
-      }
-    }
-    if (!trajectory.points.empty()) {
-      rfgo::eval::writeTumTrajectory(args.output_prefix + ".tum", trajectory, result.solutions.back().enu_origin);
-    }
+    rfgo::app::writeReplayOutputs(args.output_prefix, result, rfgo::robust::kernelName(options.pseudorange_loss.type),
+                                  args.residuals);
+    const rfgo::app::ReplaySummary summary = rfgo::app::summarizeReplay(result);
     std::fprintf(stderr,
-                 "rfgo_replay: %zu epochs, %zu with a solution (%.1f %%), %zu IMU samples; solve time median %.2f ms, "
-                 "p99 %.2f ms\n",
-                 result.solutions.size(), valid, result.solutions.empty() ? 0.0 : 100.0 * valid / result.solutions.size(),
-                 result.imu_samples, 1e3 * percentile(solve_times, 0.5), 1e3 * percentile(solve_times, 0.99));
+                 "rfgo_replay: %zu outputs (%zu epochs, %zu gap predictions), %zu with a solution (%.1f %%), %zu IMU "
+                 "samples; solve time median %.2f ms, p99 %.2f ms\n",
+                 summary.outputs, result.epochs_processed, result.gap_predictions, summary.valid,
+                 summary.outputs == 0 ? 0.0 : 100.0 * summary.valid / summary.outputs, result.imu_samples,
+                 1e3 * summary.solve_time_median_s, 1e3 * summary.solve_time_p99_s);
     return 0;
   } catch (const std::exception& error) {
     std::cerr << "rfgo_replay: error: " << error.what() << "\n";

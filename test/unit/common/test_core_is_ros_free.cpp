@@ -13,7 +13,7 @@ TEST(CoreLibrary, IncludesNoRosHeader) {
   const std::regex ros_include(
       R"(^\s*#\s*include\s*[<"](ros/|rosbag/|tf2|tf2_ros/|sensor_msgs/|nav_msgs/|std_msgs/|geometry_msgs/|diagnostic_|rfgo/[A-Z]))");
   std::size_t files_checked = 0;
-  for (const char* folder : {"src/core", "include/rfgo/common", "include/rfgo/gnss", "include/rfgo/imu",
+  for (const char* folder : {"src/core", "include/rfgo/app", "include/rfgo/common", "include/rfgo/gnss", "include/rfgo/imu",
                              "include/rfgo/robust", "include/rfgo/estimator", "include/rfgo/baselines",
                              "include/rfgo/sim", "include/rfgo/eval"}) {
     const std::filesystem::path directory = root / folder;

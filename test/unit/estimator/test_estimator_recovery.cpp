@@ -2,12 +2,14 @@
 // GNSS outages, IMU gaps, and epochs out of order.
 #include <gtest/gtest.h>
 
-#include "rfgo/estimator/offline_replay.h"
+#include "rfgo/app/offline_replay.h"
 #include "rfgo/estimator/sliding_window_estimator.h"
 #include "synthetic_drive.h"
 
 namespace rfgo::estimator {
 namespace {
+using app::ReplayResult;
+using app::runReplay;
 
 EstimatorOptions exactOptions(const test::SyntheticDrive& drive) {
   EstimatorOptions options;

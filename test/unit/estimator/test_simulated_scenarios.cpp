@@ -9,15 +9,19 @@
 #include <optional>
 #include <string>
 
+#include "rfgo/app/offline_replay.h"
+#include "rfgo/app/solution_trajectory.h"
 #include "rfgo/estimator/config_loader.h"
-#include "rfgo/estimator/offline_replay.h"
-#include "rfgo/estimator/solution_trajectory.h"
 #include "rfgo/eval/error_metrics.h"
 #include "rfgo/eval/trajectory_io.h"
 #include "test_support.h"
 
 namespace rfgo::estimator {
 namespace {
+using app::ReplayInputs;
+using app::ReplayResult;
+using app::runReplay;
+using app::toTrajectory;
 
 namespace fs = std::filesystem;
 

@@ -4,12 +4,14 @@
 
 #include <Eigen/Geometry>
 
-#include "rfgo/estimator/offline_replay.h"
+#include "rfgo/app/offline_replay.h"
 #include "rfgo/estimator/sliding_window_estimator.h"
 #include "synthetic_drive.h"
 
 namespace rfgo::estimator {
 namespace {
+using app::ReplayResult;
+using app::runReplay;
 
 EstimatorOptions exactModelOptions(const test::SyntheticDrive& drive) {
   EstimatorOptions options;

@@ -1,10 +1,10 @@
-#include "rfgo/estimator/solution_trajectory.h"
+#include "rfgo/app/solution_trajectory.h"
 
 #include "rfgo/common/geodesy.h"
 
-namespace rfgo::estimator {
+namespace rfgo::app {
 
-eval::TrajectoryPoint toTrajectoryPoint(const EpochSolution& solution) {
+eval::TrajectoryPoint toTrajectoryPoint(const estimator::EpochSolution& solution) {
   using geodesy::ecefToEnuRotation;
   eval::TrajectoryPoint point;
   point.time = solution.time;
@@ -17,21 +17,19 @@ eval::TrajectoryPoint toTrajectoryPoint(const EpochSolution& solution) {
   const Eigen::Matrix3d anchor_to_local = ecef_to_local * anchor_to_ecef;
   point.velocity_enu_m_per_s = anchor_to_local * solution.velocity_enu_m_per_s;
   if (solution.gnss_only) return point;  // no attitude before alignment
-  // The estimator's body is forward-left-up; rfgo CSV attitudes are forward-right-down.
-  const Eigen::Matrix3d flu_from_frd = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-  point.attitude_enu_body =
-      Eigen::Quaterniond(anchor_to_local * solution.orientation_body_to_enu.toRotationMatrix() * flu_from_frd);
+  // The estimator's body and the rfgo trajectory's are both forward-left-up.
+  point.attitude_enu_body = Eigen::Quaterniond(anchor_to_local * solution.orientation_body_to_enu.toRotationMatrix());
   if (solution.position_std_enu_m.allFinite()) point.position_std_enu_m = solution.position_std_enu_m;
   return point;
 }
 
-eval::Trajectory toTrajectory(const std::vector<EpochSolution>& solutions, const std::string& name) {
+eval::Trajectory toTrajectory(const std::vector<estimator::EpochSolution>& solutions, const std::string& name) {
   eval::Trajectory trajectory;
   trajectory.name = name;
-  for (const EpochSolution& solution : solutions) {
+  for (const estimator::EpochSolution& solution : solutions) {
     if (solution.valid) trajectory.points.push_back(toTrajectoryPoint(solution));
   }
   return trajectory;
 }
 
-}  // namespace rfgo::estimator
+}  // namespace rfgo::app

@@ -1,0 +1,68 @@
+#pragma once
+/// @file offline_replay.h
+/// Runs the estimator over recorded files with the same sequencing as the node
+/// (estimator::EpochSequencer): IMU samples and GNSS epochs are pushed in time order, the sequencer's
+/// clock is the data time of the newest input (never wall time), and the end of input flushes. A run ends
+/// at its last epoch: IMU samples past it (+ the lead) are not pushed, so no IMU-only outputs trail it.
+///
+/// Determinism: offline, the solver stops on its iteration limit only (solver.max_iterations); the wall-time
+/// budget solver.max_solver_time_s, which keeps the node real-time, would make the result depend on the
+/// machine's load. ReplayOptions::wall_time_budget = true applies it as the node does (to reproduce a
+/// live run's time-limited solves).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rfgo/common/input_error.h"
+#include "rfgo/estimator/epoch_sequencer.h"
+#include "rfgo/estimator/epoch_solution.h"
+#include "rfgo/estimator/estimator_options.h"
+#include "rfgo/gnss/ephemeris.h"
+#include "rfgo/gnss/observation.h"
+#include "rfgo/imu/imu_sample.h"
+
+namespace rfgo::app {
+
+struct ReplayInputs {
+  std::string observation_path;                ///< RINEX observation file
+  std::vector<std::string> navigation_paths;   ///< RINEX navigation files (merged)
+  std::string imu_path;                        ///< rfgo IMU CSV (imu/imu_csv.h); stamps + imu_time_offset_s = GPST
+  double start_time_s = -1e300;                ///< GPST seconds: epochs before are skipped
+  double end_time_s = 1e300;                   ///< GPST seconds: epochs after are skipped
+};
+
+/// How the replay runs (intended YAML: `sequencer:` for `sequencing`, `solver.wall_time_budget_offline`).
+struct ReplayOptions {
+  estimator::EpochSequencerOptions sequencing;  ///< the node's rules (lead, gap filling)
+  /// Apply solver.max_solver_time_s offline too (default false: iteration limit only, deterministic).
+  bool wall_time_budget = false;
+};
+
+struct ReplayResult {
+  std::vector<estimator::EpochSolution> solutions;   ///< in output order: epochs and gap predictions
+  InputReport observation_report, navigation_report, imu_report;
+  std::size_t epochs_in_file = 0;
+  std::size_t imu_samples = 0;
+  std::size_t epochs_processed = 0;       ///< GNSS epochs run through the estimator
+  std::size_t gap_predictions = 0;        ///< IMU-only outputs on the epoch grid across GNSS gaps
+  std::size_t dropped_imu_samples = 0;    ///< out of order or duplicate
+};
+
+/// Called after every processed epoch with (epochs done, epochs total), e.g. for a progress bar.
+using ReplayProgress = std::function<void(std::size_t, std::size_t)>;
+
+/// Reads the inputs and runs one estimator over them. Throws rfgo::InputError when a file cannot be read.
+ReplayResult runReplay(const ReplayInputs& inputs, const estimator::EstimatorOptions& options,
+                       const ReplayOptions& replay_options = {}, const ReplayProgress& progress = {});
+
+/// The same on data already in memory (IMU stamps as recorded: the offset of `options` is applied).
+ReplayResult runReplay(const std::vector<gnss::ObservationEpoch>& epochs, const gnss::NavigationData& navigation,
+                       const std::vector<imu::ImuSample>& imu_samples, const estimator::EstimatorOptions& options,
+                       const ReplayOptions& replay_options = {}, const ReplayProgress& progress = {});
+
+/// The estimator options the replay runs with: `options` without the wall-time budget unless asked.
+estimator::EstimatorOptions replayEstimatorOptions(const estimator::EstimatorOptions& options,
+                                                   const ReplayOptions& replay_options);
+
+}  // namespace rfgo::app

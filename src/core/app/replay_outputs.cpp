@@ -1,0 +1,121 @@
+#include "rfgo/app/replay_outputs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "rfgo/app/solution_trajectory.h"
+#include "rfgo/common/input_error.h"
+#include "rfgo/eval/rtklib_pos.h"
+#include "rfgo/eval/trajectory_io.h"
+
+namespace rfgo::app {
+
+namespace {
+
+bool fused(const estimator::EpochSolution& solution) {
+  return solution.state == estimator::EstimatorState::kRunning || solution.state == estimator::EstimatorState::kDegraded;
+}
+
+double percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return NAN;
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(std::min<double>(values.size() - 1, std::floor(fraction * values.size())))];
+}
+
+std::ofstream openForWriting(const std::string& path) {
+  std::ofstream stream(path);
+  if (!stream) throw InputError(InputIssue{path, 0, "", "cannot open the file for writing"});
+  return stream;
+}
+
+}  // namespace
+
+void writeStatusCsv(std::ostream& stream, const std::vector<estimator::EpochSolution>& solutions) {
+  stream << "gps_week,gps_tow_s,state,valid,gnss_only,solve_time_s,iterations,initial_cost,final_cost,converged,"
+            "window_keyframes,window_span_s,satellites_received,satellites_used,satellites_downweighted,"
+            "loss,alpha,scale,state_reason\n";
+  for (const estimator::EpochSolution& solution : solutions) {
+    char line[512];
+    std::snprintf(line, sizeof(line), "%d,%.3f,%s,%d,%d,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%s,%.4f,%.4f,\"%s\"\n",
+                  solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(),
+                  estimator::estimatorStateName(solution.state).c_str(), solution.valid ? 1 : 0,
+                  solution.gnss_only ? 1 : 0, solution.solve_time_s, solution.iterations, solution.initial_cost,
+                  solution.final_cost, solution.converged ? 1 : 0, solution.window_keyframes, solution.window_span_s,
+                  solution.satellites_received, solution.satellites_used, solution.satellites_downweighted,
+                  solution.loss_name.c_str(), solution.robust_alpha, solution.robust_scale, solution.state_reason.c_str());
+    stream << line;
+  }
+}
+
+void writeResidualsCsv(std::ostream& stream, const std::vector<estimator::EpochSolution>& solutions) {
+  stream << "gps_week,gps_tow_s,satellite,signal,usage,elevation_deg,azimuth_deg,cn0_dbhz,residual_m,sigma_m,"
+            "whitened,robust_weight,doppler_residual_m_per_s,reason\n";
+  for (const estimator::EpochSolution& solution : solutions) {
+    for (const estimator::SatelliteResidualReport& report : solution.residuals) {
+      char line[512];
+      std::snprintf(line, sizeof(line), "%d,%.3f,%s,%s,%d,%.2f,%.2f,%.1f,%.4f,%.4f,%.4f,%.4f,%.4f,\"%s\"\n",
+                    solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(), report.satellite.toString().c_str(),
+                    report.signal_code.c_str(), static_cast<int>(report.usage), geodesy::radToDeg(report.elevation_rad),
+                    geodesy::radToDeg(report.azimuth_rad), report.cn0_dbhz, report.pseudorange_residual_m,
+                    report.pseudorange_sigma_m, report.whitened_residual, report.robust_weight,
+                    report.doppler_residual_m_per_s, report.reason.c_str());
+      stream << line;
+    }
+  }
+}
+
+void writePosFile(std::ostream& stream, const std::vector<estimator::EpochSolution>& solutions,
+                  const std::string& loss_name) {
+  eval::writeRtklibPosHeader(stream, {"rfgo_replay: tightly coupled GNSS/IMU, loss " + loss_name,
+                                      "Q: 5 = GNSS-only fix (aligning), 4 = fused GNSS/IMU, 3 = IMU-only (GNSS outage)"});
+  for (const estimator::EpochSolution& solution : solutions) {
+    if (!solution.valid) continue;
+    const int quality = solution.gnss_only                                           ? eval::kQualitySingle
+                        : solution.state == estimator::EstimatorState::kDegraded ? eval::kQualitySbas
+                                                                                   : eval::kQualityDgps;
+    eval::writeRtklibPosRecord(
+        stream, eval::makeRtklibPosRecord(solution.time, geodesy::radToDeg(solution.position_geodetic.latitude_rad),
+                                          geodesy::radToDeg(solution.position_geodetic.longitude_rad),
+                                          solution.position_geodetic.height_m, quality, solution.satellites_used,
+                                          Eigen::Matrix3d::Zero()));
+  }
+}
+
+ReplaySummary summarizeReplay(const ReplayResult& result) {
+  ReplaySummary summary;
+  summary.outputs = result.solutions.size();
+  std::vector<double> solve_times;
+  for (const estimator::EpochSolution& solution : result.solutions) {
+    if (!solution.valid) continue;
+    ++summary.valid;
+    if (fused(solution) && solution.solve_time_s > 0.0) solve_times.push_back(solution.solve_time_s);
+  }
+  summary.solve_time_median_s = percentile(solve_times, 0.5);
+  summary.solve_time_p99_s = percentile(solve_times, 0.99);
+  return summary;
+}
+
+void writeReplayOutputs(const std::string& prefix, const ReplayResult& result, const std::string& loss_name,
+                        bool residuals) {
+  const eval::Trajectory trajectory = toTrajectory(result.solutions, "rfgo");
+  {
+    std::ofstream pos = openForWriting(prefix + ".pos");
+    writePosFile(pos, result.solutions, loss_name);
+  }
+  {
+    std::ofstream status = openForWriting(prefix + "_status.csv");
+    writeStatusCsv(status, result.solutions);
+  }
+  eval::writeRfgoTrajectoryCsv(prefix + ".csv", trajectory);
+  if (residuals) {
+    std::ofstream residual_file = openForWriting(prefix + "_residuals.csv");
+    writeResidualsCsv(residual_file, result.solutions);
+  }
+  const auto last_valid = std::find_if(result.solutions.rbegin(), result.solutions.rend(),
+                                       [](const estimator::EpochSolution& solution) { return solution.valid; });
+  if (last_valid != result.solutions.rend()) eval::writeTumTrajectory(prefix + ".tum", trajectory, last_valid->enu_origin);
+}
+
+}  // namespace rfgo::app

@@ -1,0 +1,126 @@
+#include "rfgo/estimator/epoch_sequencer.h"
+
+#include <algorithm>
+
+#include "upper_median.h"
+
+namespace rfgo::estimator {
+
+namespace {
+constexpr std::size_t kSpacingHistory = 20;   ///< spacings kept for the learned nominal interval
+constexpr std::size_t kMinimumSpacings = 3;   ///< spacings needed before gaps are filled
+}  // namespace
+
+EpochSequencer::EpochSequencer(const EstimatorOptions& estimator_options, const EpochSequencerOptions& options)
+    : options_(options), imu_time_offset_s_(estimator_options.imu_time_offset_s), estimator_(estimator_options) {}
+
+double EpochSequencer::nominalInterval() const {
+  if (options_.nominal_epoch_interval_s > 0.0) return options_.nominal_epoch_interval_s;
+  if (recent_spacings_s_.size() < kMinimumSpacings) return 0.0;
+  return internal::upperMedian(std::vector<double>(recent_spacings_s_.begin(), recent_spacings_s_.end()));
+}
+
+bool EpochSequencer::addImuSample(const imu::ImuSample& sample) {
+  imu::ImuSample shifted = sample;
+  shifted.time_s += imu_time_offset_s_;
+  if (shifted.time_s <= newest_forwarded_imu_s_) {
+    ++dropped_imu_samples_;
+    return false;
+  }
+  const auto later = std::upper_bound(held_imu_.begin(), held_imu_.end(), shifted.time_s,
+                                      [](double t, const imu::ImuSample& held) { return t < held.time_s; });
+  if (later != held_imu_.begin() && std::prev(later)->time_s == shifted.time_s) {
+    ++dropped_imu_samples_;
+    return false;
+  }
+  held_imu_.insert(later, shifted);
+  forwardImu(held_imu_.back().time_s - options_.imu_reorder_window_s);
+  return true;
+}
+
+void EpochSequencer::forwardImu(double up_to_s) {
+  while (!held_imu_.empty() && held_imu_.front().time_s <= up_to_s) {
+    newest_forwarded_imu_s_ = held_imu_.front().time_s;
+    estimator_.addImuSample(held_imu_.front());
+    held_imu_.pop_front();
+  }
+}
+
+bool EpochSequencer::addEpoch(const gnss::ObservationEpoch& epoch, double now_s) {
+  if (have_processed_ && epoch.time <= last_processed_time_) {
+    ++dropped_epochs_;
+    return false;
+  }
+  const auto later = std::upper_bound(pending_.begin(), pending_.end(), epoch.time,
+                                      [](const gnss::GnssTime& t, const PendingEpoch& p) { return t < p.epoch.time; });
+  if (later != pending_.begin() && std::prev(later)->epoch.time == epoch.time) {
+    ++dropped_epochs_;
+    return false;
+  }
+  pending_.insert(later, PendingEpoch{epoch, now_s});
+  return true;
+}
+
+std::vector<EpochSolution> EpochSequencer::release(double now_s) {
+  std::vector<EpochSolution> outputs;
+  run(now_s, false, &outputs);
+  return outputs;
+}
+
+std::vector<EpochSolution> EpochSequencer::flush() {
+  forwardImu(1e300);
+  std::vector<EpochSolution> outputs;
+  run(0.0, true, &outputs);
+  return outputs;
+}
+
+void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>* outputs) {
+  for (;;) {
+    const double interval_s = options_.fill_gnss_gaps && have_output_ ? nominalInterval() : 0.0;
+    const gnss::GnssTime grid_time = last_output_time_ + interval_s;
+    // Bridging ends where the estimator's own limit on IMU-only propagation does.
+    const bool on_grid = interval_s > 0.0 && have_processed_ &&
+                         grid_time - last_processed_time_ <= estimator_.options().health.maximum_outage_s;
+    if (!pending_.empty()) {
+      const PendingEpoch& next = pending_.front();
+      const bool releasable = flushing || imuReached(next.epoch.time.gpsSeconds() + options_.imu_lead_s) ||
+                              now_s - next.arrived_s > options_.imu_wait_s;
+      if (on_grid && next.epoch.time - grid_time > 0.5 * interval_s) {
+        // No epoch near the grid point: an IMU-only output there, as soon as the IMU reaches it.
+        if (!releasable && !imuReached(grid_time.gpsSeconds() + options_.imu_lead_s)) return;
+        predictAt(grid_time, outputs);
+        continue;
+      }
+      if (!releasable) return;
+      process(outputs);
+      continue;
+    }
+    // Nothing pending: a grid point is a gap once the IMU is well past it (live GNSS outage).
+    if (flushing || !on_grid) return;
+    if (!imuReached(grid_time.gpsSeconds() + 0.5 * interval_s + options_.epoch_latency_s)) return;
+    predictAt(grid_time, outputs);
+  }
+}
+
+void EpochSequencer::process(std::vector<EpochSolution>* outputs) {
+  const gnss::ObservationEpoch epoch = std::move(pending_.front().epoch);
+  pending_.pop_front();
+  if (have_processed_) {
+    recent_spacings_s_.push_back(epoch.time - last_processed_time_);
+    if (recent_spacings_s_.size() > kSpacingHistory) recent_spacings_s_.pop_front();
+  }
+  outputs->push_back(estimator_.processEpoch(epoch));
+  ++processed_epochs_;
+  have_processed_ = true;
+  last_processed_time_ = epoch.time;
+  if (!have_output_ || epoch.time > last_output_time_) last_output_time_ = epoch.time;
+  have_output_ = true;
+}
+
+void EpochSequencer::predictAt(const gnss::GnssTime& time, std::vector<EpochSolution>* outputs) {
+  outputs->push_back(estimator_.predict(time, 0.5 * nominalInterval()));
+  ++predictions_;
+  last_output_time_ = time;
+}
+
+}  // namespace rfgo::estimator

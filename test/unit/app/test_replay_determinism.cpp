@@ -1,0 +1,75 @@
+// Offline replay is deterministic: rfgo_replay run twice on the same simulated urban_canyon drive writes
+// byte-identical trajectory, .pos, TUM and residual files, and status files that differ at most in the
+// measured wall-clock column solve_time_s. (Offline the solver stops on its iteration limit only:
+// app/offline_replay.h.)
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "test_support.h"
+
+namespace rfgo::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readWhole(const fs::path& path) {
+  std::ifstream stream(path, std::ios::binary);
+  EXPECT_TRUE(stream.good()) << path;
+  std::ostringstream text;
+  text << stream.rdbuf();
+  return text.str();
+}
+
+/// The status file without its solve_time_s column (the 6th), the one wall-clock measurement.
+std::string withoutSolveTime(const std::string& status) {
+  std::istringstream lines(status);
+  std::string line, kept;
+  while (std::getline(lines, line)) {
+    std::size_t start = 0;
+    for (int comma = 0; comma < 5 && start != std::string::npos; ++comma) start = line.find(',', start) + 1;
+    const std::size_t end = line.find(',', start);
+    kept += line.substr(0, start) + (end == std::string::npos ? "" : line.substr(end + 1)) + "\n";
+  }
+  return kept;
+}
+
+int run(const std::string& command) { return std::system(command.c_str()); }
+
+TEST(ReplayDeterminism, TwoReplaysOfTheSameInputWriteIdenticalFiles) {
+  const fs::path directory = fs::temp_directory_path() / ("rfgo_determinism_" + std::to_string(::getpid()));
+  fs::create_directories(directory);
+  const std::string log = " >> " + (directory / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(run(test::toolPath("rfgo_sim").string() + " --scenario " +
+                (fs::path(RFGO_SOURCE_DIR) / "config" / "sim" / "urban_canyon.yaml").string() + " --output-dir " +
+                directory.string() + log),
+            0);
+  const std::string replay = test::toolPath("rfgo_replay").string() + " --quiet --residuals --config " +
+                             (fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string() + " --obs " +
+                             (directory / "urban_canyon.obs").string() + " --nav " +
+                             (directory / "urban_canyon.nav").string() + " --imu " + (directory / "imu.csv").string();
+  ASSERT_EQ(run(replay + " -o " + (directory / "first").string() + log), 0);
+  ASSERT_EQ(run(replay + " -o " + (directory / "second").string() + log), 0);
+
+  for (const std::string suffix : {".csv", ".pos", ".tum", "_residuals.csv"}) {
+    const std::string first = readWhole(directory / ("first" + suffix));
+    EXPECT_GT(first.size(), 1000u) << suffix;
+    EXPECT_TRUE(first == readWhole(directory / ("second" + suffix))) << "first" << suffix << " and second" << suffix << " differ";
+  }
+  const std::string first_status = readWhole(directory / "first_status.csv");
+  const std::string header = withoutSolveTime(first_status.substr(0, first_status.find('\n')));
+  EXPECT_EQ(header.find("solve_time_s"), std::string::npos) << "the 6th column moved: " << header;
+  EXPECT_NE(header.find("gnss_only,iterations"), std::string::npos) << header;
+  EXPECT_TRUE(withoutSolveTime(first_status) == withoutSolveTime(readWhole(directory / "second_status.csv")))
+      << "the status files differ beyond solve_time_s";
+  fs::remove_all(directory);
+}
+
+}  // namespace
+}  // namespace rfgo::app
