@@ -1,20 +1,23 @@
 # Helpers used by the top-level CMakeLists.txt. Each test, tool and benchmark links rfgo_core only:
-# nothing outside src/ros may depend on ROS.
+# nothing outside src/ros and the ROS tools (RFGO_ROS_TOOLS) may depend on ROS.
+# They work with and without catkin (RFGO_WITH_ROS): executables go to RFGO_RUNTIME_DIR.
 
-# rfgo_add_tool(<name> <dir>): an executable from every .cpp under <dir>.
-function(rfgo_add_tool tool_name tool_dir)
+# rfgo_add_tool(<name> <dir> <library>): an executable from every .cpp under <dir>, linked to <library>
+# (rfgo_core, or rfgo_ros for a ROS tool).
+function(rfgo_add_tool tool_name tool_dir link_library)
   file(GLOB_RECURSE tool_sources CONFIGURE_DEPENDS ${tool_dir}/*.cpp)
   if(NOT tool_sources)
     return()
   endif()
   add_executable(${tool_name} ${tool_sources})
-  target_link_libraries(${tool_name} rfgo_core)
+  target_link_libraries(${tool_name} ${link_library})
   target_compile_options(${tool_name} PRIVATE ${RFGO_WARNING_FLAGS})
-  set_target_properties(${tool_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
-  install(TARGETS ${tool_name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  set_target_properties(${tool_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RFGO_RUNTIME_DIR})
+  install(TARGETS ${tool_name} RUNTIME DESTINATION ${RFGO_BIN_DESTINATION})
 endfunction()
 
-# rfgo_add_unit_test(<file>): test/unit/<module>/test_<x>.cpp -> gtest test_<module>_<x>.
+# rfgo_add_unit_test(<file>): test/unit/<module>/test_<x>.cpp -> gtest test_<module>_<x>, registered with
+# ctest (through catkin_add_gtest with ROS, add_test without) and built by the target `tests`.
 # The tests find the source tree through RFGO_SOURCE_DIR (for ../shared/data) and the tools
 # through RFGO_TOOL_DIR.
 function(rfgo_add_unit_test test_file)
@@ -25,16 +28,27 @@ function(rfgo_add_unit_test test_file)
   set(test_name test_${module_name}_${test_stem})
   if(NOT TARGET rfgo_test_main)
     add_library(rfgo_test_main STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/test_main.cpp)
-    target_link_libraries(rfgo_test_main PUBLIC ${GTEST_LIBRARIES})
-    target_include_directories(rfgo_test_main PUBLIC ${GTEST_INCLUDE_DIRS})
+    if(RFGO_WITH_ROS)
+      target_link_libraries(rfgo_test_main PUBLIC ${GTEST_LIBRARIES})
+      target_include_directories(rfgo_test_main PUBLIC ${GTEST_INCLUDE_DIRS})
+    else()
+      target_link_libraries(rfgo_test_main PUBLIC GTest::gtest)
+    endif()
   endif()
-  catkin_add_gtest(${test_name} ${test_file})
+  if(RFGO_WITH_ROS)
+    catkin_add_gtest(${test_name} ${test_file})
+  else()
+    add_executable(${test_name} ${test_file})
+    set_target_properties(${test_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RFGO_RUNTIME_DIR})
+    add_test(NAME ${test_name} COMMAND ${test_name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    add_dependencies(tests ${test_name})
+  endif()
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test/unit)
   target_link_libraries(${test_name} rfgo_core rfgo_test_main)
   target_compile_options(${test_name} PRIVATE ${RFGO_WARNING_FLAGS})
   target_compile_definitions(${test_name} PRIVATE
     RFGO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    RFGO_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}")
+    RFGO_TOOL_DIR="${RFGO_RUNTIME_DIR}")
   if(DEFINED RFGO_EXTRA_TEST_LIBRARIES_${module_name})
     target_link_libraries(${test_name} ${RFGO_EXTRA_TEST_LIBRARIES_${module_name}})
   endif()

@@ -3,5 +3,5 @@
 if(TARGET rfgo_eval)
   target_compile_definitions(rfgo_eval PRIVATE
     RFGO_EVAL_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/rfgo_eval_plots.py")
-  install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/rfgo_eval_plots.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/rfgo_eval_plots.py DESTINATION ${RFGO_BIN_DESTINATION})
 endif()
