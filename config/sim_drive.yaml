@@ -1,5 +1,5 @@
 # rfgo configuration for the datasets rfgo_sim generates (config/sim/*.yaml): the simulated IMU is in a
-# forward-right-down body frame at 100 Hz with the noise of config/sim/imu_noise_mems.yaml, the
+# forward-left-up body frame at 100 Hz with the noise of config/sim/imu_noise_mems.yaml, the
 # trajectory point is both IMU and antenna (no lever arm), GNSS is GPS + Galileo + BeiDou at 1 Hz.
 window_size: 20
 use_doppler: true
@@ -13,4 +13,4 @@ gnss:
     include_ephemeris_variance: false
 imu:
   noise_file: sim/imu_noise_mems.yaml
-  imu_to_body_rpy_deg: [180.0, 0.0, 0.0]   # FRD sensor -> rfgo's forward-left-up body
+  imu_to_body_rpy_deg: [0.0, 0.0, 0.0]   # rfgo_sim writes its IMU in rfgo's forward-left-up body frame

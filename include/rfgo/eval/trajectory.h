@@ -4,8 +4,9 @@
 /// attitude and standard deviations when known. See docs/formats.md for the file formats.
 ///
 /// Conventions: velocities and position standard deviations are in the local-level ENU frame at the
-/// point; the attitude is body (forward-right-down) -> local-level ENU; attitude standard deviations are
-/// roll, pitch, heading.
+/// point; the attitude is body (forward-left-up, REP-103) -> local-level ENU; attitude standard deviations
+/// are roll, pitch, heading (aerospace Euler angles: heading clockwise from north, pitch nose up, roll right
+/// side down).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -23,7 +24,7 @@ struct TrajectoryPoint {
   gnss::GnssTime time;                                       ///< GPST
   Eigen::Vector3d position_ecef_m = Eigen::Vector3d::Zero();
   std::optional<Eigen::Vector3d> velocity_enu_m_per_s;       ///< local-level ENU [m/s]
-  std::optional<Eigen::Quaterniond> attitude_enu_body;       ///< body FRD -> local ENU
+  std::optional<Eigen::Quaterniond> attitude_enu_body;       ///< body FLU -> local ENU
   std::optional<Eigen::Vector3d> position_std_enu_m;         ///< 1-sigma E, N, U [m]
   std::optional<Eigen::Vector3d> velocity_std_enu_m_per_s;   ///< 1-sigma E, N, U [m/s]
   std::optional<Eigen::Vector3d> attitude_std_rad;           ///< 1-sigma roll, pitch, heading [rad]
@@ -37,9 +38,9 @@ struct Trajectory {
   std::vector<TrajectoryPoint> points;       ///< ascending time
 };
 
-/// Heading (clockwise from north), pitch (nose up) and roll [rad] of a body-FRD -> ENU attitude.
+/// Roll (right side down), pitch (nose up) and heading (clockwise from north) [rad] of a body-FLU -> ENU attitude.
 Eigen::Vector3d rollPitchHeadingFromAttitude(const Eigen::Quaterniond& attitude_enu_body);
-/// The inverse: attitude body FRD -> ENU from roll, pitch, heading [rad].
+/// The inverse: attitude body FLU -> ENU from roll, pitch, heading [rad].
 Eigen::Quaterniond attitudeFromRollPitchHeading(double roll_rad, double pitch_rad, double heading_rad);
 
 }  // namespace rfgo::eval

@@ -4,9 +4,10 @@
 /// (heading along the velocity, pitch from the slope, no sideslip, zero roll), and from it the true
 /// IMU outputs (specific force and angular rate in the body frame, Earth rotation included).
 ///
-/// Frames: the body frame is forward-right-down (FRD) as in the paper; attitudes are body -> local-level
-/// ENU at the vehicle's own position (not the fixed tangent plane of the trajectory origin). Heading is
-/// clockwise from north, pitch positive nose up (Z-Y-X Euler angles of body w.r.t. NED).
+/// Frames: the body frame is forward-left-up (FLU, REP-103), as everywhere in rfgo; attitudes are body ->
+/// local-level ENU at the vehicle's own position (not the fixed tangent plane of the trajectory origin).
+/// Heading is clockwise from north, pitch positive nose up, roll positive right side down (the aerospace
+/// Z-Y-X Euler angles of the forward-right-down axes w.r.t. NED).
 
 #include <Eigen/Core>
 
@@ -44,8 +45,8 @@ struct VehicleState {
   double heading_rad = 0.0;   ///< clockwise from north
   double pitch_rad = 0.0;     ///< nose up positive
   double roll_rad = 0.0;      ///< always 0 for this vehicle model
-  Eigen::Matrix3d rotation_enu_body = Eigen::Matrix3d::Identity();   ///< body (FRD) -> local ENU
-  Eigen::Matrix3d rotation_ecef_body = Eigen::Matrix3d::Identity();  ///< body (FRD) -> ECEF
+  Eigen::Matrix3d rotation_enu_body = Eigen::Matrix3d::Identity();   ///< body (FLU) -> local ENU
+  Eigen::Matrix3d rotation_ecef_body = Eigen::Matrix3d::Identity();  ///< body (FLU) -> ECEF
   Eigen::Vector3d angular_rate_body_rad_per_s = Eigen::Vector3d::Zero();    ///< true gyro: omega_ib^b
   Eigen::Vector3d specific_force_body_m_per_s2 = Eigen::Vector3d::Zero();   ///< true accelerometer: f^b
 };
@@ -75,7 +76,7 @@ class VehicleTrajectory {
   UniformCubicSpline pitch_spline_;     ///< pitch [rad]
 };
 
-/// Rotation body (FRD) -> local ENU for heading (clockwise from north), pitch (nose up) and roll.
+/// Rotation body (FLU) -> local ENU for heading (clockwise from north), pitch (nose up) and roll (right down).
 Eigen::Matrix3d enuFromBodyRotation(double heading_rad, double pitch_rad, double roll_rad);
 
 /// Rotation local ENU -> ECEF at a geodetic position (the transpose of geodesy::ecefToEnuRotation).

@@ -189,7 +189,7 @@ void writeRfgoTrajectoryCsv(std::ostream& stream, const Trajectory& trajectory, 
     origin = geodesy::ecefToGeodetic(trajectory.points.front().position_ecef_m);
   }
   const geodesy::LocalEnuFrame frame(origin);
-  stream << "# rfgo trajectory v1 (docs/formats.md): GPST; velocity and std in local-level ENU; attitude body FRD -> ENU\n";
+  stream << "# rfgo trajectory v1 (docs/formats.md): GPST; velocity and std in local-level ENU; attitude body FLU -> ENU\n";
   stream << std::setprecision(12) << "# enu_origin: " << geodesy::radToDeg(origin.latitude_rad) << ","
          << geodesy::radToDeg(origin.longitude_rad) << "," << origin.height_m << "\n";
   std::vector<std::string> header{"gps_week", "gps_tow_s"};
@@ -281,7 +281,7 @@ void writeTumTrajectory(const std::string& path, const Trajectory& trajectory, c
   std::ofstream stream(path);
   if (!stream) throw InputError({path, 0, "", "cannot write TUM file"});
   const geodesy::LocalEnuFrame frame(enu_origin);
-  stream << "# timestamp(GPST s) tx ty tz (ENU m) qx qy qz qw (body FRD -> ENU)\n" << std::fixed;
+  stream << "# timestamp(GPST s) tx ty tz (ENU m) qx qy qz qw (body FLU -> ENU)\n" << std::fixed;
   for (const TrajectoryPoint& point : trajectory.points) {
     const Eigen::Vector3d enu = frame.ecefToEnu(point.position_ecef_m);
     const Eigen::Quaterniond q = point.attitude_enu_body.value_or(Eigen::Quaterniond::Identity());

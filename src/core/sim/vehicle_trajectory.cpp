@@ -13,16 +13,21 @@ namespace {
 
 double wrapToPi(double angle_rad) { return std::remainder(angle_rad, 2.0 * geodesy::kPi); }
 
+/// Axes forward-left-up -> forward-right-down (its own inverse).
+const Eigen::Matrix3d kFrdFromFlu = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+
 }  // namespace
 
 Eigen::Matrix3d enuFromBodyRotation(double heading_rad, double pitch_rad, double roll_rad) {
   Eigen::Matrix3d enu_from_ned;
   enu_from_ned << 0, 1, 0, 1, 0, 0, 0, 0, -1;
-  const Eigen::Matrix3d ned_from_body =
+  // The Euler angles are those of the forward-right-down axes w.r.t. NED (aerospace convention); the body
+  // is forward-left-up: FRD = diag(1, -1, -1) * FLU.
+  const Eigen::Matrix3d ned_from_frd =
       (Eigen::AngleAxisd(heading_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()) *
        Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()))
           .toRotationMatrix();
-  return enu_from_ned * ned_from_body;
+  return enu_from_ned * ned_from_frd * kFrdFromFlu;
 }
 
 Eigen::Matrix3d ecefFromEnuRotation(const geodesy::Geodetic& position) {
@@ -143,11 +148,12 @@ VehicleState VehicleTrajectory::state(double time_s) const {
   state.rotation_enu_body = enuFromBodyRotation(attitude[0], attitude[1], 0.0);
   state.rotation_ecef_body = enu_from_ecef.transpose() * state.rotation_enu_body;
 
-  // omega_ib^b = omega_nb^b (Euler-angle rates, roll = 0) + C_bn (omega_en^n + omega_ie^n).
+  // omega_ib^b = omega_nb^b (Euler-angle rates, roll = 0; written in FRD axes, turned to FLU)
+  //             + C_bn (omega_en^n + omega_ie^n).
   const double heading_rate = attitude_rate[0];
   const double pitch_rate = attitude_rate[1];
-  const Eigen::Vector3d body_wrt_level(-std::sin(attitude[1]) * heading_rate, pitch_rate,
-                                       std::cos(attitude[1]) * heading_rate);
+  const Eigen::Vector3d body_wrt_level =
+      kFrdFromFlu * Eigen::Vector3d(-std::sin(attitude[1]) * heading_rate, pitch_rate, std::cos(attitude[1]) * heading_rate);
   const Eigen::Vector3d level_wrt_inertial_enu =
       transportRateEnu(state.geodetic, state.velocity_enu_m_per_s) + enu_from_ecef * earthRotationEcef();
   state.angular_rate_body_rad_per_s = body_wrt_level + state.rotation_enu_body.transpose() * level_wrt_inertial_enu;

@@ -37,7 +37,7 @@ TEST(ConfigLoader, EveryShippedConfigurationLoads) {
   EXPECT_GE(files, 4);
   const EstimatorOptions sim = loadEstimatorOptions(std::string(RFGO_SOURCE_DIR) + "/config/sim_drive.yaml");
   EXPECT_NEAR(sim.imu_noise.gyro_noise_density_rad_per_s_sqrt_hz, 1.5e-3, 1e-12);  // from noise_file
-  EXPECT_NEAR(sim.imu_to_body_rotation(1, 1), -1.0, 1e-12);                        // roll 180 deg
+  EXPECT_TRUE(sim.imu_to_body_rotation.isIdentity(1e-12));  // rfgo_sim writes its IMU in the FLU body
   EXPECT_FALSE(sim.spp.measurement.enabled_constellations[static_cast<int>(gnss::Constellation::kGlonass)]);
 }
 

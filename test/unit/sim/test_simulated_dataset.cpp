@@ -444,8 +444,8 @@ TEST(SimulatedDataset, ReferenceImuModeWritesSyntheticImuAndFittedTruth) {
   ASSERT_EQ(truth.points.size(), reference.points.size());
   const eval::MethodMetrics fit = eval::computeMetrics("fit", eval::matchToReference(truth, reference, {}));
   EXPECT_LT(fit.spatial.max_m, 0.05) << "the fitted reference follows SPAN to a few cm";
-  // Standing still at the start: the accelerometer reads about -g on the FRD z axis.
-  EXPECT_NEAR(imu.front().specific_force_m_per_s2.z(), -9.79, 0.3);
+  // Standing still at the start: the accelerometer reads about +g on the FLU z axis (up).
+  EXPECT_NEAR(imu.front().specific_force_m_per_s2.z(), 9.79, 0.3);
 }
 
 }  // namespace

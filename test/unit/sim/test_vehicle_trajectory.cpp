@@ -67,14 +67,14 @@ TEST(VehicleTrajectory, StationaryVehicleSensesGravityAndEarthRate) {
   options.default_heading_rad = 0.0;  // facing north
   const VehicleState state = VehicleTrajectory::fitToPositions(frame, times, positions, options).state(kStart + 10.0);
   const double gravity = geodesy::normalGravity(origin.latitude_rad, origin.height_m);
-  // FRD body facing north, level: the accelerometer reads -g on z; the gyro reads the Earth rate
-  // Omega cos(lat) forward (north) and -Omega sin(lat) on down.
-  EXPECT_NEAR(state.specific_force_body_m_per_s2.z(), -gravity, 1e-9);
+  // FLU body facing north, level: the accelerometer reads +g on z (up); the gyro reads the Earth rate
+  // Omega cos(lat) forward (north) and Omega sin(lat) up.
+  EXPECT_NEAR(state.specific_force_body_m_per_s2.z(), gravity, 1e-9);
   EXPECT_NEAR(state.specific_force_body_m_per_s2.head<2>().norm(), 0.0, 1e-9);
   const double earth_rate = geodesy::Wgs84::kEarthRotationRateRadPerS;
   EXPECT_NEAR(state.angular_rate_body_rad_per_s.x(), earth_rate * std::cos(origin.latitude_rad), 1e-12);
   EXPECT_NEAR(state.angular_rate_body_rad_per_s.y(), 0.0, 1e-12);
-  EXPECT_NEAR(state.angular_rate_body_rad_per_s.z(), -earth_rate * std::sin(origin.latitude_rad), 1e-12);
+  EXPECT_NEAR(state.angular_rate_body_rad_per_s.z(), earth_rate * std::sin(origin.latitude_rad), 1e-12);
 }
 
 TEST(VehicleTrajectory, StrapdownOfNoiseFreeImuReproducesTrajectory) {
