@@ -5,7 +5,7 @@
 /// Subscribes (relative names, remap them):
 ///   imu (sensor_msgs/Imu), gnss/epoch (rfgo/GnssEpoch), gnss/kepler_ephemeris (rfgo/KeplerEphemeris),
 ///   gnss/glonass_ephemeris (rfgo/GlonassEphemeris), gnss/ionosphere (rfgo/IonosphereParameters).
-/// Publishes, once per GNSS epoch:
+/// Publishes, once per GNSS epoch and once per grid point of a GNSS gap (IMU-only, DEGRADED):
 ///   odometry (nav_msgs/Odometry, map_frame -> base_frame, twist in base_frame), fix (sensor_msgs/NavSatFix),
 ///   fusion_status (rfgo/FusionStatus), TF map_frame -> base_frame, and diagnostics.
 /// Sequencing (IMU lead, wall-time wait limit, IMU-only outputs across GNSS gaps) is the core's
