@@ -15,8 +15,10 @@
 ///   than the last processed epoch.
 /// - GNSS gaps: on the nominal epoch grid (last output + interval), a grid point with no epoch within half an
 ///   interval gets an IMU-only SlidingWindowEstimator::predict() output: when the next epoch after it is
-///   released, or, with no epoch pending, once the IMU has passed it by half an interval + `epoch_latency_s`;
-///   up to HealthOptions::maximum_outage_s after the last processed epoch (the estimator's bridging limit).
+///   released, or, with no epoch pending, once the IMU has passed it by half an interval and no epoch has
+///   arrived for `imu_wait_s` more on the caller's clock (live: a GNSS outage is output while it lasts, but
+///   an epoch that is only late, e.g. in accelerated playback, is not pre-empted); up to
+///   HealthOptions::maximum_outage_s after the last processed epoch (the estimator's bridging limit).
 /// - End of input (flush()): everything pending is released in order, without waiting.
 
 #include <cstddef>
@@ -37,15 +39,12 @@ struct EpochSequencerOptions {
   /// An epoch waits until the IMU has reached its time + this [s] (IMU time, after the offset).
   double imu_lead_s = 0.05;
   /// ... or until it has waited this long on the caller's clock [s] (node: wall time; replay: data time).
+  /// The same wait applies before a grid point with no epoch is declared a gap.
   double imu_wait_s = 0.5;
   /// IMU-only predict() outputs on the nominal epoch grid across GNSS gaps.
   bool fill_gnss_gaps = true;
   /// Nominal GNSS epoch interval [s]; <= 0: the upper median of the last spacings between processed epochs.
   double nominal_epoch_interval_s = 0.0;
-  /// With no epoch pending, a grid point is declared a gap once the IMU has passed it by half an interval +
-  /// this [s]: the longest expected delay of a GNSS epoch behind the IMU stream (live only; offline inputs
-  /// arrive in time order and any value gives the same output).
-  double epoch_latency_s = 0.5;
   /// IMU samples are held this long behind the newest one to restore their order [s]; 0 = forwarded at once.
   double imu_reorder_window_s = 0.0;
 };
@@ -104,6 +103,9 @@ class EpochSequencer {
   bool have_output_ = false, have_processed_ = false;
   gnss::GnssTime last_output_time_, last_processed_time_;
   std::deque<double> recent_spacings_s_;  ///< between consecutive processed epochs
+  bool gap_wait_running_ = false;         ///< the IMU has passed gap_wait_grid_ + half an interval ...
+  gnss::GnssTime gap_wait_grid_;
+  double gap_wait_start_s_ = 0.0;         ///< ... since this time on the caller's clock
   std::size_t processed_epochs_ = 0, predictions_ = 0, dropped_epochs_ = 0, dropped_imu_samples_ = 0;
 };
 

@@ -95,9 +95,19 @@ void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>
       process(outputs);
       continue;
     }
-    // Nothing pending: a grid point is a gap once the IMU is well past it (live GNSS outage).
+    // Nothing pending: a grid point is a gap once the IMU is half an interval past it and no epoch has come
+    // for imu_wait_s more on the caller's clock (a live GNSS outage).
     if (flushing || !on_grid) return;
-    if (!imuReached(grid_time.gpsSeconds() + 0.5 * interval_s + options_.epoch_latency_s)) return;
+    if (!imuReached(grid_time.gpsSeconds() + 0.5 * interval_s)) {
+      gap_wait_running_ = false;
+      return;
+    }
+    if (!gap_wait_running_ || gap_wait_grid_ != grid_time) {
+      gap_wait_running_ = true;
+      gap_wait_grid_ = grid_time;
+      gap_wait_start_s_ = now_s;
+    }
+    if (!(now_s - gap_wait_start_s_ > options_.imu_wait_s)) return;
     predictAt(grid_time, outputs);
   }
 }

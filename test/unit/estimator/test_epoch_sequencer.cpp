@@ -181,13 +181,13 @@ TEST_F(EpochSequencerTest, GnssGapGetsImuOnlyOutputsOnTheEpochGrid) {
 }
 
 TEST_F(EpochSequencerTest, LiveOutageIsFilledBeforeTheNextEpochArrives) {
-  // The node's view: GNSS stops, the IMU goes on. The grid points are output once the IMU is half an
-  // interval + epoch_latency_s past them, without waiting for the next epoch.
+  // The node's view: GNSS stops, the IMU goes on (clock = IMU time, as in real time). A grid point is output
+  // once the IMU is half an interval past it and imu_wait_s more have passed, without the next epoch.
   EpochSequencer sequencer(exactOptions(drive_));
   sequencer.addNavigation(navigationOf(drive_));
   std::vector<gnss::ObservationEpoch> first_ten(drive_.epochs.begin(), drive_.epochs.begin() + 10);
   std::vector<imu::ImuSample> imu;
-  const double end_s = drive_.epochs[12].time.gpsSeconds() + 0.5 + sequencer.options().epoch_latency_s + 0.02;
+  const double end_s = drive_.epochs[12].time.gpsSeconds() + 0.5 + sequencer.options().imu_wait_s + 0.02;
   for (const imu::ImuSample& sample : drive_.imu) {
     if (sample.time_s <= end_s) imu.push_back(sample);
   }
@@ -195,11 +195,11 @@ TEST_F(EpochSequencerTest, LiveOutageIsFilledBeforeTheNextEpochArrives) {
   std::size_t e = 0;
   for (const imu::ImuSample& sample : imu) {
     while (e < first_ten.size() && first_ten[e].time.gpsSeconds() <= sample.time_s) {
-      sequencer.addEpoch(first_ten[e], 0.0);
+      sequencer.addEpoch(first_ten[e], sample.time_s);
       ++e;
     }
     sequencer.addImuSample(sample);
-    for (const EpochSolution& solution : sequencer.release(0.0)) outputs.push_back(solution);
+    for (const EpochSolution& solution : sequencer.release(sample.time_s)) outputs.push_back(solution);
   }
   ASSERT_EQ(outputs.size(), 13u);  // epochs 0..9 and the grid points 10, 11, 12
   for (std::size_t k = 10; k < 13; ++k) {
@@ -207,6 +207,30 @@ TEST_F(EpochSequencerTest, LiveOutageIsFilledBeforeTheNextEpochArrives) {
     EXPECT_EQ(outputs[k].state, EstimatorState::kDegraded) << outputs[k].state_reason;
     EXPECT_LT(positionError(drive_, outputs[k]), 0.05) << k;
   }
+}
+
+TEST_F(EpochSequencerTest, ALateEpochIsNotPreemptedByAGapOutput) {
+  // Accelerated playback: the IMU runs 1.5 s of data ahead of a GNSS epoch within a few ms of wall time.
+  // The epoch is late, not missing: no IMU-only output takes its place.
+  EpochSequencer sequencer(exactOptions(drive_));
+  sequencer.addNavigation(navigationOf(drive_));
+  std::vector<EpochSolution> outputs;
+  std::size_t e = 0;
+  for (const imu::ImuSample& sample : drive_.imu) {
+    if (sample.time_s > drive_.epochs[12].time.gpsSeconds() + 0.2) break;
+    // Epochs 0..9 arrive 50 ms of data after their time, epochs 10.. 1.5 s after it.
+    const double delay_s = e < 10 ? 0.05 : 1.5;
+    while (e < drive_.epochs.size() && drive_.epochs[e].time.gpsSeconds() + delay_s <= sample.time_s) {
+      sequencer.addEpoch(drive_.epochs[e++], 1.0);
+    }
+    sequencer.addImuSample(sample);
+    for (const EpochSolution& solution : sequencer.release(1.0 + 1e-3 * (sample.time_s - drive_.imu.front().time_s))) {
+      outputs.push_back(solution);
+    }
+  }
+  EXPECT_EQ(sequencer.predictions(), 0u);
+  ASSERT_EQ(outputs.size(), 11u);  // epochs 0..10 (11 arrives after the loop ends)
+  for (std::size_t k = 0; k < outputs.size(); ++k) EXPECT_EQ(outputs[k].time, drive_.epochs[k].time) << k;
 }
 
 TEST_F(EpochSequencerTest, OutputDependsOnTheDataNotOnTheArrivalInterleaving) {
