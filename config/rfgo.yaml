@@ -122,9 +122,17 @@ clock:
   minimum_sigma_m: 0.001                    # floor on the bias step sigma [m]; > 0
 solver:
   max_iterations: 10                        # Levenberg-Marquardt iterations per epoch; >= 1
-  max_solver_time_s: 0.1                    # wall-time budget of one solve [s]; > 0
+  max_solver_time_s: 0.1                    # wall-time budget of one solve, live [s]; > 0
+  wall_time_budget_offline: false           # apply max_solver_time_s in offline replays too (false: iteration limit only, deterministic)
   linear_solver: sparse_normal_cholesky     # Ceres linear solver; sparse_normal_cholesky, dense_schur, sparse_schur, dense_qr, dense_normal_cholesky
   threads: 1                                # Ceres threads; >= 1
+# ordering of IMU samples and GNSS epochs, live and offline
+sequencer:
+  imu_lead_s: 0.05                          # an epoch waits until the IMU has passed its time + this [s]; >= 0
+  imu_wait_s: 0.5                           # ... or until it waited this long on the caller's clock (node: wall time) [s]; >= 0
+  fill_gnss_gaps: true                      # IMU-only outputs on the nominal epoch grid across GNSS gaps
+  nominal_epoch_interval_s: 0               # GNSS epoch interval (0: the median spacing of the processed epochs) [s]; >= 0
+  imu_reorder_window_s: 0                   # IMU samples held this long behind the newest to restore their order (0: none) [s]; >= 0
 initialization:
   minimum_satellites: 5                     # satellites of the SPP fix needed to align; >= 4
   minimum_speed_for_yaw_m_per_s: 2          # yaw from the Doppler velocity heading above this speed [m/s]; >= 0

@@ -10,10 +10,17 @@ NodeParameters loadNodeParameters(const ros::NodeHandle& private_node) {
   private_node.param("publish_tf", parameters.publish_tf, parameters.publish_tf);
   private_node.param("imu_stale_after_s", parameters.imu_stale_after_s, parameters.imu_stale_after_s);
   private_node.param("gnss_stale_after_s", parameters.gnss_stale_after_s, parameters.gnss_stale_after_s);
-  private_node.param("imu_wait_s", parameters.imu_wait_s, parameters.imu_wait_s);
-  private_node.param("imu_lead_s", parameters.imu_lead_s, parameters.imu_lead_s);
+  double seconds = 0.0;
+  if (private_node.getParam("imu_wait_s", seconds)) parameters.imu_wait_s = seconds;
+  if (private_node.getParam("imu_lead_s", seconds)) parameters.imu_lead_s = seconds;
   private_node.param("hardware_id", parameters.hardware_id, parameters.hardware_id);
   return parameters;
+}
+
+estimator::EstimatorOptions withNodeSequencing(estimator::EstimatorOptions options, const NodeParameters& parameters) {
+  if (parameters.imu_lead_s) options.sequencer.imu_lead_s = *parameters.imu_lead_s;
+  if (parameters.imu_wait_s) options.sequencer.imu_wait_s = *parameters.imu_wait_s;
+  return options;
 }
 
 }  // namespace rfgo::ros_adapter

@@ -19,7 +19,10 @@ namespace rfgo::estimator {
 /// Ceres solve per epoch.
 struct SolverOptions {
   int max_iterations = 10;                  ///< Levenberg-Marquardt iterations per epoch
-  double max_solver_time_s = 0.1;           ///< wall-time budget of one solve [s]
+  double max_solver_time_s = 0.1;           ///< wall-time budget of one solve [s] (live; see below)
+  /// Apply max_solver_time_s in offline replays too. Default false: offline the solver stops on
+  /// max_iterations only, so that a replay's output does not depend on the machine's load.
+  bool wall_time_budget_offline = false;
   /// SPARSE_NORMAL_CHOLESKY (SuiteSparse) by default: see docs/estimator.md for the benchmark
   /// against DENSE_SCHUR at N = 10 and 20.
   ceres::LinearSolverType linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;
@@ -90,6 +93,20 @@ struct HealthOptions {
   double gross_error_threshold_m = 1000.0;
 };
 
+struct EpochSequencerOptions {
+  /// An epoch waits until the IMU has reached its time + this [s] (IMU time, after the offset).
+  double imu_lead_s = 0.05;
+  /// ... or until it has waited this long on the caller's clock [s] (node: wall time; replay: data time).
+  /// The same wait applies before a grid point with no epoch is declared a gap.
+  double imu_wait_s = 0.5;
+  /// IMU-only predict() outputs on the nominal epoch grid across GNSS gaps.
+  bool fill_gnss_gaps = true;
+  /// Nominal GNSS epoch interval [s]; <= 0: the upper median of the last spacings between processed epochs.
+  double nominal_epoch_interval_s = 0.0;
+  /// IMU samples are held this long behind the newest one to restore their order [s]; 0 = forwarded at once.
+  double imu_reorder_window_s = 0.0;
+};
+
 /// The estimator.
 struct EstimatorOptions {
   int window_size = 20;                 ///< keyframes in the window (one per GNSS epoch)
@@ -126,6 +143,8 @@ struct EstimatorOptions {
   double imu_time_offset_s = 0.0;
 
   SolverOptions solver;
+  /// How IMU samples and GNSS epochs are put in order and released, live and offline (epoch_sequencer.h).
+  EpochSequencerOptions sequencer;
   InitializationOptions initialization;
   HealthOptions health;
 };

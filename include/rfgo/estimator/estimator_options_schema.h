@@ -30,7 +30,9 @@ template <typename Visitor>
 void visit(Visitor& v, SolverOptions& o) {
   using schema::Range;
   v.integer("max_iterations", o.max_iterations, "Levenberg-Marquardt iterations per epoch", Range::atLeast(1));
-  v.number("max_solver_time_s", o.max_solver_time_s, "wall-time budget of one solve [s]", Range::positive());
+  v.number("max_solver_time_s", o.max_solver_time_s, "wall-time budget of one solve, live [s]", Range::positive());
+  v.flag("wall_time_budget_offline", o.wall_time_budget_offline,
+         "apply max_solver_time_s in offline replays too (false: iteration limit only, deterministic)");
   v.choice("linear_solver", o.linear_solver, "Ceres linear solver", linearSolverChoices());
   v.integer("threads", o.threads, "Ceres threads", Range::atLeast(1));
 }
@@ -118,6 +120,19 @@ void visit(Visitor& v, ClockModelOptions& o) {
   v.number("minimum_sigma_m", o.minimum_sigma_m, "floor on the bias step sigma [m]", Range::positive());
 }
 
+template <typename Visitor>
+void visit(Visitor& v, EpochSequencerOptions& o) {
+  using schema::Range;
+  v.number("imu_lead_s", o.imu_lead_s, "an epoch waits until the IMU has passed its time + this [s]", Range::nonNegative());
+  v.number("imu_wait_s", o.imu_wait_s, "... or until it waited this long on the caller's clock (node: wall time) [s]",
+           Range::nonNegative());
+  v.flag("fill_gnss_gaps", o.fill_gnss_gaps, "IMU-only outputs on the nominal epoch grid across GNSS gaps");
+  v.number("nominal_epoch_interval_s", o.nominal_epoch_interval_s,
+           "GNSS epoch interval (0: the median spacing of the processed epochs) [s]", Range::nonNegative());
+  v.number("imu_reorder_window_s", o.imu_reorder_window_s,
+           "IMU samples held this long behind the newest to restore their order (0: none) [s]", Range::nonNegative());
+}
+
 /// The whole configuration file.
 template <typename Visitor>
 void visit(Visitor& v, EstimatorOptions& o) {
@@ -152,6 +167,7 @@ void visit(Visitor& v, EstimatorOptions& o) {
   });
   schema::nested(v, "clock", "receiver clock random walk", o.clock);
   schema::nested(v, "solver", "", o.solver);
+  schema::nested(v, "sequencer", "ordering of IMU samples and GNSS epochs, live and offline", o.sequencer);
   schema::nested(v, "initialization", "", o.initialization);
   schema::nested(v, "health", "divergence detection and recovery", o.health);
 }

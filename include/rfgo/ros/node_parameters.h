@@ -6,7 +6,10 @@
 
 #include <ros/node_handle.h>
 
+#include <optional>
 #include <string>
+
+#include "rfgo/estimator/epoch_sequencer.h"
 
 namespace rfgo::ros_adapter {
 
@@ -17,13 +20,16 @@ struct NodeParameters {
   bool publish_tf = true;               ///< ~publish_tf: map_frame -> base_frame
   double imu_stale_after_s = 0.5;       ///< ~imu_stale_after_s: diagnostics warn beyond [s]
   double gnss_stale_after_s = 3.0;      ///< ~gnss_stale_after_s [s]
-  /// ~imu_wait_s: an epoch waits for the IMU to pass its time by `imu_lead_s`, at most this long [s] (wall).
-  double imu_wait_s = 0.5;
-  double imu_lead_s = 0.02;             ///< ~imu_lead_s [s]
+  /// ~imu_lead_s, ~imu_wait_s: when set, override the config's sequencer.imu_lead_s / sequencer.imu_wait_s
+  /// (the epoch sequencer's IMU lead and wall-time wait limit [s], estimator/epoch_sequencer.h).
+  std::optional<double> imu_lead_s, imu_wait_s;
   std::string hardware_id = "rfgo";     ///< ~hardware_id for diagnostics
 };
 
 /// Reads the private parameters (defaults above for absent ones).
 NodeParameters loadNodeParameters(const ros::NodeHandle& private_node);
+
+/// The estimator options with the node's sequencer overrides applied.
+estimator::EstimatorOptions withNodeSequencing(estimator::EstimatorOptions options, const NodeParameters& parameters);
 
 }  // namespace rfgo::ros_adapter

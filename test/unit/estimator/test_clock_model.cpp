@@ -10,11 +10,13 @@
 
 #include "numeric_jacobian.h"
 #include "rfgo/estimator/clock_factors.h"
-#include "rfgo/estimator/offline_replay.h"
+#include "rfgo/app/offline_replay.h"
 #include "synthetic_drive.h"
 
 namespace rfgo::estimator {
 namespace {
+using app::ReplayResult;
+using app::runReplay;
 
 TEST(ClockModel, InterSystemBiasFactorMatchesFiniteDifferencesAndItsVariance) {
   ClockModelOptions options;
