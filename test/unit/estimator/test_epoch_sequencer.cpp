@@ -148,7 +148,7 @@ TEST_F(EpochSequencerTest, OutOfOrderImuSamplesAreDroppedOrReorderedWithinTheWin
   const std::vector<EpochSolution> from_swapped = runInTimeOrder(&reordered, drive_.epochs, swapped);
   EXPECT_EQ(reordered.droppedImuSamples(), 0u);
   EXPECT_EQ(reordered.estimator().rejectedImuSamples(), 0u);
-  EpochSequencer ordered(exactOptions(drive_), reordering);
+  EpochSequencer ordered(reordering);
   ordered.addNavigation(navigationOf(drive_));
   expectSameSolutions(from_swapped, runInTimeOrder(&ordered, drive_.epochs, drive_.imu), 0.0);
 }
