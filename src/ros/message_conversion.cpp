@@ -50,7 +50,7 @@ bool toObservationEpoch(const rfgo::GnssEpoch& message, const std::string& topic
     return false;
   }
   const auto system = static_cast<gnss::TimeSystem>(message.time_system);
-  const int leap = message.leap_seconds >= 0 ? message.leap_seconds : 18;
+  const int leap = message.leap_seconds >= 0 ? message.leap_seconds : gnss::kCurrentGpsMinusUtcSeconds;
   *epoch = gnss::ObservationEpoch();
   epoch->time = gnss::GnssTime::fromSystemWeekSeconds(system, message.week, message.time_of_week_s, leap);
   epoch->receiver_time_system = system;
@@ -162,14 +162,14 @@ bool toKeplerEphemeris(const rfgo::KeplerEphemeris& message, const std::string& 
   const gnss::TimeSystem system = systemOf(e.satellite.constellation);
   e.week = message.week;
   e.toe_seconds_of_week = message.toe_s;
-  e.toe = gnss::GnssTime::fromSystemWeekSeconds(system, message.week, message.toe_s, 18);
+  e.toe = gnss::GnssTime::fromSystemWeekSeconds(system, message.week, message.toe_s, gnss::kCurrentGpsMinusUtcSeconds);
   // toc is given in the same week; wrap when it lies in the neighbouring week.
   double toc_s = message.toc_s;
   if (toc_s - message.toe_s > 302400.0) toc_s -= 604800.0;
   if (toc_s - message.toe_s < -302400.0) toc_s += 604800.0;
-  e.toc = gnss::GnssTime::fromSystemWeekSeconds(system, message.week, toc_s, 18);
+  e.toc = gnss::GnssTime::fromSystemWeekSeconds(system, message.week, toc_s, gnss::kCurrentGpsMinusUtcSeconds);
   e.transmission_time = std::isfinite(message.transmission_time_of_week_s)
-                            ? gnss::GnssTime::fromSystemWeekSeconds(system, message.week, message.transmission_time_of_week_s, 18)
+                            ? gnss::GnssTime::fromSystemWeekSeconds(system, message.week, message.transmission_time_of_week_s, gnss::kCurrentGpsMinusUtcSeconds)
                             : e.toe;
   e.clock_bias_s = message.clock_bias_s;
   e.clock_drift_s_per_s = message.clock_drift_s_per_s;
@@ -206,11 +206,11 @@ rfgo::KeplerEphemeris toKeplerEphemerisMessage(const gnss::KeplerEphemeris& e) {
   const gnss::TimeSystem system = systemOf(e.satellite.constellation);
   message.constellation = static_cast<std::uint8_t>(e.satellite.constellation);
   message.prn = static_cast<std::uint8_t>(e.satellite.prn);
-  const auto [week, toe_s] = e.toe.toSystemWeekSeconds(system, 18);
+  const auto [week, toe_s] = e.toe.toSystemWeekSeconds(system, gnss::kCurrentGpsMinusUtcSeconds);
   message.week = static_cast<std::uint16_t>(week);
   message.toe_s = toe_s;
-  message.toc_s = e.toc.toSystemWeekSeconds(system, 18).second;
-  message.transmission_time_of_week_s = e.transmission_time.toSystemWeekSeconds(system, 18).second;
+  message.toc_s = e.toc.toSystemWeekSeconds(system, gnss::kCurrentGpsMinusUtcSeconds).second;
+  message.transmission_time_of_week_s = e.transmission_time.toSystemWeekSeconds(system, gnss::kCurrentGpsMinusUtcSeconds).second;
   message.clock_bias_s = e.clock_bias_s;
   message.clock_drift_s_per_s = e.clock_drift_s_per_s;
   message.clock_drift_rate_s_per_s2 = e.clock_drift_rate_s_per_s2;

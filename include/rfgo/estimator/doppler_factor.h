@@ -3,7 +3,9 @@
 /// DopplerFactor: constrains a keyframe's velocity (and, through the line of sight, its position) and the
 /// receiver clock drift by one Doppler-derived range rate.
 ///
-///   r = ( rate_measured - ( rate_sagnac(p_sat, v_sat, p_rx, v_rx) + drift_m_per_s - sat_clock_drift ) ) / sigma
+///   r = ( rate_corrected - ( rate(p_sat, v_sat, p_rx, v_rx) + drift_m_per_s ) ) / sigma
+/// with rate = gnss::modelledRangeRateMPerS (observation_model.h) and rate_corrected the measurement's
+/// corrected range rate (Doppler range rate + satellite clock drift).
 ///
 /// The antenna lever arm is neglected for velocity (its rotation-induced velocity |w x l| is below the
 /// Doppler noise for a vehicle antenna within ~1 m of the IMU).

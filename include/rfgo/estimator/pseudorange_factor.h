@@ -3,7 +3,9 @@
 /// PseudorangeFactor: constrains a keyframe's antenna position and the receiver clock bias of the
 /// satellite's constellation by one pseudorange.
 ///
-///   r = ( rho_corrected - ( range_sagnac(p_sat, p_antenna_ecef) + clock_bias_m ) ) / sigma
+///   r = ( rho_corrected - ( range(p_sat, p_antenna_ecef) + clock_bias_m ) ) / sigma
+/// with range = gnss::modelledRangeM (observation_model.h: distance + Sagnac) and rho_corrected the
+/// measurement's corrected pseudorange.
 ///   p_antenna_ecef = origin_ecef + R_enu_to_ecef * ( p_enu + R(q) * lever_arm_body )
 ///
 /// Parameter blocks: position p [3] (ENU, m), orientation q [4] (body to ENU, x y z w),
@@ -33,7 +35,6 @@ class PseudorangeFactor final : public ceres::SizedCostFunction<1, 3, 4, 1> {
   Eigen::Vector3d origin_ecef_m_;
   Eigen::Matrix3d enu_to_ecef_;
   Eigen::Vector3d lever_arm_body_m_;
-  double corrected_pseudorange_m_;
 };
 
 }  // namespace rfgo::estimator

@@ -13,6 +13,7 @@
 ///  6. the nearest toe (toc) wins; on equal toe the latest transmitted (an IODE change after an upload).
 /// A repeated message (same satellite, toe and IODE) replaces the stored one rather than being added.
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -37,10 +38,24 @@ struct EphemerisSelectionOptions {
   double glonass_integration_step_s = 60.0;  ///< RK4 step [s]
 };
 
+/// Why no ephemeris of a satellite is usable at an instant.
+enum class EphemerisRejection : std::uint8_t {
+  kNone,                       ///< an ephemeris is usable
+  kNoEphemeris,                ///< the store holds none of the satellite
+  kTooOld,                     ///< none within its maximum age
+  kNotYetTransmitted,          ///< only ephemerides transmitted after the instant (require_transmitted)
+  kIodeIodcMismatch,           ///< GPS/QZSS IODE != IODC mod 256 (cut-over in progress)
+  kUnhealthy,                  ///< the ephemeris in force is flagged unhealthy
+  kConstellationNotSupported,  ///< SBAS / NavIC orbits are not computed
+};
+
+/// Human-readable text of a rejection ("no ephemeris", "unhealthy", ...), for logs and reports.
+const char* ephemerisRejectionText(EphemerisRejection rejection);
+
 /// The state of one satellite from the selected ephemeris, or why there is none.
 struct SatelliteEvaluation {
   bool valid = false;
-  std::string reason;        ///< why not valid: "no ephemeris", "unhealthy", "ephemeris too old", ...
+  EphemerisRejection rejection = EphemerisRejection::kNoEphemeris;  ///< kNone when valid
   SatelliteState state;      ///< at the requested instant
   double group_delay_s = 0.0;  ///< TGD/BGD of the requested signal (see groupDelaySeconds) [s]
   int iode = -1;             ///< IODE / IODnav / AODE of the selected ephemeris (GLONASS: tb index)
@@ -61,11 +76,11 @@ class EphemerisStore {
   void setIonosphere(const IonosphereCoefficients& coefficients);
   const IonosphereCoefficients& ionosphere() const { return ionosphere_; }
 
-  /// The selected Kepler ephemeris of `satellite` at `time`, or nullptr (with `reason` set if given).
+  /// The selected Kepler ephemeris of `satellite` at `time`, or nullptr (with `rejection` set if given).
   const KeplerEphemeris* selectKepler(const SatelliteId& satellite, const GnssTime& time,
-                                      std::string* reason = nullptr) const;
+                                      EphemerisRejection* rejection = nullptr) const;
   const GlonassEphemeris* selectGlonass(const SatelliteId& satellite, const GnssTime& time,
-                                        std::string* reason = nullptr) const;
+                                        EphemerisRejection* rejection = nullptr) const;
 
   /// Satellite clock offset (polynomial plus relativity for Kepler) of the selected ephemeris at `time`;
   /// returns false when no ephemeris is usable.

@@ -14,7 +14,8 @@
 
 namespace rfgo::gnss {
 
-/// Speed of light in vacuum [m/s].
+/// Speed of light in vacuum [m/s] (the one definition in rfgo). The WGS-84 Earth rotation rate is
+/// geodesy::Wgs84::kEarthRotationRateRadPerS, GPST - UTC is kCurrentGpsMinusUtcSeconds / LeapSecondTable.
 constexpr double kSpeedOfLightMPerS = 299792458.0;
 
 /// Orbit constants of one constellation.

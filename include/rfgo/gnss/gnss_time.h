@@ -107,6 +107,10 @@ struct RosStamp {
   double toSec() const { return static_cast<double>(seconds) + 1e-9 * nanoseconds; }
 };
 
+/// GPST - UTC [s] since 2017-01-01 (the newest entry of LeapSecondTable's built-in history): the value used
+/// where no table or header is at hand, and for conversions in which it cancels (GPST <-> BDT/GST).
+constexpr int kCurrentGpsMinusUtcSeconds = 18;
+
 /// The GPST - UTC leap-second history (IERS Bulletin C), extendable at run time from a RINEX header
 /// or a receiver message. Each instance is independent: there is no global table.
 class LeapSecondTable {

@@ -10,6 +10,7 @@
 ///   applyReceiverGeometry()  Sagnac, az/el and mask, ionosphere, troposphere, variances (depends on it).
 /// prepareMeasurements() runs both.
 ///
+/// The range, range rate and corrections themselves are observation_model.h's.
 /// Transmit time (exact, no receiver clock needed): with t_rx the receiver time tag and P the pseudorange,
 ///   t_tx = t_rx - P/c - dt_sat(t_tx), iterated (dt_sat from the selected ephemeris).
 /// Pseudorange model, with dt_rx(sys) the receiver clock of the constellation [m]:
@@ -29,11 +30,13 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "rfgo/gnss/atmosphere.h"
 #include "rfgo/gnss/ephemeris_store.h"
+#include "rfgo/gnss/measurement_rejection.h"
 #include "rfgo/gnss/observation.h"
 
 namespace rfgo::gnss {
@@ -72,15 +75,32 @@ struct MeasurementModelOptions {
   /// Constellations used, indexed by Constellation (GPS, GLONASS, Galileo, BeiDou, QZSS on; SBAS, NavIC off).
   std::array<bool, kConstellationCount> enabled_constellations{{true, true, true, true, true, false, false}};
   /// Signal priority per constellation (RINEX 3 codes): the first present with a pseudorange is used.
+  /// One band per constellation (all these codes share one carrier, so one receiver clock per constellation
+  /// holds): GPS L1, GLONASS G1, Galileo E1, BeiDou B1I, QZSS L1, SBAS L1, NavIC L5.
   std::array<std::vector<std::string>, kConstellationCount> signal_priority{{
-      {"1C", "1W", "1P", "1X", "1L", "1S", "2W", "2L", "2S", "2X", "5Q", "5X", "5I"},  // GPS
-      {"1C", "1P", "2C", "2P"},                                                       // GLONASS
-      {"1C", "1X", "1B", "5Q", "5X", "5I", "7Q", "7X", "7I"},                         // Galileo
-      {"2I", "1I", "2Q", "2X", "7I", "7Q", "6I", "1P", "1D", "1X", "5P", "5X"},       // BeiDou
-      {"1C", "1X", "1L", "1S", "2L", "2X", "5Q", "5X"},                               // QZSS
-      {"1C"},                                                                         // SBAS
-      {"5A"},                                                                         // NavIC
+      {"1C", "1W", "1P", "1X", "1L", "1S"},  // GPS L1 C/A, P(Y), L1C
+      {"1C", "1P"},                          // GLONASS G1
+      {"1C", "1X", "1B"},                    // Galileo E1
+      {"2I", "1I", "2Q", "2X"},              // BeiDou B1I (1I: RINEX 3.02 naming)
+      {"1C", "1X", "1L", "1S"},              // QZSS L1
+      {"1C"},                                // SBAS L1
+      {"5A"},                                // NavIC L5
   }};
+  /// Codes of other bands, tried after signal_priority only when allow_signal_fallback is set. Their code
+  /// bias relative to the primary band goes into the same receiver clock (tens of metres on some receivers).
+  std::array<std::vector<std::string>, kConstellationCount> signal_fallback{{
+      {"2W", "2L", "2S", "2X", "5Q", "5X", "5I"},              // GPS L2, L5
+      {"2C", "2P"},                                            // GLONASS G2
+      {"5Q", "5X", "5I", "7Q", "7X", "7I"},                    // Galileo E5a, E5b
+      {"7I", "7Q", "6I", "1P", "1D", "1X", "5P", "5X"},        // BeiDou B2I, B3I, B1C, B2a
+      {"2L", "2X", "5Q", "5X"},                                // QZSS L2C, L5
+      {},                                                      // SBAS
+      {},                                                      // NavIC
+  }};
+  bool allow_signal_fallback = false;  ///< use signal_fallback when no signal_priority code has a pseudorange
+  /// The Doppler range-rate model uses RTKLIB 2.4.3's Sagnac-rate sign (observation_model.h) instead of the
+  /// time derivative; for agreement with RTKLIB only (SppOptions::rtklibCompatible()).
+  bool rtklib_compatible_sagnac_rate = false;
   double elevation_mask_rad = 10.0 * geodesy::kPi / 180.0;  ///< satellites below are not usable
   double minimum_cn0_dbhz = 0.0;     ///< satellites with a C/N0 below are not usable (0: no C/N0 mask)
   bool apply_ionosphere = true;      ///< broadcast Klobuchar correction
@@ -109,32 +129,39 @@ struct PreparedMeasurement {
 
   bool satellite_valid = false;       ///< an ephemeris was usable and the signal known (computeSatellites)
   bool usable = false;                ///< satellite_valid and passes the masks (applyReceiverGeometry)
-  std::string reason;                 ///< why not usable ("no ephemeris", "below elevation mask", ...)
+  MeasurementRejection rejection = MeasurementRejection::kNone;  ///< why not usable (kNone when usable)
 
   GnssTime transmit_time;             ///< true (system) time of transmission, GPST
   SatelliteState satellite_state;     ///< at transmit_time, Earth-fixed frame of transmit_time
   double group_delay_s = 0.0;         ///< TGD/BGD of the signal [s]
   double satellite_clock_s = 0.0;     ///< clock_offset_s - group_delay_s [s]
+  double satellite_clock_m = 0.0;     ///< c * satellite_clock_s [m]
+  double satellite_clock_drift_m_per_s = 0.0;  ///< c * d(dt_sat)/dt [m/s]
   int iode = -1;
+  /// Range rate -c D / f from the Doppler [m/s] (NaN without Doppler); receiver-independent.
+  double range_rate_from_doppler_m_per_s = kNotAvailable;
+  /// -c D / f + c d(dt_sat)/dt [m/s] (observation_model.h), NaN without Doppler; must equal the modelled range
+  /// rate + the receiver clock drift.
+  double corrected_range_rate_m_per_s = kNotAvailable;
 
   // Receiver-dependent part (applyReceiverGeometry).
   Eigen::Vector3d receiver_ecef_m = Eigen::Vector3d::Zero();  ///< linearization point used
-  Eigen::Vector3d satellite_position_reception_frame_m = Eigen::Vector3d::Zero();  ///< rotated by Omega_e tau
-  Eigen::Vector3d satellite_velocity_reception_frame_m_per_s = Eigen::Vector3d::Zero();
-  double geometric_range_m = 0.0;     ///< |r_sat - r_rx| + Sagnac at the linearization point [m]
+  double geometric_range_m = 0.0;     ///< modelledRangeM (|r_sat - r_rx| + Sagnac) at the linearization point [m]
+  Eigen::Vector3d range_gradient_receiver_ecef = Eigen::Vector3d::Zero();  ///< d geometric_range_m / d r_rx
   Eigen::Vector3d line_of_sight_ecef = Eigen::Vector3d::Zero();  ///< unit vector receiver -> satellite
   double azimuth_rad = 0.0;
   double elevation_rad = 0.0;
   double ionosphere_delay_m = 0.0;    ///< on this signal's frequency
   double troposphere_delay_m = 0.0;
   double corrected_pseudorange_m = kNotAvailable;      ///< P + c dt_sat - I - T (see the file comment)
-  double corrected_range_rate_m_per_s = kNotAvailable;  ///< -c D / f + c dDt_sat, NaN without Doppler
   double pseudorange_variance_m2 = 0.0;
   double range_rate_variance_m2_per_s2 = 0.0;
+
+  bool hasRangeRate() const { return std::isfinite(corrected_range_rate_m_per_s); }
 };
 
 /// Signal choice, transmit time and satellite state of every satellite of an epoch (all satellites are
-/// returned, those without a result have satellite_valid false and a reason).
+/// returned, those without a result have satellite_valid false and a rejection).
 std::vector<PreparedMeasurement> computeSatellites(const ObservationEpoch& epoch, const EphemerisStore& store,
                                                    const MeasurementModelOptions& options);
 

@@ -1,6 +1,6 @@
 #include "rfgo/estimator/doppler_factor.h"
 
-#include "rfgo/estimator/receiver_geometry.h"
+#include "rfgo/gnss/observation_model.h"
 
 namespace rfgo::estimator {
 
@@ -16,12 +16,11 @@ bool DopplerFactor::Evaluate(double const* const* parameters, double* residuals,
   const Eigen::Vector3d receiver_ecef = origin_ecef_m_ + enu_to_ecef_ * position_enu;
   const Eigen::Vector3d receiver_velocity_ecef = enu_to_ecef_ * velocity_enu;
   Eigen::Vector3d gradient_position, gradient_velocity;
-  const double rate = sagnacCorrectedRangeRate(measurement_.satellite_position_ecef_m,
-                                               measurement_.satellite_velocity_ecef_m_per_s, receiver_ecef,
-                                               receiver_velocity_ecef, &gradient_position, &gradient_velocity);
+  const double rate = gnss::modelledRangeRateMPerS(measurement_.satellite_position_ecef_m,
+                                                   measurement_.satellite_velocity_ecef_m_per_s, receiver_ecef,
+                                                   receiver_velocity_ecef, &gradient_position, &gradient_velocity);
   const double inverse_sigma = 1.0 / measurement_.range_rate_sigma_m_per_s;
-  const double predicted = rate + drift_m_per_s - measurement_.satellite_clock_drift_m_per_s;
-  residuals[0] = (measurement_.range_rate_m_per_s - predicted) * inverse_sigma;
+  residuals[0] = (measurement_.corrected_range_rate_m_per_s - (rate + drift_m_per_s)) * inverse_sigma;
   if (jacobians) {
     if (jacobians[0]) {
       Eigen::Map<Eigen::RowVector3d>{jacobians[0]} = -inverse_sigma * gradient_position.transpose() * enu_to_ecef_;

@@ -8,7 +8,7 @@
 #include "estimator_core.h"
 #include "measurement_conversion.h"
 #include "upper_median.h"
-#include "rfgo/estimator/receiver_geometry.h"
+#include "rfgo/gnss/observation_model.h"
 
 namespace rfgo::estimator::internal {
 EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vector<gnss::PreparedMeasurement> prepared,
@@ -151,16 +151,16 @@ void EstimatorCore::attachMeasurements(const std::vector<gnss::PreparedMeasureme
     report.azimuth_rad = m.azimuth_rad;
     report.cn0_dbhz = m.cn0_dbhz;
     if (!m.usable) {
-      report.usage = usageFromReason(m);
-      report.reason = m.reason;
+      report.usage = usageFromRejection(m.rejection);
+      report.reason = gnss::measurementRejectionText(m.rejection);
     }
     reports->push_back(report);
     if (!m.usable) continue;
     GnssMeasurement measurement = toGnssMeasurement(m);
-    if (!options_.use_doppler) measurement.range_rate_m_per_s = std::numeric_limits<double>::quiet_NaN();
+    if (!options_.use_doppler) measurement.corrected_range_rate_m_per_s = std::numeric_limits<double>::quiet_NaN();
     const int s = clockIndex(m.satellite.constellation);
-    const double range = sagnacCorrectedRange(measurement.satellite_position_ecef_m, antenna_ecef);
-    clock_innovations[s].push_back(measurement.correctedPseudorange() - range - keyframe->blocks.clock_bias_m[s]);
+    const double range = gnss::modelledRangeM(measurement.satellite_position_ecef_m, antenna_ecef);
+    clock_innovations[s].push_back(measurement.corrected_pseudorange_m - range - keyframe->blocks.clock_bias_m[s]);
     candidates.push_back(measurement);
     candidate_index.push_back(i);
   }
@@ -181,8 +181,8 @@ void EstimatorCore::attachMeasurements(const std::vector<gnss::PreparedMeasureme
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     const GnssMeasurement& measurement = candidates[c];
     const int s = clockIndex(measurement.satellite.constellation);
-    const double range = sagnacCorrectedRange(measurement.satellite_position_ecef_m, antenna_ecef);
-    const double innovation = measurement.correctedPseudorange() - range - keyframe->blocks.clock_bias_m[s];
+    const double range = gnss::modelledRangeM(measurement.satellite_position_ecef_m, antenna_ecef);
+    const double innovation = measurement.corrected_pseudorange_m - range - keyframe->blocks.clock_bias_m[s];
     SatelliteResidualReport& report = (*reports)[reports->size() - prepared.size() + candidate_index[c]];
     if (std::abs(innovation - clock_step[s]) > options_.health.gross_error_threshold_m) {
       report.usage = SignalUsage::kRejected;

@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "rfgo/estimator/receiver_geometry.h"
-
 namespace rfgo::estimator::internal {
 
 GnssMeasurement toGnssMeasurement(const gnss::PreparedMeasurement& prepared) {
@@ -11,14 +9,10 @@ GnssMeasurement toGnssMeasurement(const gnss::PreparedMeasurement& prepared) {
   measurement.satellite = prepared.satellite;
   measurement.satellite_position_ecef_m = prepared.satellite_state.position_m;
   measurement.satellite_velocity_ecef_m_per_s = prepared.satellite_state.velocity_m_per_s;
-  measurement.satellite_clock_bias_m = kSpeedOfLightMPerS * prepared.satellite_clock_s;
-  measurement.satellite_clock_drift_m_per_s = kSpeedOfLightMPerS * prepared.satellite_state.clock_drift_s_per_s;
-  measurement.pseudorange_m = prepared.pseudorange_m;
-  measurement.ionosphere_delay_m = prepared.ionosphere_delay_m;
-  measurement.troposphere_delay_m = prepared.troposphere_delay_m;
+  measurement.corrected_pseudorange_m = prepared.corrected_pseudorange_m;
   measurement.pseudorange_sigma_m = std::sqrt(prepared.pseudorange_variance_m2);
-  if (std::isfinite(prepared.doppler_hz) && prepared.frequency_hz > 0.0) {
-    measurement.range_rate_m_per_s = -kSpeedOfLightMPerS * prepared.doppler_hz / prepared.frequency_hz;
+  if (prepared.hasRangeRate()) {
+    measurement.corrected_range_rate_m_per_s = prepared.corrected_range_rate_m_per_s;
     measurement.range_rate_sigma_m_per_s = std::sqrt(prepared.range_rate_variance_m2_per_s2);
   }
   measurement.elevation_rad = prepared.elevation_rad;
@@ -27,14 +21,25 @@ GnssMeasurement toGnssMeasurement(const gnss::PreparedMeasurement& prepared) {
   return measurement;
 }
 
-SignalUsage usageFromReason(const gnss::PreparedMeasurement& prepared) {
-  const std::string& reason = prepared.reason;
-  if (reason.find("elevation") != std::string::npos) return SignalUsage::kBelowElevationMask;
-  if (reason.find("C/N0") != std::string::npos || reason.find("cn0") != std::string::npos) {
-    return SignalUsage::kBelowCn0Mask;
+SignalUsage usageFromRejection(gnss::MeasurementRejection rejection) {
+  using gnss::MeasurementRejection;
+  switch (rejection) {
+    case MeasurementRejection::kNone: return SignalUsage::kUsed;
+    case MeasurementRejection::kBelowElevationMask: return SignalUsage::kBelowElevationMask;
+    case MeasurementRejection::kBelowCn0Mask: return SignalUsage::kBelowCn0Mask;
+    case MeasurementRejection::kUnhealthy: return SignalUsage::kUnhealthy;
+    case MeasurementRejection::kNoEphemeris:
+    case MeasurementRejection::kEphemerisTooOld:
+    case MeasurementRejection::kEphemerisNotYetTransmitted:
+    case MeasurementRejection::kEphemerisIodeMismatch:
+    case MeasurementRejection::kConstellationNotSupported:
+      return SignalUsage::kNoEphemeris;
+    case MeasurementRejection::kDuplicated:
+    case MeasurementRejection::kNoSignal:
+    case MeasurementRejection::kUnknownFrequency:
+    case MeasurementRejection::kExcludedByFaultDetection:
+      return SignalUsage::kRejected;
   }
-  if (reason.find("unhealthy") != std::string::npos) return SignalUsage::kUnhealthy;
-  if (!prepared.satellite_valid) return SignalUsage::kNoEphemeris;
   return SignalUsage::kRejected;
 }
 

@@ -6,10 +6,11 @@
 
 namespace rfgo::estimator::internal {
 
-/// The factor input of a usable prepared measurement (satellite state at transmission, delays, sigmas).
+/// The factor input of a usable prepared measurement: its values copied (satellite state at transmission,
+/// corrected pseudorange and range rate, sigmas, az/el).
 GnssMeasurement toGnssMeasurement(const gnss::PreparedMeasurement& prepared);
 
-/// The usage category of a prepared measurement that is not usable, from its reason.
-SignalUsage usageFromReason(const gnss::PreparedMeasurement& prepared);
+/// The usage category of a measurement rejection.
+SignalUsage usageFromRejection(gnss::MeasurementRejection rejection);
 
 }  // namespace rfgo::estimator::internal

@@ -1,6 +1,7 @@
 #include "rfgo/estimator/pseudorange_factor.h"
 
 #include "rfgo/estimator/receiver_geometry.h"
+#include "rfgo/gnss/observation_model.h"
 
 namespace rfgo::estimator {
 
@@ -9,8 +10,7 @@ PseudorangeFactor::PseudorangeFactor(const GnssMeasurement& measurement, const g
     : measurement_(measurement),
       origin_ecef_m_(frame.originEcef()),
       enu_to_ecef_(frame.ecefToEnuRotation().transpose()),
-      lever_arm_body_m_(lever_arm_body_m),
-      corrected_pseudorange_m_(measurement.correctedPseudorange()) {}
+      lever_arm_body_m_(lever_arm_body_m) {}
 
 bool PseudorangeFactor::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
   const Eigen::Map<const Eigen::Vector3d> position_enu(parameters[0]);
@@ -23,9 +23,9 @@ bool PseudorangeFactor::Evaluate(double const* const* parameters, double* residu
       rotateByQuaternion(orientation, lever_arm_body_m_, need_orientation ? &lever_derivative : nullptr);
   const Eigen::Vector3d antenna_ecef = origin_ecef_m_ + enu_to_ecef_ * (position_enu + lever_enu);
   Eigen::Vector3d range_gradient;
-  const double range = sagnacCorrectedRange(measurement_.satellite_position_ecef_m, antenna_ecef, &range_gradient);
+  const double range = gnss::modelledRangeM(measurement_.satellite_position_ecef_m, antenna_ecef, &range_gradient);
   const double inverse_sigma = 1.0 / measurement_.pseudorange_sigma_m;
-  residuals[0] = (corrected_pseudorange_m_ - range - clock_bias_m) * inverse_sigma;
+  residuals[0] = (measurement_.corrected_pseudorange_m - range - clock_bias_m) * inverse_sigma;
 
   if (jacobians) {
     const Eigen::RowVector3d d_residual_d_enu = -inverse_sigma * range_gradient.transpose() * enu_to_ecef_;

@@ -4,45 +4,6 @@
 
 namespace rfgo::estimator {
 
-double sagnacCorrectedRange(const Eigen::Vector3d& satellite_ecef_m, const Eigen::Vector3d& receiver_ecef_m,
-                            Eigen::Vector3d* range_gradient_rx) {
-  const Eigen::Vector3d difference = satellite_ecef_m - receiver_ecef_m;
-  const double geometric_range = difference.norm();
-  constexpr double kOmegaOverC = kEarthRotationRateRadPerS / kSpeedOfLightMPerS;
-  const double sagnac = kOmegaOverC * (satellite_ecef_m.x() * receiver_ecef_m.y() -
-                                       satellite_ecef_m.y() * receiver_ecef_m.x());
-  if (range_gradient_rx) {
-    *range_gradient_rx = -difference / geometric_range +
-                         kOmegaOverC * Eigen::Vector3d(-satellite_ecef_m.y(), satellite_ecef_m.x(), 0.0);
-  }
-  return geometric_range + sagnac;
-}
-
-double sagnacCorrectedRangeRate(const Eigen::Vector3d& satellite_ecef_m, const Eigen::Vector3d& satellite_velocity_m_per_s,
-                                const Eigen::Vector3d& receiver_ecef_m, const Eigen::Vector3d& receiver_velocity_m_per_s,
-                                Eigen::Vector3d* gradient_receiver_position,
-                                Eigen::Vector3d* gradient_receiver_velocity) {
-  const Eigen::Vector3d difference = satellite_ecef_m - receiver_ecef_m;
-  const double range = difference.norm();
-  const Eigen::Vector3d line_of_sight = difference / range;
-  const Eigen::Vector3d relative_velocity = satellite_velocity_m_per_s - receiver_velocity_m_per_s;
-  constexpr double kOmegaOverC = kEarthRotationRateRadPerS / kSpeedOfLightMPerS;
-  const Eigen::Vector3d& s = satellite_ecef_m;
-  const Eigen::Vector3d& sv = satellite_velocity_m_per_s;
-  const Eigen::Vector3d& r = receiver_ecef_m;
-  const Eigen::Vector3d& rv = receiver_velocity_m_per_s;
-  const double sagnac_rate = kOmegaOverC * (sv.x() * r.y() + s.x() * rv.y() - sv.y() * r.x() - s.y() * rv.x());
-  if (gradient_receiver_position) {
-    // d(u . dv)/d r = -(dv - u (u . dv)) / range, plus the Sagnac part.
-    *gradient_receiver_position = -(relative_velocity - line_of_sight * line_of_sight.dot(relative_velocity)) / range +
-                                  kOmegaOverC * Eigen::Vector3d(-sv.y(), sv.x(), 0.0);
-  }
-  if (gradient_receiver_velocity) {
-    *gradient_receiver_velocity = -line_of_sight + kOmegaOverC * Eigen::Vector3d(-s.y(), s.x(), 0.0);
-  }
-  return line_of_sight.dot(relative_velocity) + sagnac_rate;
-}
-
 Eigen::Vector3d rotateByQuaternion(const double* quaternion_xyzw, const Eigen::Vector3d& vector_body,
                                    Eigen::Matrix<double, 3, 4>* derivative_xyzw) {
   const Eigen::Vector3d v(quaternion_xyzw[0], quaternion_xyzw[1], quaternion_xyzw[2]);

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rfgo/gnss/gnss_constants.h"
+
 namespace rfgo::gnss {
 namespace {
 constexpr double kPi = geodesy::kPi;
-constexpr double kSpeedOfLight = 299792458.0;
 constexpr double kSecondsPerDay = 86400.0;
 
 double wrapDay(double seconds) {
@@ -35,7 +36,7 @@ double klobucharGpsDelayM(const KlobucharCoefficients& k, const geodesy::Geodeti
   const double phase = 2.0 * kPi * (local_time - 50400.0) / period;
   double delay_s = 5e-9;
   if (std::abs(phase) < 1.57) delay_s += amplitude * (1.0 - phase * phase / 2.0 + phase * phase * phase * phase / 24.0);
-  return kSpeedOfLight * obliquity * delay_s;
+  return kSpeedOfLightMPerS * obliquity * delay_s;
 }
 
 double klobucharBeidouDelayM(const KlobucharCoefficients& k, const geodesy::Geodetic& receiver, double azimuth_rad,
@@ -58,7 +59,7 @@ double klobucharBeidouDelayM(const KlobucharCoefficients& k, const geodesy::Geod
   if (std::abs(local_time - 50400.0) < period / 4.0) {
     vertical_s += amplitude * std::cos(2.0 * kPi * (local_time - 50400.0) / period);
   }
-  return kSpeedOfLight * vertical_s / std::sqrt(1.0 - ratio_cos * ratio_cos);
+  return kSpeedOfLightMPerS * vertical_s / std::sqrt(1.0 - ratio_cos * ratio_cos);
 }
 
 double saastamoinenZenithHydrostaticDelayM(double pressure_hpa, double latitude_rad, double height_m) {

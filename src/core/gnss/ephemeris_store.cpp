@@ -8,11 +8,24 @@ namespace {
 bool isGalileoInav(const KeplerEphemeris& eph) { return (eph.data_sources & 0x5) != 0; }
 bool isGalileoFnav(const KeplerEphemeris& eph) { return (eph.data_sources & 0x2) != 0 && !isGalileoInav(eph); }
 
-void setReason(std::string* reason, const std::string& text) {
-  if (reason) *reason = text;
+void setRejection(EphemerisRejection* rejection, EphemerisRejection value) {
+  if (rejection) *rejection = value;
 }
 
 }  // namespace
+
+const char* ephemerisRejectionText(EphemerisRejection rejection) {
+  switch (rejection) {
+    case EphemerisRejection::kNone: return "";
+    case EphemerisRejection::kNoEphemeris: return "no ephemeris";
+    case EphemerisRejection::kTooOld: return "ephemeris too old";
+    case EphemerisRejection::kNotYetTransmitted: return "ephemeris not yet transmitted";
+    case EphemerisRejection::kIodeIodcMismatch: return "IODE does not match IODC";
+    case EphemerisRejection::kUnhealthy: return "unhealthy";
+    case EphemerisRejection::kConstellationNotSupported: return "constellation not supported";
+  }
+  return "unknown ephemeris rejection";
+}
 
 EphemerisStore::EphemerisStore(EphemerisSelectionOptions options) : options_(options) {}
 
@@ -71,10 +84,10 @@ double EphemerisStore::maxAgeSeconds(const KeplerEphemeris& eph) const {
 }
 
 const KeplerEphemeris* EphemerisStore::selectKepler(const SatelliteId& satellite, const GnssTime& time,
-                                                    std::string* reason) const {
+                                                    EphemerisRejection* rejection) const {
   const auto found = kepler_.find(satellite);
   if (found == kepler_.end() || found->second.empty()) {
-    setReason(reason, "no ephemeris");
+    setRejection(rejection, EphemerisRejection::kNoEphemeris);
     return nullptr;
   }
   const bool gps_like =
@@ -85,16 +98,16 @@ const KeplerEphemeris* EphemerisStore::selectKepler(const SatelliteId& satellite
   }
   const KeplerEphemeris* best = nullptr;
   double best_age = 0.0;
-  std::string rejection = "ephemeris too old";
+  EphemerisRejection why = EphemerisRejection::kTooOld;
   for (const KeplerEphemeris& eph : found->second) {
     const double age = std::abs(time - eph.toe);
     if (age > maxAgeSeconds(eph)) continue;
     if (options_.require_transmitted && eph.transmission_time > time) {
-      rejection = "ephemeris not yet transmitted";
+      why = EphemerisRejection::kNotYetTransmitted;
       continue;
     }
     if (gps_like && options_.check_gps_iode_iodc && eph.iode != (eph.iodc & 0xFF)) {
-      rejection = "IODE does not match IODC";
+      why = EphemerisRejection::kIodeIodcMismatch;
       continue;
     }
     if (have_inav && !isGalileoInav(eph)) continue;
@@ -106,32 +119,32 @@ const KeplerEphemeris* EphemerisStore::selectKepler(const SatelliteId& satellite
     }
   }
   if (!best) {
-    setReason(reason, rejection);
+    setRejection(rejection, why);
     return nullptr;
   }
   // Health applies to the ephemeris in force: an unhealthy nearest ephemeris is not replaced by an older one.
   if (!options_.allow_unhealthy && best->health != 0) {
-    setReason(reason, "unhealthy");
+    setRejection(rejection, EphemerisRejection::kUnhealthy);
     return nullptr;
   }
   return best;
 }
 
 const GlonassEphemeris* EphemerisStore::selectGlonass(const SatelliteId& satellite, const GnssTime& time,
-                                                      std::string* reason) const {
+                                                      EphemerisRejection* rejection) const {
   const auto found = glonass_.find(satellite);
   if (found == glonass_.end() || found->second.empty()) {
-    setReason(reason, "no ephemeris");
+    setRejection(rejection, EphemerisRejection::kNoEphemeris);
     return nullptr;
   }
   const GlonassEphemeris* best = nullptr;
   double best_age = 0.0;
-  std::string rejection = "ephemeris too old";
+  EphemerisRejection why = EphemerisRejection::kTooOld;
   for (const GlonassEphemeris& eph : found->second) {
     const double age = std::abs(time - eph.reference_time);
     if (age > options_.glonass_max_age_s) continue;
     if (options_.require_transmitted && eph.frame_time > time) {
-      rejection = "ephemeris not yet transmitted";
+      why = EphemerisRejection::kNotYetTransmitted;
       continue;
     }
     if (!best || age < best_age) {
@@ -140,11 +153,11 @@ const GlonassEphemeris* EphemerisStore::selectGlonass(const SatelliteId& satelli
     }
   }
   if (!best) {
-    setReason(reason, rejection);
+    setRejection(rejection, why);
     return nullptr;
   }
   if (!options_.allow_unhealthy && best->health != 0) {
-    setReason(reason, "unhealthy");
+    setRejection(rejection, EphemerisRejection::kUnhealthy);
     return nullptr;
   }
   return best;
@@ -169,11 +182,11 @@ SatelliteEvaluation EphemerisStore::evaluate(const SatelliteId& satellite, const
                                              const std::string& signal_code) const {
   SatelliteEvaluation evaluation;
   if (satellite.constellation == Constellation::kSbas || satellite.constellation == Constellation::kNavic) {
-    evaluation.reason = "constellation not supported";
+    evaluation.rejection = EphemerisRejection::kConstellationNotSupported;
     return evaluation;
   }
   if (satellite.constellation == Constellation::kGlonass) {
-    const GlonassEphemeris* eph = selectGlonass(satellite, time, &evaluation.reason);
+    const GlonassEphemeris* eph = selectGlonass(satellite, time, &evaluation.rejection);
     if (!eph) return evaluation;
     evaluation.state = glonassSatelliteState(*eph, time, options_.glonass_integration_step_s);
     evaluation.group_delay_s = groupDelaySeconds(*eph, signal_code);
@@ -181,15 +194,17 @@ SatelliteEvaluation EphemerisStore::evaluate(const SatelliteId& satellite, const
     evaluation.toe = eph->reference_time;
     evaluation.glonass_frequency_channel = eph->frequency_channel;
     evaluation.valid = true;
+  evaluation.rejection = EphemerisRejection::kNone;
     return evaluation;
   }
-  const KeplerEphemeris* eph = selectKepler(satellite, time, &evaluation.reason);
+  const KeplerEphemeris* eph = selectKepler(satellite, time, &evaluation.rejection);
   if (!eph) return evaluation;
   evaluation.state = keplerSatelliteState(*eph, time);
   evaluation.group_delay_s = groupDelaySeconds(*eph, signal_code);
   evaluation.iode = eph->iode;
   evaluation.toe = eph->toe;
   evaluation.valid = true;
+  evaluation.rejection = EphemerisRejection::kNone;
   return evaluation;
 }
 

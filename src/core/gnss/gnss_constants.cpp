@@ -1,11 +1,13 @@
 #include "rfgo/gnss/gnss_constants.h"
 
+#include "rfgo/common/geodesy.h"
+
 namespace rfgo::gnss {
 
 OrbitConstants orbitConstants(Constellation constellation) {
   switch (constellation) {
     case Constellation::kGalileo:
-      return {3.986004418e14, 7.2921151467e-5};
+      return {3.986004418e14, geodesy::Wgs84::kEarthRotationRateRadPerS};
     case Constellation::kBeidou:
       return {3.986004418e14, 7.2921150e-5};
     case Constellation::kGlonass:
@@ -13,7 +15,7 @@ OrbitConstants orbitConstants(Constellation constellation) {
     case Constellation::kGps:
     case Constellation::kQzss:
     default:
-      return {3.986005e14, 7.2921151467e-5};
+      return {3.986005e14, geodesy::Wgs84::kEarthRotationRateRadPerS};
   }
 }
 

@@ -160,7 +160,7 @@ LeapSecondTable::LeapSecondTable() {
   static constexpr Step kSteps[] = {
       {1981, 7, 1},  {1982, 7, 2},  {1983, 7, 3},  {1985, 7, 4},  {1988, 1, 5},  {1990, 1, 6},
       {1991, 1, 7},  {1992, 7, 8},  {1993, 7, 9},  {1994, 7, 10}, {1996, 1, 11}, {1997, 7, 12},
-      {1999, 1, 13}, {2006, 1, 14}, {2009, 1, 15}, {2012, 7, 16}, {2015, 7, 17}, {2017, 1, 18}};
+      {1999, 1, 13}, {2006, 1, 14}, {2009, 1, 15}, {2012, 7, 16}, {2015, 7, 17}, {2017, 1, kCurrentGpsMinusUtcSeconds}};
   entries_.push_back({std::numeric_limits<std::int64_t>::min(), 0});
   for (const Step& step : kSteps) {
     const std::int64_t utc_scale = (daysFromCivil(step.year, step.month, 1) - kGpsEpochUnixDays) * kSecondsPerDay;

@@ -66,7 +66,7 @@ KeplerResult keplerOrbit(const KeplerEphemeris& eph, double tk) {
       eph.inclination_rad + eph.cis_rad * sin2phi + eph.cic_rad * cos2phi + eph.inclination_rate_rad_per_s * tk;
   const double x_orbit = r * std::cos(u), y_orbit = r * std::sin(u);
 
-  const double toe_of_week_s = eph.toe.toSystemWeekSeconds(ownTimeSystem(eph.satellite.constellation), 18).second;
+  const double toe_of_week_s = eph.toe.toSystemWeekSeconds(ownTimeSystem(eph.satellite.constellation), kCurrentGpsMinusUtcSeconds).second;
   KeplerResult result;
   const double f_relativity = -2.0 * std::sqrt(mu) / (kSpeedOfLightMPerS * kSpeedOfLightMPerS);
   result.terms.eccentric_anomaly = eccentric;

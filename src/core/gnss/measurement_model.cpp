@@ -5,16 +5,28 @@
 
 #include "rfgo/gnss/gnss_constants.h"
 #include "rfgo/gnss/line_of_sight.h"
+#include "rfgo/gnss/observation_model.h"
 
 namespace rfgo::gnss {
 namespace {
 
-const SignalObservation* chooseSignal(const SatelliteObservation& satellite, const std::vector<std::string>& priority) {
-  for (const std::string& code : priority) {
+const SignalObservation* firstWithPseudorange(const SatelliteObservation& satellite,
+                                              const std::vector<std::string>& codes) {
+  for (const std::string& code : codes) {
     const SignalObservation* signal = satellite.findSignal(code);
     if (signal && signal->hasPseudorange()) return signal;
   }
   return nullptr;
+}
+
+/// The signal_priority code with a pseudorange, else (when allowed) the signal_fallback one.
+const SignalObservation* chooseSignal(const SatelliteObservation& satellite, const MeasurementModelOptions& options,
+                                      std::size_t system_index) {
+  if (const SignalObservation* primary = firstWithPseudorange(satellite, options.signal_priority[system_index])) {
+    return primary;
+  }
+  if (!options.allow_signal_fallback) return nullptr;
+  return firstWithPseudorange(satellite, options.signal_fallback[system_index]);
 }
 
 double cn0Factor(double reference_dbhz, double cn0_dbhz) {
@@ -74,13 +86,13 @@ std::vector<PreparedMeasurement> computeSatellites(const ObservationEpoch& epoch
     bool duplicated = false;
     for (const PreparedMeasurement& earlier : measurements) duplicated = duplicated || earlier.satellite == m.satellite;
     if (duplicated) {
-      m.reason = "duplicated observation";
+      m.rejection = MeasurementRejection::kDuplicated;
       measurements.push_back(std::move(m));
       continue;
     }
-    const SignalObservation* signal = chooseSignal(observed, options.signal_priority[system_index]);
+    const SignalObservation* signal = chooseSignal(observed, options, system_index);
     if (!signal) {
-      m.reason = "no pseudorange on a configured signal";
+      m.rejection = MeasurementRejection::kNoSignal;
       measurements.push_back(std::move(m));
       continue;
     }
@@ -97,7 +109,7 @@ std::vector<PreparedMeasurement> computeSatellites(const ObservationEpoch& epoch
     }
     m.frequency_hz = signalFrequencyHz(observed.satellite.constellation, m.signal_code, channel);
     if (m.frequency_hz <= 0.0) {
-      m.reason = "unknown signal frequency";
+      m.rejection = MeasurementRejection::kUnknownFrequency;
       measurements.push_back(std::move(m));
       continue;
     }
@@ -117,18 +129,26 @@ std::vector<PreparedMeasurement> computeSatellites(const ObservationEpoch& epoch
       m.transmit_time = nominal + (-clock_s);
       evaluation = store.evaluate(m.satellite, m.transmit_time, m.signal_code);
     } else {
-      evaluation = store.evaluate(m.satellite, nominal, m.signal_code);  // for the reason
+      evaluation = store.evaluate(m.satellite, nominal, m.signal_code);  // for the rejection
       evaluation.valid = false;
+      if (evaluation.rejection == EphemerisRejection::kNone) evaluation.rejection = EphemerisRejection::kNoEphemeris;
     }
     if (!evaluation.valid) {
-      m.reason = evaluation.reason.empty() ? std::string("no ephemeris") : evaluation.reason;
+      m.rejection = fromEphemerisRejection(evaluation.rejection);
       measurements.push_back(std::move(m));
       continue;
     }
     m.satellite_state = evaluation.state;
     m.group_delay_s = evaluation.group_delay_s;
     m.satellite_clock_s = evaluation.state.clock_offset_s - evaluation.group_delay_s;
+    m.satellite_clock_m = kSpeedOfLightMPerS * m.satellite_clock_s;
+    m.satellite_clock_drift_m_per_s = kSpeedOfLightMPerS * evaluation.state.clock_drift_s_per_s;
     m.iode = evaluation.iode;
+    if (std::isfinite(m.doppler_hz)) {
+      m.range_rate_from_doppler_m_per_s = rangeRateFromDopplerMPerS(m.doppler_hz, m.frequency_hz);
+      m.corrected_range_rate_m_per_s =
+          correctedRangeRateMPerS(m.doppler_hz, m.frequency_hz, evaluation.state.clock_drift_s_per_s);
+    }
     m.satellite_valid = true;
     measurements.push_back(std::move(m));
   }
@@ -141,21 +161,16 @@ void applyReceiverGeometry(const Eigen::Vector3d& receiver_ecef_m, const GnssTim
   const bool known = isKnownReceiverPosition(receiver_ecef_m);
   const geodesy::Geodetic receiver = known ? geodesy::ecefToGeodetic(receiver_ecef_m) : geodesy::Geodetic{};
   const double gps_tow = receive_time.gpsTimeOfWeek();
-  const double bdt_tow = receive_time.toSystemWeekSeconds(TimeSystem::kBeidou, 18).second;
+  const double bdt_tow = receive_time.toSystemWeekSeconds(TimeSystem::kBeidou, kCurrentGpsMinusUtcSeconds).second;
   for (PreparedMeasurement& m : *measurements) {
     if (!m.satellite_valid) {
       m.usable = false;
       continue;
     }
     m.receiver_ecef_m = receiver_ecef_m;
-    const Eigen::Vector3d& satellite_position = m.satellite_state.position_m;
-    const double flight_time_s = (satellite_position - receiver_ecef_m).norm() / kSpeedOfLightMPerS;
-    m.satellite_position_reception_frame_m = rotateForEarthRotation(satellite_position, flight_time_s);
-    m.satellite_velocity_reception_frame_m_per_s =
-        rotateForEarthRotation(m.satellite_state.velocity_m_per_s, flight_time_s);
-    const LineOfSight los = computeLineOfSight(satellite_position, receiver_ecef_m);
-    m.geometric_range_m = (m.satellite_position_reception_frame_m - receiver_ecef_m).norm();
-    m.line_of_sight_ecef = (m.satellite_position_reception_frame_m - receiver_ecef_m).normalized();
+    const LineOfSight los = computeLineOfSight(m.satellite_state.position_m, receiver_ecef_m);
+    m.geometric_range_m = modelledRangeM(m.satellite_state.position_m, receiver_ecef_m, &m.range_gradient_receiver_ecef);
+    m.line_of_sight_ecef = los.unit_vector;
     m.azimuth_rad = los.azimuth_rad;
     m.elevation_rad = los.elevation_rad;
 
@@ -182,13 +197,8 @@ void applyReceiverGeometry(const Eigen::Vector3d& receiver_ecef_m, const GnssTim
     if (known && options.apply_troposphere) {
       m.troposphere_delay_m = saastamoinenSlantDelayM(receiver, m.elevation_rad, options.troposphere);
     }
-    m.corrected_pseudorange_m = m.pseudorange_m + kSpeedOfLightMPerS * m.satellite_clock_s -
-                                m.ionosphere_delay_m - m.troposphere_delay_m;
-    m.corrected_range_rate_m_per_s = kNotAvailable;
-    if (std::isfinite(m.doppler_hz)) {
-      m.corrected_range_rate_m_per_s = -kSpeedOfLightMPerS * m.doppler_hz / m.frequency_hz +
-                                       kSpeedOfLightMPerS * m.satellite_state.clock_drift_s_per_s;
-    }
+    m.corrected_pseudorange_m =
+        correctedPseudorangeM(m.pseudorange_m, m.satellite_clock_s, m.ionosphere_delay_m, m.troposphere_delay_m);
     m.pseudorange_variance_m2 =
         pseudorangeVarianceM2(options.variance, m.satellite.constellation, m.elevation_rad, m.cn0_dbhz,
                               m.satellite_state.ephemeris_variance_m2, ionosphere_reference_delay_m);
@@ -200,13 +210,13 @@ void applyReceiverGeometry(const Eigen::Vector3d& receiver_ecef_m, const GnssTim
     }
 
     m.usable = true;
-    m.reason.clear();
+    m.rejection = MeasurementRejection::kNone;
     if (known && m.elevation_rad < options.elevation_mask_rad) {
       m.usable = false;
-      m.reason = "below elevation mask";
+      m.rejection = MeasurementRejection::kBelowElevationMask;
     } else if (options.minimum_cn0_dbhz > 0.0 && std::isfinite(m.cn0_dbhz) && m.cn0_dbhz < options.minimum_cn0_dbhz) {
       m.usable = false;
-      m.reason = "below C/N0 mask";
+      m.rejection = MeasurementRejection::kBelowCn0Mask;
     }
   }
 }

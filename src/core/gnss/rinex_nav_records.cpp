@@ -81,7 +81,7 @@ GnssTime nearestWeek(GnssTime time, const GnssTime& reference) {
 }
 
 int leapSecondsAtUtc(const RecordContext& context, const CalendarTime& utc) {
-  int table = context.leap_seconds ? context.leap_seconds->gpsMinusUtcAtUtc(utc) : 18;
+  int table = context.leap_seconds ? context.leap_seconds->gpsMinusUtcAtUtc(utc) : kCurrentGpsMinusUtcSeconds;
   if (context.fallback_gps_minus_utc_s >= 0 && !context.leap_seconds) table = context.fallback_gps_minus_utc_s;
   // A header announcing more leap seconds than the built-in table knows is newer than the table.
   if (context.header_gps_minus_utc_s > table) return context.header_gps_minus_utc_s;

@@ -82,7 +82,7 @@ struct RinexObservationWriter::Impl {
   bool header_written = false;
   std::size_t epochs = 0;
   std::size_t not_written = 0;
-  int leap = 18;
+  int leap = kCurrentGpsMinusUtcSeconds;
 
   Impl(std::ostream& output, const RinexObservationHeader& file_header) : stream(output), header(file_header) {
     header.version = 3.04;

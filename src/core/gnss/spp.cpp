@@ -8,7 +8,7 @@
 #include <set>
 
 #include "rfgo/common/geodesy.h"
-#include "rfgo/gnss/line_of_sight.h"
+#include "rfgo/robust/robust_kernels.h"
 
 namespace rfgo::gnss {
 namespace {
@@ -63,9 +63,16 @@ Linearization linearize(const std::vector<PreparedMeasurement>& measurements, co
   return lin;
 }
 
+/// Gauss-Newton weighted least squares. `robust_weights` (per measurement index, may be null: all 1) scale
+/// the inverse variances (IRLS).
 Estimate estimate(std::vector<PreparedMeasurement>* measurements, const GnssTime& time,
                   const IonosphereCoefficients& ionosphere, const SppOptions& options,
-                  const Eigen::Vector3d& initial_position, const std::set<SatelliteId>& excluded) {
+                  const Eigen::Vector3d& initial_position, const std::set<SatelliteId>& excluded,
+                  const std::vector<double>* robust_weights = nullptr) {
+  auto variance_of = [&](std::size_t index) {
+    const double weight = robust_weights ? std::max((*robust_weights)[index], 1e-12) : 1.0;
+    return (*measurements)[index].pseudorange_variance_m2 / weight;
+  };
   Estimate result;
   result.position = initial_position;
   result.clocks.fill(0.0);
@@ -79,7 +86,7 @@ Estimate estimate(std::vector<PreparedMeasurement>* measurements, const GnssTime
     const bool mask_active = last_update_m <= kMaskActivationUpdateM;
     if (!mask_active) {
       for (PreparedMeasurement& m : *measurements) {
-        if (m.satellite_valid && m.reason == "below elevation mask") m.usable = true;
+        if (m.satellite_valid && m.rejection == MeasurementRejection::kBelowElevationMask) m.usable = true;
       }
     } else {
       ++masked_iterations;
@@ -108,10 +115,10 @@ Estimate estimate(std::vector<PreparedMeasurement>* measurements, const GnssTime
     for (int r = 0; r < rows; ++r) {
       const PreparedMeasurement& m = (*measurements)[lin.rows[r]];
       const auto slot = static_cast<std::size_t>(clockConstellation(m.satellite.constellation, options));
-      const double sigma = std::sqrt(m.pseudorange_variance_m2);
+      const double sigma = std::sqrt(variance_of(lin.rows[r]));
       const double predicted = m.geometric_range_m + result.clocks[slot];
       weighted_residual(r) = (m.corrected_pseudorange_m - predicted) / sigma;
-      weighted_design.block<1, 3>(r, 0) = -m.line_of_sight_ecef.transpose() / sigma;
+      weighted_design.block<1, 3>(r, 0) = m.range_gradient_receiver_ecef.transpose() / sigma;
       weighted_design(r, lin.clock_column[slot]) = 1.0 / sigma;
     }
     const Eigen::MatrixXd normal = weighted_design.transpose() * weighted_design;
@@ -155,12 +162,12 @@ Estimate estimate(std::vector<PreparedMeasurement>* measurements, const GnssTime
         const std::size_t index = final_lin.rows[r];
         const PreparedMeasurement& m = (*measurements)[index];
         const auto slot = static_cast<std::size_t>(clockConstellation(m.satellite.constellation, options));
-        const double sigma = std::sqrt(m.pseudorange_variance_m2);
+        const double sigma = std::sqrt(variance_of(index));
         const double residual = m.corrected_pseudorange_m - (m.geometric_range_m + result.clocks[slot]);
         result.residuals[index] = residual;
         result.used_flags[index] = true;
-        result.weighted_sum_squares += residual * residual / m.pseudorange_variance_m2;
-        design.block<1, 3>(r, 0) = -m.line_of_sight_ecef.transpose() / sigma;
+        result.weighted_sum_squares += residual * residual / variance_of(index);
+        design.block<1, 3>(r, 0) = m.range_gradient_receiver_ecef.transpose() / sigma;
         design(r, final_lin.clock_column[slot]) = 1.0 / sigma;
       }
       result.covariance = (design.transpose() * design).ldlt().solve(
@@ -251,6 +258,16 @@ SppOptions SppOptions::rtklibCompatible() {
   options.measurement.fallback_gps_klobuchar = broadcastKlobucharFallback();
   options.measurement.troposphere.zero_outside_heights = true;
   options.measurement.variance.doppler_std_hz = 1.0;
+  options.measurement.rtklib_compatible_sagnac_rate = true;
+  options.enable_raim_fde = false;  // rnx2rtkp's default: plain weighted least squares
+  options.irls_kernel = SppRobustKernel::kNone;
+  return options;
+}
+
+SppOptions SppOptions::plainWls() {
+  SppOptions options;
+  options.enable_raim_fde = false;
+  options.irls_kernel = SppRobustKernel::kNone;
   return options;
 }
 
@@ -287,6 +304,28 @@ SppSolution solveSppFromSatellites(std::vector<PreparedMeasurement> measurements
       if (!best.valid) break;
     }
   }
+  // IRLS: re-solve with the kernel's weight rho'(u^2) of each whitened residual u at the previous solution.
+  std::vector<double> robust_weights(measurements.size(), 1.0);
+  if (best.valid && options.irls_kernel != SppRobustKernel::kNone) {
+    for (int iteration = 0; iteration < options.irls_iterations; ++iteration) {
+      for (std::size_t i = 0; i < measurements.size(); ++i) {
+        if (!best.used_flags[i]) continue;
+        const double squared = best.residuals[i] * best.residuals[i] / measurements[i].pseudorange_variance_m2;
+        double rho[3];
+        if (options.irls_kernel == SppRobustKernel::kHuber) {
+          robust::evaluateHuber(squared, options.irls_threshold, rho);
+        } else {
+          robust::evaluateCauchy(squared, options.irls_threshold, rho);
+        }
+        robust_weights[i] = rho[1];
+      }
+      const Estimate next = estimate(&measurements, time, ionosphere, options, best.position, excluded, &robust_weights);
+      if (!next.valid) break;
+      const double moved_m = (next.position - best.position).norm();
+      best = next;
+      if (moved_m < options.irls_convergence_m) break;
+    }
+  }
   // Leave the measurements linearized at the reported solution.
   if (best.valid) applyReceiverGeometry(best.position, time, ionosphere, options.measurement, &measurements);
 
@@ -308,6 +347,7 @@ SppSolution solveSppFromSatellites(std::vector<PreparedMeasurement> measurements
     residual.cn0_dbhz = m.cn0_dbhz;
     residual.excluded_by_raim = excluded.count(m.satellite) > 0;
     residual.used = best.valid && best.used_flags[i];
+    residual.robust_weight = residual.used ? robust_weights[i] : 0.0;
     residual.residual_m = residual.used ? best.residuals[i] : kNaN;
     if (!residual.used && best.valid && m.satellite_valid) {
       // Unused but computable (masked, RAIM-excluded): its residual at the solution, for diagnostics.
@@ -317,7 +357,10 @@ SppSolution solveSppFromSatellites(std::vector<PreparedMeasurement> measurements
                              best.clock_constellations.end();
       if (has_clock) residual.residual_m = m.corrected_pseudorange_m - (m.geometric_range_m + clock);
     }
-    residual.reason = residual.used ? std::string() : residual.excluded_by_raim ? std::string("excluded by RAIM") : m.reason;
+    residual.rejection = residual.used               ? MeasurementRejection::kNone
+                         : residual.excluded_by_raim ? MeasurementRejection::kExcludedByFaultDetection
+                                                     : m.rejection;
+    residual.reason = measurementRejectionText(residual.rejection);
     solution.satellites.push_back(residual);
   }
   if (!best.valid) return solution;
@@ -340,7 +383,11 @@ SppSolution solveSppFromSatellites(std::vector<PreparedMeasurement> measurements
   }
   solution.dop = computeDop(measurements, best.used_flags, best.position,
                             static_cast<int>(best.clock_constellations.size()), clock_index);
-  if (options.solve_velocity) solveVelocity(measurements, &solution);
+  if (options.solve_velocity) {
+    solveVelocity(measurements, &solution,
+                  options.measurement.rtklib_compatible_sagnac_rate ? SagnacRateForm::kRtklib243
+                                                                    : SagnacRateForm::kTimeDerivative);
+  }
   return solution;
 }
 

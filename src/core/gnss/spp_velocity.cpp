@@ -1,22 +1,21 @@
-// Doppler velocity and receiver clock drift by weighted least squares.
+// Doppler velocity and receiver clock drift by weighted least squares on observation_model.h's range rate.
 #include <Eigen/Dense>
 
 #include <cmath>
 
-#include "rfgo/common/geodesy.h"
-#include "rfgo/gnss/line_of_sight.h"
+#include "rfgo/gnss/observation_model.h"
 #include "rfgo/gnss/spp.h"
 
 namespace rfgo::gnss {
 
-void solveVelocity(const std::vector<PreparedMeasurement>& measurements, SppSolution* solution) {
-  constexpr double kOmegaOverC = geodesy::Wgs84::kEarthRotationRateRadPerS / 299792458.0;
+void solveVelocity(const std::vector<PreparedMeasurement>& measurements, SppSolution* solution,
+                   SagnacRateForm sagnac_rate_form) {
   solution->velocity_valid = false;
   solution->dopplers_used = 0;
   const Eigen::Vector3d receiver = solution->position_ecef_m;
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < measurements.size() && i < solution->satellites.size(); ++i) {
-    if (solution->satellites[i].used && std::isfinite(measurements[i].corrected_range_rate_m_per_s)) rows.push_back(i);
+    if (solution->satellites[i].used && measurements[i].hasRangeRate()) rows.push_back(i);
   }
   if (rows.size() < 4) {
     solution->velocity_failure_reason = "only " + std::to_string(rows.size()) + " Doppler measurements";
@@ -27,18 +26,15 @@ void solveVelocity(const std::vector<PreparedMeasurement>& measurements, SppSolu
   Eigen::VectorXd residual(n);
   for (int r = 0; r < n; ++r) {
     const PreparedMeasurement& m = measurements[rows[r]];
-    const Eigen::Vector3d& sat = m.satellite_state.position_m;
-    const Eigen::Vector3d& sat_velocity = m.satellite_state.velocity_m_per_s;
-    const Eigen::Vector3d unit = (sat - receiver).normalized();
     const double sigma = std::sqrt(m.range_rate_variance_m2_per_s2);
-    // rate = e.(v_s - v_r) + w/c (vy_s x_r + y_s vx_r - vx_s y_r - x_s vy_r) + drift
-    const double predicted_static = rangeRateMPerS(sat, sat_velocity, receiver, Eigen::Vector3d::Zero());
-    Eigen::Vector3d gradient = -unit;
-    gradient.x() += kOmegaOverC * sat.y();
-    gradient.y() -= kOmegaOverC * sat.x();
-    design.block<1, 3>(r, 0) = gradient.transpose() / sigma;
+    // The range rate is linear in the receiver velocity: rate(v) = rate(0) + gradient . v.
+    Eigen::Vector3d gradient_velocity;
+    const double rate_at_rest =
+        modelledRangeRateMPerS(m.satellite_state.position_m, m.satellite_state.velocity_m_per_s, receiver,
+                               Eigen::Vector3d::Zero(), nullptr, &gradient_velocity, sagnac_rate_form);
+    design.block<1, 3>(r, 0) = gradient_velocity.transpose() / sigma;
     design(r, 3) = 1.0 / sigma;
-    residual(r) = (m.corrected_range_rate_m_per_s - predicted_static) / sigma;
+    residual(r) = (m.corrected_range_rate_m_per_s - rate_at_rest) / sigma;
   }
   const Eigen::Matrix4d normal = design.transpose() * design;
   const Eigen::LDLT<Eigen::Matrix4d> factor(normal);

@@ -9,6 +9,7 @@
 #include "rfgo/gnss/atmosphere.h"
 #include "rfgo/gnss/gnss_constants.h"
 #include "rfgo/gnss/line_of_sight.h"
+#include "rfgo/gnss/observation_model.h"
 
 namespace rfgo::sim {
 namespace {
@@ -58,7 +59,7 @@ double ionosphereModel(const gnss::EphemerisStore& store, const gnss::SatelliteI
                        const geodesy::Geodetic& receiver, double azimuth, double elevation, const gnss::GnssTime& time) {
   const gnss::IonosphereCoefficients& iono = store.ionosphere();
   if (satellite.constellation == Constellation::kBeidou && iono.beidou.valid) {
-    const double bdt_tow = time.toSystemWeekSeconds(gnss::TimeSystem::kBeidou, 18).second;
+    const double bdt_tow = time.toSystemWeekSeconds(gnss::TimeSystem::kBeidou, gnss::kCurrentGpsMinusUtcSeconds).second;
     const double ratio = gnss::kBeidouB1iFrequencyHz / frequency_hz;
     return gnss::klobucharBeidouDelayM(iono.beidou, receiver, azimuth, elevation, bdt_tow) * ratio * ratio;
   }
@@ -88,18 +89,18 @@ EpochGeometry epochGeometry(const Route& route, const gnss::EphemerisStore& stor
     for (int iteration = 0; iteration < 4; ++iteration) {
       evaluation = store.evaluate(satellite, reception - flight_s, g.code);
       if (!evaluation.valid) break;
-      flight_s = (gnss::rotateForEarthRotation(evaluation.state.position_m, flight_s) - receiver).norm() / kC;
+      flight_s = gnss::signalFlightTimeS(evaluation.state.position_m, receiver);
     }
     if (!evaluation.valid) continue;
     g.position_m = evaluation.state.position_m;
     g.velocity_m_per_s = evaluation.state.velocity_m_per_s;
     const gnss::LineOfSight line = gnss::computeLineOfSight(g.position_m, receiver);
     if (line.elevation_rad < mask_rad) continue;
-    g.range_m = line.range_m;
+    g.range_m = gnss::modelledRangeM(g.position_m, receiver);
     g.azimuth_rad = line.azimuth_rad;
     g.elevation_rad = line.elevation_rad;
-    g.range_rate_m_per_s =
-        gnss::rangeRateMPerS(g.position_m, g.velocity_m_per_s, receiver, geometry.vehicle.velocity_ecef_m_per_s);
+    g.range_rate_m_per_s = gnss::modelledRangeRateMPerS(g.position_m, g.velocity_m_per_s, receiver,
+                                                        geometry.vehicle.velocity_ecef_m_per_s);
     g.satellite_clock_m = kC * (evaluation.state.clock_offset_s - evaluation.group_delay_s);
     g.satellite_clock_drift_m_per_s = kC * evaluation.state.clock_drift_s_per_s;
     g.ionosphere_model_m = ionosphereModel(store, satellite, g.frequency_hz, geometry.vehicle.geodetic, g.azimuth_rad,
@@ -296,8 +297,8 @@ GnssSimulation simulateGnss(const Route& route, const gnss::EphemerisStore& stor
         const Eigen::Vector3d mirror = vehicle.position_ecef_m + 2.0 * c.reflecting_wall_distance_m * towards_wall;
         const Eigen::Vector3d velocity = vehicle.velocity_ecef_m_per_s;
         const Eigen::Vector3d mirror_velocity = velocity - 2.0 * velocity.dot(towards_wall) * towards_wall;
-        o.nlos_delay_m = gnss::computeLineOfSight(g.position_m, mirror).range_m - g.range_m;
-        o.range_rate_m_per_s = gnss::rangeRateMPerS(g.position_m, g.velocity_m_per_s, mirror, mirror_velocity);
+        o.nlos_delay_m = gnss::modelledRangeM(g.position_m, mirror) - g.range_m;
+        o.range_rate_m_per_s = gnss::modelledRangeRateMPerS(g.position_m, g.velocity_m_per_s, mirror, mirror_velocity);
       }
       o.satellite_clock_m = g.satellite_clock_m;
       o.ionosphere_model_m = g.ionosphere_model_m;
@@ -314,7 +315,7 @@ GnssSimulation simulateGnss(const Route& route, const gnss::EphemerisStore& stor
                         o.troposphere_m + o.ephemeris_error_m + o.multipath_m + o.noise_m;
       const double measured_rate =
           o.range_rate_m_per_s + epoch.clock_drift_m_per_s - g.satellite_clock_drift_m_per_s;
-      o.doppler_hz = -measured_rate * g.frequency_hz / kC + o.doppler_noise_hz;
+      o.doppler_hz = gnss::dopplerFromRangeRateHz(measured_rate, g.frequency_hz) + o.doppler_noise_hz;
       ++received;
       if (o.path == SignalPath::kNonLineOfSight) ++nlos;
       epoch.observations.push_back(o);

@@ -49,7 +49,7 @@ gnss::NavigationData nominalConstellation(const gnss::GnssTime& start, const gns
   constexpr double kDegree = geodesy::kPi / 180.0;
 
   gnss::NavigationData navigation;
-  navigation.gps_minus_utc_leap_seconds = 18;
+  navigation.gps_minus_utc_leap_seconds = gnss::kCurrentGpsMinusUtcSeconds;
   navigation.ionosphere.gps = gnss::broadcastKlobucharFallback();
   navigation.ionosphere.beidou = gnss::broadcastKlobucharFallback();
 
@@ -57,8 +57,8 @@ gnss::NavigationData nominalConstellation(const gnss::GnssTime& start, const gns
     const int total = static_cast<int>(pattern.prns.size());
     const int per_plane = total / pattern.planes;
     // Issue times: multiples of the interval in the constellation's own time scale, covering the span.
-    const auto [start_week, start_sow] = start.toSystemWeekSeconds(pattern.time_system, 18);
-    const gnss::GnssTime week_start = gnss::GnssTime::fromSystemWeekSeconds(pattern.time_system, start_week, 0.0, 18);
+    const auto [start_week, start_sow] = start.toSystemWeekSeconds(pattern.time_system, gnss::kCurrentGpsMinusUtcSeconds);
+    const gnss::GnssTime week_start = gnss::GnssTime::fromSystemWeekSeconds(pattern.time_system, start_week, 0.0, gnss::kCurrentGpsMinusUtcSeconds);
     const double first_issue_sow = std::floor(start_sow / options.issue_interval_s) * options.issue_interval_s;
     for (int index = 0; index < total; ++index) {
       const int plane = index / per_plane;

@@ -104,7 +104,7 @@ void writeDataset(const Scenario& scenario, const Dataset& dataset, const std::s
   header.antenna_type = "RFGO SIMULATED";
   header.approximate_position_m = dataset.route.trajectory.state(scenario.route.start_time_s).position_ecef_m;
   header.interval_s = 1.0 / scenario.gnss.rate_hz;
-  header.leap_seconds = 18;
+  header.leap_seconds = gnss::kCurrentGpsMinusUtcSeconds;
   header.comments = {"SIMULATED by rfgo_sim, scenario " + scenario.name, "truth: ground_truth.csv, gnss_truth.csv"};
   for (const gnss::Constellation c : scenario.gnss.constellations) {
     const std::string code = simulatedSignalCode(c);

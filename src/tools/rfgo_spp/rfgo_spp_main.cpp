@@ -1,15 +1,19 @@
 // rfgo_spp: single-point positioning of a RINEX observation file with broadcast ephemerides, written as an
 // RTKLIB .pos file.
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "rfgo/common/geodesy.h"
+#include "rfgo/estimator/config_loader.h"
 #include "rfgo/eval/rtklib_pos.h"
+#include "rfgo/gnss/gnss_constants.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/rinex_nav_reader.h"
 #include "rfgo/gnss/rinex_obs_reader.h"
@@ -20,12 +24,30 @@ namespace {
 void printUsage() {
   std::cerr << "usage: rfgo_spp OBS NAV [NAV...] -o OUT.pos [options]\n"
                "  -o FILE            output RTKLIB .pos file (required)\n"
-               "  -m, --elevation-mask DEG   elevation mask [10]\n"
-               "  -s, --systems LIST constellations to use, letters of G R E C J (e.g. GC, GE) [GREJC]\n"
-               "  --raim             enable RAIM fault detection and exclusion\n"
-               "  --rtklib-compatible  RTKLIB 2.4.3 settings: GPS Klobuchar for all, no C/N0 weighting\n"
+               "  --config FILE      rfgo YAML configuration (the estimator's; its gnss section sets signals,\n"
+               "                     masks, corrections, variances and RAIM); the flags below override it\n"
+               "  -m, --elevation-mask DEG   elevation mask, 0..90 [10, or the file's]\n"
+               "  -s, --systems LIST constellations to use, letters of G R E C J (e.g. GC, GE) [GREJC, or the file's]\n"
+               "  --raim             robust fix: RAIM fault detection and exclusion [default]\n"
+               "  --plain            plain weighted least squares, no fault exclusion (the paper's baseline)\n"
+               "  --irls KERNEL      iteratively reweighted least squares with huber, cauchy or none\n"
+               "  --irls-threshold A kernel scale in whitened residuals, > 0\n"
+               "  --signal-fallback  use other bands (L2, L5, ...) when a satellite has no L1-band pseudorange\n"
+               "  --rtklib-compatible  RTKLIB 2.4.3 settings (plain WLS, GPS Klobuchar for all, no C/N0 weighting,\n"
+               "                     RTKLIB's Sagnac range-rate sign); not with --config\n"
                "  --no-iono / --no-tropo   disable the Klobuchar / Saastamoinen corrections\n"
                "  -q, --quiet        no progress indicator\n";
+}
+
+/// A whole decimal number in [minimum, maximum], or nothing.
+std::optional<double> parseNumber(const std::string& text, double minimum, double maximum) {
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (errno != 0 || end != text.c_str() + text.size() || !std::isfinite(value)) return std::nullopt;
+  if (value < minimum || value > maximum) return std::nullopt;
+  return value;
 }
 
 }  // namespace
@@ -34,10 +56,13 @@ int main(int argc, char** argv) {
   using namespace rfgo;
   using namespace rfgo::gnss;
   std::vector<std::string> inputs;
-  std::string output_path;
-  double mask_deg = 10.0;
-  std::string systems = "GREJC";
-  bool raim = false, rtklib = false, quiet = false, no_iono = false, no_tropo = false;
+  std::string output_path, config_path;
+  std::optional<double> mask_deg;
+  std::optional<std::string> systems;
+  std::optional<bool> raim;
+  std::optional<SppRobustKernel> irls_kernel;
+  std::optional<double> irls_threshold;
+  bool rtklib = false, quiet = false, no_iono = false, no_tropo = false, signal_fallback = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -48,9 +73,40 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "-o") output_path = value();
-    else if (arg == "-m" || arg == "--elevation-mask") mask_deg = std::atof(value().c_str());
+    else if (arg == "--config") config_path = value();
+    else if (arg == "-m" || arg == "--elevation-mask") {
+      const std::string text = value();
+      mask_deg = parseNumber(text, 0.0, 90.0);
+      if (!mask_deg) {
+        std::cerr << "rfgo_spp: " << arg << " '" << text << "' is not an elevation in degrees from 0 to 90\n";
+        return 2;
+      }
+    }
     else if (arg == "-s" || arg == "--systems") systems = value();
     else if (arg == "--raim") raim = true;
+    else if (arg == "--plain") {
+      raim = false;
+      irls_kernel = SppRobustKernel::kNone;
+    }
+    else if (arg == "--irls") {
+      const std::string text = value();
+      if (text == "huber") irls_kernel = SppRobustKernel::kHuber;
+      else if (text == "cauchy") irls_kernel = SppRobustKernel::kCauchy;
+      else if (text == "none") irls_kernel = SppRobustKernel::kNone;
+      else {
+        std::cerr << "rfgo_spp: --irls '" << text << "' is not huber, cauchy or none\n";
+        return 2;
+      }
+    }
+    else if (arg == "--irls-threshold") {
+      const std::string text = value();
+      irls_threshold = parseNumber(text, 1e-6, 1e6);
+      if (!irls_threshold) {
+        std::cerr << "rfgo_spp: --irls-threshold '" << text << "' is not a positive number\n";
+        return 2;
+      }
+    }
+    else if (arg == "--signal-fallback") signal_fallback = true;
     else if (arg == "--rtklib-compatible") rtklib = true;
     else if (arg == "--no-iono") no_iono = true;
     else if (arg == "--no-tropo") no_tropo = true;
@@ -63,23 +119,53 @@ int main(int argc, char** argv) {
     printUsage();
     return 2;
   }
+  if (rtklib && !config_path.empty()) {
+    std::cerr << "rfgo_spp: --rtklib-compatible and --config exclude each other (the RTKLIB settings replace the "
+                 "model options)\n";
+    return 2;
+  }
 
   SppOptions options = rtklib ? SppOptions::rtklibCompatible() : SppOptions();
-  options.enable_raim_fde = raim;
+  if (!config_path.empty()) {
+    try {
+      options = estimator::loadEstimatorOptions(config_path).spp;
+    } catch (const std::exception& error) {
+      std::cerr << "rfgo_spp: " << error.what() << "\n";
+      return 1;
+    }
+  }
+  if (raim) options.enable_raim_fde = *raim;
+  if (irls_kernel) options.irls_kernel = *irls_kernel;
+  if (irls_threshold) options.irls_threshold = *irls_threshold;
   // Without broadcast coefficients in the nav files, fall back to RTKLIB's default Klobuchar set.
-  options.measurement.fallback_gps_klobuchar = broadcastKlobucharFallback();
-  options.measurement.elevation_mask_rad = geodesy::degToRad(mask_deg);
-  options.measurement.apply_ionosphere = !no_iono;
-  options.measurement.apply_troposphere = !no_tropo;
-  options.measurement.enabled_constellations.fill(false);
-  for (char letter : systems) {
-    const auto constellation = constellationFromLetter(letter);
-    if (!constellation || letter == ' ') {
-      std::cerr << "rfgo_spp: unknown system letter '" << letter << "'\n";
+  if (!options.measurement.fallback_gps_klobuchar.valid) {
+    options.measurement.fallback_gps_klobuchar = broadcastKlobucharFallback();
+  }
+  if (mask_deg) options.measurement.elevation_mask_rad = geodesy::degToRad(*mask_deg);
+  if (no_iono) options.measurement.apply_ionosphere = false;
+  if (no_tropo) options.measurement.apply_troposphere = false;
+  if (signal_fallback) options.measurement.allow_signal_fallback = true;
+  if (!systems && config_path.empty()) systems = "GREJC";
+  if (systems) {
+    if (systems->empty()) {
+      std::cerr << "rfgo_spp: --systems needs at least one letter\n";
       return 2;
     }
-    options.measurement.enabled_constellations[static_cast<std::size_t>(*constellation)] = true;
+    options.measurement.enabled_constellations.fill(false);
+    for (char letter : *systems) {
+      const auto constellation = constellationFromLetter(letter);
+      if (!constellation || letter == ' ') {
+        std::cerr << "rfgo_spp: unknown system letter '" << letter << "'\n";
+        return 2;
+      }
+      options.measurement.enabled_constellations[static_cast<std::size_t>(*constellation)] = true;
+    }
   }
+  std::string system_letters;
+  for (int c = 0; c < kConstellationCount; ++c) {
+    if (options.measurement.enabled_constellations[c]) system_letters += constellationLetter(static_cast<Constellation>(c));
+  }
+  const double used_mask_deg = geodesy::radToDeg(options.measurement.elevation_mask_rad);
 
   EphemerisStore store;
   try {
@@ -107,8 +193,14 @@ int main(int argc, char** argv) {
     RinexObservationReader reader(inputs[0]);
     std::vector<std::string> comments = {"program   : rfgo_spp", "inp file  : " + inputs[0]};
     for (std::size_t i = 1; i < inputs.size(); ++i) comments.push_back("inp file  : " + inputs[i]);
-    comments.push_back(std::string("options   : elevation mask ") + std::to_string(mask_deg) + " deg, systems " + systems +
-                       (raim ? ", RAIM FDE" : "") + (rtklib ? ", RTKLIB-compatible" : ""));
+    comments.push_back(std::string("options   : elevation mask ") + std::to_string(used_mask_deg) + " deg, systems " +
+                       system_letters + (options.enable_raim_fde ? ", RAIM FDE" : "") +
+                       (options.irls_kernel == SppRobustKernel::kHuber    ? ", IRLS Huber " + std::to_string(options.irls_threshold)
+                        : options.irls_kernel == SppRobustKernel::kCauchy ? ", IRLS Cauchy " + std::to_string(options.irls_threshold)
+                                                                          : "") +
+                       (!options.enable_raim_fde && options.irls_kernel == SppRobustKernel::kNone ? ", plain WLS" : "") +
+                       (options.measurement.allow_signal_fallback ? ", signal fallback" : "") +
+                       (rtklib ? ", RTKLIB-compatible" : "") + (config_path.empty() ? "" : ", config " + config_path));
     comments.push_back("(lat/lon/height=WGS84/ellipsoidal,Q=5:single,ns=# of satellites used)");
     eval::writeRtklibPosHeader(out, comments);
     ObservationEpoch epoch;
@@ -129,7 +221,7 @@ int main(int argc, char** argv) {
         if (!std::isfinite(clock_m)) {
           clock_m = solution.receiver_clock_m[static_cast<std::size_t>(solution.clock_constellations.front())];
         }
-        const GnssTime solution_time = epoch.time + (-clock_m / 299792458.0);
+        const GnssTime solution_time = epoch.time + (-clock_m / kSpeedOfLightMPerS);
         eval::writeRtklibPosRecord(
             out, eval::makeRtklibPosRecord(solution_time, geodesy::radToDeg(geodetic.latitude_rad),
                                            geodesy::radToDeg(geodetic.longitude_rad), geodetic.height_m,

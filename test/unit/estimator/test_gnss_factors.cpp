@@ -8,7 +8,7 @@
 #include "rfgo/estimator/clock_factors.h"
 #include "rfgo/estimator/doppler_factor.h"
 #include "rfgo/estimator/pseudorange_factor.h"
-#include "rfgo/estimator/receiver_geometry.h"
+#include "rfgo/gnss/observation_model.h"
 
 namespace rfgo::estimator {
 namespace {
@@ -24,28 +24,9 @@ GnssMeasurement makeMeasurement() {
   measurement.satellite = {gnss::Constellation::kGps, 5};
   measurement.satellite_position_ecef_m = {-12611434.0, 13413103.0, 19924586.0};
   measurement.satellite_velocity_ecef_m_per_s = {-1712.0, -2054.0, 290.0};
-  measurement.satellite_clock_bias_m = 35.2;
-  measurement.satellite_clock_drift_m_per_s = 0.002;
-  measurement.ionosphere_delay_m = 4.1;
-  measurement.troposphere_delay_m = 2.7;
   measurement.pseudorange_sigma_m = 2.5;
   measurement.range_rate_sigma_m_per_s = 0.3;
   return measurement;
-}
-
-TEST(ReceiverGeometry, SagnacTermMatchesTheRotatedSatelliteRange) {
-  // Independent form: rotate the satellite by omega_e * tau about z, then take the plain distance.
-  const Eigen::Vector3d satellite(-12611434.0, 13413103.0, 19924586.0);
-  const Eigen::Vector3d receiver = tstFrame().originEcef();
-  double range = (satellite - receiver).norm();
-  for (int i = 0; i < 5; ++i) {
-    const double angle = kEarthRotationRateRadPerS * range / kSpeedOfLightMPerS;
-    const Eigen::Vector3d rotated = Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitZ()) * satellite;
-    range = (rotated - receiver).norm();
-  }
-  EXPECT_NEAR(sagnacCorrectedRange(satellite, receiver), range, 2e-4);
-  // The Sagnac term itself is tens of metres at most: check it is there and has the right size.
-  EXPECT_GT(std::abs(sagnacCorrectedRange(satellite, receiver) - (satellite - receiver).norm()), 1.0);
 }
 
 TEST(PseudorangeFactor, ResidualIsMeasuredMinusPredicted) {
@@ -55,18 +36,23 @@ TEST(PseudorangeFactor, ResidualIsMeasuredMinusPredicted) {
   const Eigen::Vector3d lever_arm(0.3, -0.1, 1.2);
   const double clock_bias_m = 1234.5;
   const Eigen::Vector3d antenna_ecef = tstFrame().enuToEcef(position_enu + orientation * lever_arm);
-  const double true_range = sagnacCorrectedRange(measurement.satellite_position_ecef_m, antenna_ecef);
-  // A pseudorange with a 7 m error relative to the model.
-  measurement.pseudorange_m = true_range + clock_bias_m - measurement.satellite_clock_bias_m +
-                              measurement.ionosphere_delay_m + measurement.troposphere_delay_m + 7.0;
+  // Independent range: the satellite rotated by Omega_e tau about z (the exact Sagnac form), plain distance.
+  double true_range = (measurement.satellite_position_ecef_m - antenna_ecef).norm();
+  for (int i = 0; i < 5; ++i) {
+    const double angle = 7.2921151467e-5 * true_range / 299792458.0;
+    const Eigen::Vector3d rotated = Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitZ()) * measurement.satellite_position_ecef_m;
+    true_range = (rotated - antenna_ecef).norm();
+  }
+  // A corrected pseudorange with a 7 m error relative to the model.
+  measurement.corrected_pseudorange_m = true_range + clock_bias_m + 7.0;
   const PseudorangeFactor factor(measurement, tstFrame(), lever_arm);
   const double q[4] = {orientation.x(), orientation.y(), orientation.z(), orientation.w()};
-  EXPECT_NEAR(factor.residualMetres(position_enu.data(), q, &clock_bias_m), 7.0, 1e-6);
+  EXPECT_NEAR(factor.residualMetres(position_enu.data(), q, &clock_bias_m), 7.0, 1e-3);  // first-order Sagnac
 }
 
 TEST(PseudorangeFactor, JacobiansMatchNumericalDifferentiation) {
   GnssMeasurement measurement = makeMeasurement();
-  measurement.pseudorange_m = 22345678.9;
+  measurement.corrected_pseudorange_m = 22345678.9;
   const PseudorangeFactor factor(measurement, tstFrame(), Eigen::Vector3d(0.4, 0.2, 1.1));
   const Eigen::Quaterniond orientation = Eigen::Quaterniond(0.9, 0.1, -0.2, 0.35).normalized();
   std::vector<test::RowMajorMatrix> numeric;
@@ -86,21 +72,18 @@ TEST(DopplerFactor, ResidualAndJacobians) {
   const double drift = -55.0;
   const Eigen::Vector3d receiver_ecef = tstFrame().enuToEcef(position_enu);
   const Eigen::Vector3d velocity_ecef = tstFrame().rotateEnuToEcef(velocity_enu);
-  const double rate = sagnacCorrectedRangeRate(measurement.satellite_position_ecef_m,
-                                               measurement.satellite_velocity_ecef_m_per_s, receiver_ecef, velocity_ecef);
-  measurement.range_rate_m_per_s = rate + drift - measurement.satellite_clock_drift_m_per_s - 0.4;
+  // The factor's prediction is the time derivative of the observation model's range (checked against a
+  // finite difference in test_observation_model.cpp); here, a closed form written out independently.
+  const Eigen::Vector3d& s = measurement.satellite_position_ecef_m;
+  const Eigen::Vector3d& sv = measurement.satellite_velocity_ecef_m_per_s;
+  const Eigen::Vector3d& r = receiver_ecef;
+  const Eigen::Vector3d& rv = velocity_ecef;
+  const double omega_over_c = 7.2921151467e-5 / 299792458.0;
+  const double rate = (s - r).normalized().dot(sv - rv) +
+                      omega_over_c * (sv.x() * r.y() + s.x() * rv.y() - sv.y() * r.x() - s.y() * rv.x());
+  measurement.corrected_range_rate_m_per_s = rate + drift - 0.4;
   const DopplerFactor factor(measurement, tstFrame());
   EXPECT_NEAR(factor.residualMetresPerSecond(position_enu.data(), velocity_enu.data(), &drift), -0.4, 1e-9);
-
-  // The analytic rate equals the numerical time derivative of the Sagnac-corrected range.
-  const double step_s = 1e-3;
-  const double numeric_rate =
-      (sagnacCorrectedRange(measurement.satellite_position_ecef_m + step_s * measurement.satellite_velocity_ecef_m_per_s,
-                            receiver_ecef + step_s * velocity_ecef) -
-       sagnacCorrectedRange(measurement.satellite_position_ecef_m - step_s * measurement.satellite_velocity_ecef_m_per_s,
-                            receiver_ecef - step_s * velocity_ecef)) /
-      (2 * step_s);
-  EXPECT_NEAR(rate, numeric_rate, 1e-6);
 
   std::vector<test::RowMajorMatrix> numeric;
   const auto analytic = test::compareJacobians(factor, {{5.0, 8.0, -1.0}, {9.0, -4.0, 0.2}, {drift}}, &numeric, 1e-3);

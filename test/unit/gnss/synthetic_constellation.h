@@ -1,6 +1,8 @@
 #pragma once
 // Test helper: hand-constructed broadcast ephemerides and exactly simulated observations, so that the
-// measurement model and SPP can be checked against a known truth.
+// measurement model and SPP can be checked against a known truth. The simulation does not call the
+// observation model it is meant to check: the range is the exact light-time solution in the rotating frame
+// (the satellite rotated by Omega_e tau), and the Doppler the central difference of that range over time.
 #include <Eigen/Core>
 
 #include <cmath>
@@ -71,6 +73,48 @@ inline std::string simulatedCode(Constellation constellation) {
   return constellation == Constellation::kBeidou ? "2I" : "1C";
 }
 
+/// A satellite position of the Earth-fixed frame at transmission, seen in the frame at reception: rotated by
+/// Omega_e tau about z (the exact form of the Sagnac effect).
+inline Eigen::Vector3d rotatedIntoReceptionFrame(const Eigen::Vector3d& position_m, double flight_time_s) {
+  const double angle = 7.2921151467e-5 * flight_time_s;
+  return Eigen::Vector3d(std::cos(angle) * position_m.x() + std::sin(angle) * position_m.y(),
+                         -std::sin(angle) * position_m.x() + std::cos(angle) * position_m.y(), position_m.z());
+}
+
+/// Exact range [m] in the reception frame with the light-time iteration, receiver at `receiver_m` at `time`.
+inline double exactRangeM(const EphemerisStore& store, const SatelliteId& id, const std::string& code,
+                          const GnssTime& time, const Eigen::Vector3d& receiver_m, double* flight_time_s,
+                          SatelliteEvaluation* evaluation) {
+  double tau = 0.07;
+  for (int i = 0; i < 10; ++i) {
+    *evaluation = store.evaluate(id, time + (-tau), code);
+    tau = (rotatedIntoReceptionFrame(evaluation->state.position_m, tau) - receiver_m).norm() / 299792458.0;
+  }
+  *flight_time_s = tau;
+  return tau * 299792458.0;
+}
+
+/// Range rate [m/s] as the central difference over time of the exact range: at t +- h the satellite position
+/// propagated along its orbit (to t +- h - tau, the flight time held at its value at the epoch: the range-rate
+/// model neglects the light-time rate, see observation_model.h), the receiver moved at its velocity, and the
+/// satellite rotated by Omega_e times the flight time of that geometry.
+inline double differencedRangeRateMPerS(const EphemerisStore& store, const SatelliteId& id, const std::string& code,
+                                        const ReceiverTruth& truth, double flight_time_s) {
+  constexpr double kStepS = 0.05;
+  double range[2];
+  for (int side = 0; side < 2; ++side) {
+    const double dt = side == 0 ? -kStepS : kStepS;
+    const SatelliteEvaluation evaluation = store.evaluate(id, truth.true_time + (dt - flight_time_s), code);
+    const Eigen::Vector3d receiver = truth.position_m + dt * truth.velocity_m_per_s;
+    double tau = flight_time_s;
+    for (int i = 0; i < 5; ++i) {
+      tau = (rotatedIntoReceptionFrame(evaluation.state.position_m, tau) - receiver).norm() / 299792458.0;
+    }
+    range[side] = tau * 299792458.0;
+  }
+  return (range[1] - range[0]) / (2.0 * kStepS);
+}
+
 /// Exact pseudorange and Doppler of every listed satellite above `min_elevation_rad`, no atmosphere.
 /// Returns the epoch time-tagged by the receiver clock.
 inline ObservationEpoch simulateEpoch(const EphemerisStore& store, const std::vector<SatelliteId>& satellites,
@@ -79,12 +123,9 @@ inline ObservationEpoch simulateEpoch(const EphemerisStore& store, const std::ve
   epoch.time = truth.true_time + truth.gps_clock_s;
   for (const SatelliteId& id : satellites) {
     const std::string code = simulatedCode(id.constellation);
-    double tau = 0.07;
+    double tau = 0.0;
     SatelliteEvaluation evaluation;
-    for (int i = 0; i < 10; ++i) {
-      evaluation = store.evaluate(id, truth.true_time + (-tau), code);
-      tau = (rotateForEarthRotation(evaluation.state.position_m, tau) - truth.position_m).norm() / kSpeedOfLightMPerS;
-    }
+    exactRangeM(store, id, code, truth.true_time, truth.position_m, &tau, &evaluation);
     if (!evaluation.valid) continue;
     const LineOfSight los = computeLineOfSight(evaluation.state.position_m, truth.position_m);
     if (los.elevation_rad < min_elevation_rad) continue;
@@ -99,8 +140,7 @@ inline ObservationEpoch simulateEpoch(const EphemerisStore& store, const std::ve
     signal.code = code;
     signal.pseudorange_m = kSpeedOfLightMPerS * (tau + receiver_clock_s - satellite_clock_s);
     const double frequency = signalFrequencyHz(id.constellation, code, evaluation.glonass_frequency_channel);
-    const double range_rate = rangeRateMPerS(evaluation.state.position_m, evaluation.state.velocity_m_per_s,
-                                             truth.position_m, truth.velocity_m_per_s);
+    const double range_rate = differencedRangeRateMPerS(store, id, code, truth, tau);
     signal.doppler_hz = -(range_rate + kSpeedOfLightMPerS * (truth.clock_drift_s_per_s -
                                                               evaluation.state.clock_drift_s_per_s)) *
                         frequency / kSpeedOfLightMPerS;

@@ -1,5 +1,5 @@
 // Corrections against independent references: Klobuchar (gnsstk's published unit-test cases and closed forms),
-// Saastamoinen (Boehm's published example), Sagnac (hand computation).
+// Saastamoinen (Boehm's published example).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -91,19 +91,12 @@ TEST(Saastamoinen, StandardAtmosphereBehaviour) {
   EXPECT_LT(saastamoinenSlantDelayM({0.0, 0.0, 20000.0}, 90.0 * kDeg), 0.3);
 }
 
-// Hand computation: receiver (6378137, 0, 0), satellite (20000 km, 15000 km, 8000 km):
-//   Omega_e (x_s y_r - y_s x_r) / c = 7.2921151467e-5 * (0 - 1.5e7 * 6378137) / 299792458
-//                                   = -6.9765164e9 / 2.99792458e8 = -23.27115 m.
-TEST(Sagnac, HandComputedTerm) {
+// The Sagnac term by hand and by the exact rotation: test_observation_model.cpp.
+TEST(LineOfSight, RangeIsTheObservationModelsRange) {
   const Eigen::Vector3d receiver(6378137.0, 0.0, 0.0);
   const Eigen::Vector3d satellite(20000e3, 15000e3, 8000e3);
-  EXPECT_NEAR(sagnacCorrectionM(satellite, receiver), -23.27115, 1e-5);
-  // The exact rotation of the satellite by Omega_e tau gives the same range to sub-mm.
-  const double tau = (satellite - receiver).norm() / 299792458.0;
-  const double rotated_range = (rotateForEarthRotation(satellite, tau) - receiver).norm();
-  EXPECT_NEAR(rotated_range - (satellite - receiver).norm(), -23.27115, 1e-3);
-  const LineOfSight los = computeLineOfSight(satellite, receiver);
-  EXPECT_NEAR(los.range_m, (satellite - receiver).norm() - 23.27115, 1e-5);
+  // Omega_e (x_s y_r - y_s x_r) / c = -23.27115 m (hand computation, see test_observation_model.cpp).
+  EXPECT_NEAR(computeLineOfSight(satellite, receiver).range_m, (satellite - receiver).norm() - 23.27115, 1e-5);
 }
 
 TEST(LineOfSight, AzimuthElevationCardinalDirections) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "rfgo/gnss/ephemeris_store.h"
+#include "rfgo/gnss/measurement_rejection.h"
 #include "synthetic_constellation.h"
 
 namespace rfgo::gnss {
@@ -22,14 +23,15 @@ TEST(EphemerisStore, PicksNearestToeWithinMaximumAge) {
   EphemerisStore store;
   store.add(gps(1, 0.0));
   store.add(gps(2, 7200.0));
-  std::string reason;
+  EphemerisRejection reason = EphemerisRejection::kNone;
   EXPECT_EQ(store.selectKepler({Constellation::kGps, 5}, kT0 + 3000.0, &reason)->iode, 1);
   EXPECT_EQ(store.selectKepler({Constellation::kGps, 5}, kT0 + 4000.0, &reason)->iode, 2);
   EXPECT_EQ(store.selectKepler({Constellation::kGps, 5}, kT0 + 7200.0 + 7200.0, &reason)->iode, 2);
   EXPECT_EQ(store.selectKepler({Constellation::kGps, 5}, kT0 + 7200.0 + 7201.0, &reason), nullptr);
-  EXPECT_EQ(reason, "ephemeris too old");
+  EXPECT_EQ(reason, EphemerisRejection::kTooOld);
+  EXPECT_STREQ(ephemerisRejectionText(reason), "ephemeris too old");
   EXPECT_EQ(store.selectKepler({Constellation::kGps, 6}, kT0, &reason), nullptr);
-  EXPECT_EQ(reason, "no ephemeris");
+  EXPECT_EQ(reason, EphemerisRejection::kNoEphemeris);
   EXPECT_EQ(store.keplerCount(), 2u);
 }
 
@@ -53,12 +55,13 @@ TEST(EphemerisStore, UnhealthyNearestIsNotReplacedByAnOlderOne) {
   KeplerEphemeris bad = gps(2, 7200.0);
   bad.health = 0x3F;
   store.add(bad);
-  std::string reason;
+  EphemerisRejection reason = EphemerisRejection::kNone;
   EXPECT_EQ(store.selectKepler({Constellation::kGps, 5}, kT0 + 7000.0, &reason), nullptr);
-  EXPECT_EQ(reason, "unhealthy");
+  EXPECT_EQ(reason, EphemerisRejection::kUnhealthy);
   const SatelliteEvaluation evaluation = store.evaluate({Constellation::kGps, 5}, kT0 + 7000.0, "1C");
   EXPECT_FALSE(evaluation.valid);
-  EXPECT_EQ(evaluation.reason, "unhealthy");
+  EXPECT_EQ(evaluation.rejection, EphemerisRejection::kUnhealthy);
+  EXPECT_EQ(fromEphemerisRejection(evaluation.rejection), MeasurementRejection::kUnhealthy);
   EphemerisSelectionOptions options;
   options.allow_unhealthy = true;
   EphemerisStore permissive(options);
@@ -89,9 +92,9 @@ TEST(EphemerisStore, IodeChangesAndRepeats) {
   KeplerEphemeris mismatch = gps(9, 0.0);
   mismatch.iodc = 9 + 256 + 1;
   strict.add(mismatch);
-  std::string reason;
+  EphemerisRejection reason = EphemerisRejection::kNone;
   EXPECT_EQ(strict.selectKepler({Constellation::kGps, 5}, kT0, &reason), nullptr);
-  EXPECT_EQ(reason, "IODE does not match IODC");
+  EXPECT_EQ(reason, EphemerisRejection::kIodeIodcMismatch);
   mismatch.iodc = 9 + 256;
   strict.add(mismatch);
   EXPECT_NE(strict.selectKepler({Constellation::kGps, 5}, kT0), nullptr);
@@ -145,8 +148,8 @@ TEST(EphemerisStore, GlonassSelectionAndState) {
   ASSERT_TRUE(evaluation.valid);
   EXPECT_LT((evaluation.state.position_m - Eigen::Vector3d(7523.174853e3, -10506.962176e3, 21999.239866e3)).norm(), 0.02);
   EXPECT_DOUBLE_EQ(evaluation.group_delay_s, 1e-9);
-  EXPECT_EQ(store.evaluate({Constellation::kGlonass, 7}, kT0 + 1801.0, "1C").reason, "ephemeris too old");
-  EXPECT_EQ(store.evaluate({Constellation::kSbas, 20}, kT0, "1C").reason, "constellation not supported");
+  EXPECT_EQ(store.evaluate({Constellation::kGlonass, 7}, kT0 + 1801.0, "1C").rejection, EphemerisRejection::kTooOld);
+  EXPECT_EQ(store.evaluate({Constellation::kSbas, 20}, kT0, "1C").rejection, EphemerisRejection::kConstellationNotSupported);
 }
 
 TEST(EphemerisStore, NavigationDataAndIonosphere) {

@@ -25,24 +25,36 @@ bool haveTool(const std::string& tool) {
   return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0;
 }
 
-// Relative agreement: 13 significant digits for our D19.12 files; RTKLIB writes 12 (".123456789012D+00").
-double g_relative_tolerance = 1e-12;
-// RTKLIB 2.4.3 reads the QZSS fit-interval flag 1 as 2 h and writes 2 h back as flag 0: not comparable.
-bool g_skip_qzss_fit = false;
-void expectClose(double expected, double actual, const std::string& what) {
-  EXPECT_NEAR(actual, expected, g_relative_tolerance * std::max(1.0, std::abs(expected)) + 1e-25) << what;
+/// How closely a read-back navigation file must agree with what was written.
+struct Agreement {
+  /// Relative agreement: 13 significant digits for our D19.12 files; RTKLIB writes 12 (".123456789012D+00").
+  double relative_tolerance = 1e-12;
+  /// RTKLIB 2.4.3 reads the QZSS fit-interval flag 1 as 2 h and writes 2 h back as flag 0: not comparable.
+  bool skip_qzss_fit = false;
+};
+
+void expectClose(double expected, double actual, const std::string& what, const Agreement& agreement) {
+  EXPECT_NEAR(actual, expected, agreement.relative_tolerance * std::max(1.0, std::abs(expected)) + 1e-25) << what;
 }
 
-// A Galileo, a QZSS and a GLONASS record built here (the shared files have none), on top of the real files.
-NavigationData testNavigation(bool with_real_files) {
-  NavigationData data;
-  if (with_real_files) {
-    for (const char* file : {"urbannav_hk_20190428_tst/hksc1180.19n", "urbannav_hk_20190428_tst/hksc1180.19b",
-                             "walk_20250828_boulder/rover.nav"}) {
-      const auto path = test::sharedDataFile(file);
-      if (!path.empty()) data.merge(readRinexNavigation(path.string()).data);
-    }
+/// The shared navigation files the round trips start from.
+constexpr const char* kRealNavigationFiles[] = {"urbannav_hk_20190428_tst/hksc1180.19n",
+                                                "urbannav_hk_20190428_tst/hksc1180.19b",
+                                                "walk_20250828_boulder/rover.nav"};
+
+/// The first of kRealNavigationFiles that is missing, or empty when all are there.
+std::string missingRealNavigationFile() {
+  for (const char* file : kRealNavigationFiles) {
+    if (test::sharedDataFile(file).empty()) return file;
   }
+  return {};
+}
+
+// A Galileo, a QZSS and a GLONASS record built here (the shared files have none), on top of the real files
+// (the caller checks that they are there: missingRealNavigationFile()).
+NavigationData testNavigation() {
+  NavigationData data;
+  for (const char* file : kRealNavigationFiles) data.merge(readRinexNavigation(test::sharedDataFile(file).string()).data);
   KeplerEphemeris galileo;
   galileo.satellite = {Constellation::kGalileo, 11};
   galileo.toc = GnssTime::fromGpsWeekSeconds(2051, 45600.0);
@@ -111,7 +123,7 @@ const KeplerEphemeris* match(const NavigationData& data, const KeplerEphemeris& 
 // Every record of `actual` is one of `expected` with the same values; RTKLIB drops exact duplicates, so
 // `actual` may hold fewer records, but at least minimum_kepler.
 void expectSameNavigation(const NavigationData& expected, const NavigationData& actual, bool compare_frame_times,
-                          std::size_t minimum_kepler) {
+                          std::size_t minimum_kepler, const Agreement& agreement) {
   EXPECT_LE(actual.kepler.size(), expected.kepler.size());
   EXPECT_GE(actual.kepler.size(), minimum_kepler);
   ASSERT_EQ(actual.glonass.size(), expected.glonass.size());
@@ -127,31 +139,31 @@ void expectSameNavigation(const NavigationData& expected, const NavigationData& 
     EXPECT_EQ(a->iodc, e.iodc) << name;
     EXPECT_EQ(a->health, e.health) << name;
     EXPECT_EQ(a->data_sources, e.data_sources) << name;
-    if (!(g_skip_qzss_fit && e.satellite.constellation == Constellation::kQzss)) {
-      expectClose(e.fit_interval_h, a->fit_interval_h, name + " fit");
+    if (!(agreement.skip_qzss_fit && e.satellite.constellation == Constellation::kQzss)) {
+      expectClose(e.fit_interval_h, a->fit_interval_h, name + " fit", agreement);
     }
-    expectClose(e.toe_seconds_of_week, a->toe_seconds_of_week, name + " toe sow");
-    expectClose(e.clock_bias_s, a->clock_bias_s, name + " af0");
-    expectClose(e.clock_drift_s_per_s, a->clock_drift_s_per_s, name + " af1");
-    expectClose(e.clock_drift_rate_s_per_s2, a->clock_drift_rate_s_per_s2, name + " af2");
-    expectClose(e.sqrt_semi_major_axis_sqrt_m, a->sqrt_semi_major_axis_sqrt_m, name + " sqrtA");
-    expectClose(e.eccentricity, a->eccentricity, name + " e");
-    expectClose(e.inclination_rad, a->inclination_rad, name + " i0");
-    expectClose(e.inclination_rate_rad_per_s, a->inclination_rate_rad_per_s, name + " idot");
-    expectClose(e.right_ascension_rad, a->right_ascension_rad, name + " omega0");
-    expectClose(e.right_ascension_rate_rad_per_s, a->right_ascension_rate_rad_per_s, name + " omegadot");
-    expectClose(e.argument_of_perigee_rad, a->argument_of_perigee_rad, name + " omega");
-    expectClose(e.mean_anomaly_rad, a->mean_anomaly_rad, name + " M0");
-    expectClose(e.mean_motion_difference_rad_per_s, a->mean_motion_difference_rad_per_s, name + " dn");
-    expectClose(e.cuc_rad, a->cuc_rad, name + " cuc");
-    expectClose(e.cus_rad, a->cus_rad, name + " cus");
-    expectClose(e.crc_m, a->crc_m, name + " crc");
-    expectClose(e.crs_m, a->crs_m, name + " crs");
-    expectClose(e.cic_rad, a->cic_rad, name + " cic");
-    expectClose(e.cis_rad, a->cis_rad, name + " cis");
-    expectClose(e.accuracy_m, a->accuracy_m, name + " accuracy");
-    expectClose(e.tgd1_s, a->tgd1_s, name + " tgd1");
-    expectClose(e.tgd2_s, a->tgd2_s, name + " tgd2");
+    expectClose(e.toe_seconds_of_week, a->toe_seconds_of_week, name + " toe sow", agreement);
+    expectClose(e.clock_bias_s, a->clock_bias_s, name + " af0", agreement);
+    expectClose(e.clock_drift_s_per_s, a->clock_drift_s_per_s, name + " af1", agreement);
+    expectClose(e.clock_drift_rate_s_per_s2, a->clock_drift_rate_s_per_s2, name + " af2", agreement);
+    expectClose(e.sqrt_semi_major_axis_sqrt_m, a->sqrt_semi_major_axis_sqrt_m, name + " sqrtA", agreement);
+    expectClose(e.eccentricity, a->eccentricity, name + " e", agreement);
+    expectClose(e.inclination_rad, a->inclination_rad, name + " i0", agreement);
+    expectClose(e.inclination_rate_rad_per_s, a->inclination_rate_rad_per_s, name + " idot", agreement);
+    expectClose(e.right_ascension_rad, a->right_ascension_rad, name + " omega0", agreement);
+    expectClose(e.right_ascension_rate_rad_per_s, a->right_ascension_rate_rad_per_s, name + " omegadot", agreement);
+    expectClose(e.argument_of_perigee_rad, a->argument_of_perigee_rad, name + " omega", agreement);
+    expectClose(e.mean_anomaly_rad, a->mean_anomaly_rad, name + " M0", agreement);
+    expectClose(e.mean_motion_difference_rad_per_s, a->mean_motion_difference_rad_per_s, name + " dn", agreement);
+    expectClose(e.cuc_rad, a->cuc_rad, name + " cuc", agreement);
+    expectClose(e.cus_rad, a->cus_rad, name + " cus", agreement);
+    expectClose(e.crc_m, a->crc_m, name + " crc", agreement);
+    expectClose(e.crs_m, a->crs_m, name + " crs", agreement);
+    expectClose(e.cic_rad, a->cic_rad, name + " cic", agreement);
+    expectClose(e.cis_rad, a->cis_rad, name + " cis", agreement);
+    expectClose(e.accuracy_m, a->accuracy_m, name + " accuracy", agreement);
+    expectClose(e.tgd1_s, a->tgd1_s, name + " tgd1", agreement);
+    expectClose(e.tgd2_s, a->tgd2_s, name + " tgd2", agreement);
   }
   for (std::size_t i = 0; i < expected.glonass.size(); ++i) {
     const GlonassEphemeris& e = expected.glonass[i];
@@ -162,13 +174,13 @@ void expectSameNavigation(const NavigationData& expected, const NavigationData& 
       EXPECT_NEAR(a.frame_time - e.frame_time, 0.0, 1e-6);
     }
     for (int k = 0; k < 3; ++k) {
-      expectClose(e.position_m[k], a.position_m[k], "R position");
-      expectClose(e.velocity_m_per_s[k], a.velocity_m_per_s[k], "R velocity");
+      expectClose(e.position_m[k], a.position_m[k], "R position", agreement);
+      expectClose(e.velocity_m_per_s[k], a.velocity_m_per_s[k], "R velocity", agreement);
       EXPECT_NEAR(a.lunisolar_acceleration_m_per_s2[k], e.lunisolar_acceleration_m_per_s2[k],
-                  g_relative_tolerance * std::abs(e.lunisolar_acceleration_m_per_s2[k]) + 1e-20);
+                  agreement.relative_tolerance * std::abs(e.lunisolar_acceleration_m_per_s2[k]) + 1e-20);
     }
-    expectClose(e.clock_bias_s, a.clock_bias_s, "R tau");
-    expectClose(e.relative_frequency_bias, a.relative_frequency_bias, "R gamma");
+    expectClose(e.clock_bias_s, a.clock_bias_s, "R tau", agreement);
+    expectClose(e.relative_frequency_bias, a.relative_frequency_bias, "R gamma", agreement);
     EXPECT_EQ(a.frequency_channel, e.frequency_channel);
     EXPECT_EQ(a.age_days, e.age_days);
     EXPECT_EQ(a.iode, e.iode);
@@ -176,24 +188,27 @@ void expectSameNavigation(const NavigationData& expected, const NavigationData& 
 }
 
 TEST(RinexRoundTrip, NavigationWriteThenReadKeepsEveryValue) {
-  const NavigationData data = testNavigation(true);
+  if (const std::string missing = missingRealNavigationFile(); !missing.empty()) {
+    GTEST_SKIP() << "shared data file " << missing << " not found (set RFGO_DATA or place the data at ../shared/data)";
+  }
+  const Agreement agreement;
+  const NavigationData data = testNavigation();
   std::ostringstream text;
   writeRinexNavigation(text, data);
   std::istringstream input(text.str());
   const RinexNavigationReadResult back = readRinexNavigation(input, "written.rnx");
   EXPECT_TRUE(back.report.clean()) << (back.report.issues.empty() ? "" : back.report.issues[0].toString());
   EXPECT_DOUBLE_EQ(back.version, 3.04);
-  g_relative_tolerance = 1e-12;
-  expectSameNavigation(data, back.data, true, data.kepler.size());
+  expectSameNavigation(data, back.data, true, data.kepler.size(), agreement);
   ASSERT_EQ(back.data.sbas.size(), data.sbas.size());
   for (const SbasEphemeris& a : back.data.sbas) {
     bool found = false;
     for (const SbasEphemeris& e : data.sbas) {
       if (e.satellite != a.satellite || std::abs(e.reference_time - a.reference_time) > 1e-6) continue;
       found = true;
-      expectClose(e.position_m.z(), a.position_m.z(), "S z");
-      expectClose(e.velocity_m_per_s.x(), a.velocity_m_per_s.x(), "S vx");
-      expectClose(e.clock_bias_s, a.clock_bias_s, "S af0");
+      expectClose(e.position_m.z(), a.position_m.z(), "S z", agreement);
+      expectClose(e.velocity_m_per_s.x(), a.velocity_m_per_s.x(), "S vx", agreement);
+      expectClose(e.clock_bias_s, a.clock_bias_s, "S af0", agreement);
       EXPECT_NEAR(a.frame_time - e.frame_time, 0.0, 1e-6);
       EXPECT_EQ(a.iodn, e.iodn);
     }
@@ -209,14 +224,17 @@ TEST(RinexRoundTrip, NavigationWriteThenReadKeepsEveryValue) {
   ASSERT_EQ(back.data.time_corrections.size(), data.time_corrections.size());
   for (std::size_t i = 0; i < data.time_corrections.size(); ++i) {
     EXPECT_EQ(back.data.time_corrections[i].type, data.time_corrections[i].type);
-    expectClose(data.time_corrections[i].a0_s, back.data.time_corrections[i].a0_s, "a0");
+    expectClose(data.time_corrections[i].a0_s, back.data.time_corrections[i].a0_s, "a0", agreement);
     EXPECT_EQ(back.data.time_corrections[i].reference_week, data.time_corrections[i].reference_week);
   }
 }
 
 TEST(RinexRoundTrip, RtklibConvbinReadsWrittenNavigation) {
   if (!haveTool("convbin")) GTEST_SKIP() << "RTKLIB convbin not installed";
-  const NavigationData data = testNavigation(true);
+  if (const std::string missing = missingRealNavigationFile(); !missing.empty()) {
+    GTEST_SKIP() << "shared data file " << missing << " not found (set RFGO_DATA or place the data at ../shared/data)";
+  }
+  const NavigationData data = testNavigation();
   const auto written = temporaryPath("nav.rnx");
   const auto exported = temporaryPath("nav_rtklib.rnx");
   writeRinexNavigationFile(written.string(), data);
@@ -237,9 +255,10 @@ TEST(RinexRoundTrip, RtklibConvbinReadsWrittenNavigation) {
     }
     unique += repeated ? 0 : 1;
   }
-  g_relative_tolerance = 1e-11;
-  g_skip_qzss_fit = true;
-  expectSameNavigation(data, rtklib.data, true, unique);
+  Agreement agreement;
+  agreement.relative_tolerance = 1e-11;
+  agreement.skip_qzss_fit = true;
+  expectSameNavigation(data, rtklib.data, true, unique, agreement);
 }
 
 std::vector<ObservationEpoch> syntheticEpochs() {

@@ -1,9 +1,12 @@
-// WLS single-point positioning on exactly simulated observations from hand-constructed ephemerides.
+// Single-point positioning on exactly simulated observations from hand-constructed ephemerides. The
+// Dopplers are central differences of the simulated ranges over time (synthetic_constellation.h), not the
+// range-rate model under test.
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
 
 #include <cmath>
+#include <iostream>
 
 #include "rfgo/gnss/spp.h"
 #include "synthetic_constellation.h"
@@ -113,12 +116,15 @@ TEST_F(SppTest, MissingEphemerisAndMaskAreReported) {
   int below = 0;
   for (const SppSatelliteResidual& s : solution.satellites) {
     if (s.satellite.prn == 30 && s.satellite.constellation == Constellation::kGps) {
+      EXPECT_EQ(s.rejection, MeasurementRejection::kNoEphemeris);
       EXPECT_EQ(s.reason, "no ephemeris");
     }
     if (s.elevation_rad < 10.0 * kDeg) {
       EXPECT_FALSE(s.used);
-      EXPECT_EQ(s.reason, s.satellite.prn == 30 && s.satellite.constellation == Constellation::kGps
-                              ? "no ephemeris" : "below elevation mask");
+      EXPECT_EQ(s.rejection, s.satellite.prn == 30 && s.satellite.constellation == Constellation::kGps
+                                 ? MeasurementRejection::kNoEphemeris
+                                 : MeasurementRejection::kBelowElevationMask);
+      EXPECT_EQ(s.reason, measurementRejectionText(s.rejection));
       ++below;
     }
   }
@@ -133,19 +139,45 @@ TEST_F(SppTest, DuplicatedSatelliteIsUsedOnce) {
   const SppSolution solution = solveSpp(epoch, store_, options_);
   ASSERT_TRUE(solution.valid);
   EXPECT_EQ(solution.satellites_used, static_cast<int>(count));
+  EXPECT_EQ(solution.satellites.back().rejection, MeasurementRejection::kDuplicated);
   EXPECT_EQ(solution.satellites.back().reason, "duplicated observation");
 }
 
-TEST_F(SppTest, NoRejectionByDefaultRaimExcludesAFault) {
+TEST_F(SppTest, PlainWlsKeepsAFaultTheRobustDefaultAndRaimRemoveIt) {
   ObservationEpoch epoch = test::simulateEpoch(store_, ephemerides_, truth_, 12.0 * kDeg);
   ASSERT_GE(epoch.satellites.size(), 8u);
   epoch.satellites[2].signals[0].pseudorange_m += 80.0;  // a multipath-like fault
   const SatelliteId faulty = epoch.satellites[2].satellite;
-  const SppSolution plain = solveSpp(epoch, store_, options_);
+  SppOptions plain_options = SppOptions::plainWls();
+  plain_options.measurement = options_.measurement;
+  const SppSolution plain = solveSpp(epoch, store_, plain_options);
   ASSERT_TRUE(plain.valid);
   EXPECT_EQ(plain.satellites_used, static_cast<int>(epoch.satellites.size()));
-  EXPECT_GT((plain.position_ecef_m - truth_.position_m).norm(), 1.0);
-  SppOptions raim = options_;
+  const double plain_error = (plain.position_ecef_m - truth_.position_m).norm();
+  EXPECT_GT(plain_error, 1.0);
+  EXPECT_FALSE(SppOptions::rtklibCompatible().enable_raim_fde);
+  EXPECT_EQ(SppOptions::rtklibCompatible().irls_kernel, SppRobustKernel::kNone);
+
+  // The default: IRLS with the Cauchy kernel down-weights the fault to almost nothing (a soft kernel: it keeps
+  // a weight of a few thousandths, so the fix is not exact as with RAIM, but 50 times closer than plain WLS).
+  ASSERT_EQ(SppOptions().irls_kernel, SppRobustKernel::kCauchy) << "the default single-point fix is the robust one";
+  const SppSolution robust = solveSpp(epoch, store_, options_);
+  ASSERT_TRUE(robust.valid);
+  const double robust_error = (robust.position_ecef_m - truth_.position_m).norm();
+  std::cout << "80 m fault: plain WLS error " << plain_error << " m, IRLS Cauchy " << robust_error << " m\n";
+  EXPECT_LT(robust_error, 1.0);
+  EXPECT_LT(robust_error, plain_error / 50.0);
+  for (const SppSatelliteResidual& s : robust.satellites) {
+    if (s.satellite == faulty) {
+      EXPECT_LT(s.robust_weight, 0.01);
+      EXPECT_NEAR(s.residual_m, 80.0, 2.0);
+    } else {
+      EXPECT_GT(s.robust_weight, 0.9) << s.satellite.toString();
+    }
+  }
+
+  // RAIM FDE excludes it.
+  SppOptions raim = plain_options;
   raim.enable_raim_fde = true;
   const SppSolution cleaned = solveSpp(epoch, store_, raim);
   ASSERT_TRUE(cleaned.valid);
@@ -155,6 +187,7 @@ TEST_F(SppTest, NoRejectionByDefaultRaimExcludesAFault) {
   for (const SppSatelliteResidual& s : cleaned.satellites) {
     if (s.satellite == faulty) {
       EXPECT_TRUE(s.excluded_by_raim);
+      EXPECT_EQ(s.rejection, MeasurementRejection::kExcludedByFaultDetection);
       EXPECT_FALSE(s.used);
       EXPECT_NEAR(s.residual_m, 80.0, 1e-3);  // the injected fault, seen from the clean solution
     }
@@ -196,6 +229,70 @@ TEST_F(SppTest, GlonassWithFrequencyChannelsAndItsOwnClock) {
   EXPECT_LT((solution.velocity_ecef_m_per_s - truth_.velocity_m_per_s).norm(), 1e-3);
 }
 
+// The velocity from Dopplers that the test made by differencing ranges: the model's Sagnac rate must be the
+// time derivative (RTKLIB's sign would leave millimetres per second).
+TEST_F(SppTest, VelocityFromDifferencedRangesAndTheRtklibSignIsWorse) {
+  truth_.velocity_m_per_s = Eigen::Vector3d(-21.0, 17.0, 12.0);
+  const ObservationEpoch epoch = test::simulateEpoch(store_, ephemerides_, truth_, 12.0 * kDeg);
+  const SppSolution solution = solveSpp(epoch, store_, options_);
+  ASSERT_TRUE(solution.velocity_valid) << solution.velocity_failure_reason;
+  const double error = (solution.velocity_ecef_m_per_s - truth_.velocity_m_per_s).norm();
+  SppOptions rtklib_rate = options_;
+  rtklib_rate.measurement.rtklib_compatible_sagnac_rate = true;
+  const SppSolution rtklib = solveSpp(epoch, store_, rtklib_rate);
+  ASSERT_TRUE(rtklib.velocity_valid);
+  const double rtklib_error = (rtklib.velocity_ecef_m_per_s - truth_.velocity_m_per_s).norm();
+  std::cout << "velocity error, time-derivative Sagnac rate " << error << " m/s, RTKLIB sign " << rtklib_error
+            << " m/s\n";
+  EXPECT_LT(error, 1e-4);
+  EXPECT_GT(rtklib_error, 10.0 * error);
+  EXPECT_NEAR(solution.clock_drift_m_per_s, kSpeedOfLightMPerS * truth_.clock_drift_s_per_s, 1e-3);
+}
+
+// One band per constellation by default: a satellite with only an L5 pseudorange is not used (its code bias
+// would go into the L1 receiver clock) unless the fallback is asked for.
+TEST_F(SppTest, OtherBandsOnlyWithSignalFallback) {
+  ObservationEpoch epoch = test::simulateEpoch(store_, ephemerides_, truth_, 12.0 * kDeg);
+  ASSERT_GE(epoch.satellites.size(), 8u);
+  SatelliteObservation* l5_only = nullptr;
+  for (SatelliteObservation& s : epoch.satellites) {
+    if (s.satellite.constellation == Constellation::kGps) {
+      l5_only = &s;
+      break;
+    }
+  }
+  ASSERT_NE(l5_only, nullptr);
+  l5_only->signals[0].code = "5Q";
+  l5_only->signals[0].doppler_hz *= kGpsL5FrequencyHz / kGpsL1FrequencyHz;  // the same range rate on L5
+  const SatelliteId satellite = l5_only->satellite;
+  // The simulation applied the L1 group delay (TGD); L5 has none in the broadcast model.
+  l5_only->signals[0].pseudorange_m -=
+      kSpeedOfLightMPerS * store_.evaluate(satellite, truth_.true_time, "1C").group_delay_s;
+  const SppSolution by_default = solveSpp(epoch, store_, options_);
+  ASSERT_TRUE(by_default.valid);
+  EXPECT_EQ(by_default.satellites_used, static_cast<int>(epoch.satellites.size()) - 1);
+  for (const SppSatelliteResidual& s : by_default.satellites) {
+    if (s.satellite == satellite) {
+      EXPECT_FALSE(s.used);
+      EXPECT_EQ(s.rejection, MeasurementRejection::kNoSignal);
+    }
+  }
+  SppOptions fallback = options_;
+  fallback.measurement.allow_signal_fallback = true;
+  const SppSolution with_fallback = solveSpp(epoch, store_, fallback);
+  ASSERT_TRUE(with_fallback.valid);
+  EXPECT_EQ(with_fallback.satellites_used, static_cast<int>(epoch.satellites.size()));
+  bool seen = false;
+  for (const SppSatelliteResidual& s : with_fallback.satellites) {
+    if (s.satellite != satellite) continue;
+    seen = true;
+    EXPECT_TRUE(s.used);
+    EXPECT_EQ(s.signal_code, "5Q");
+  }
+  EXPECT_TRUE(seen);
+  EXPECT_LT((with_fallback.position_ecef_m - truth_.position_m).norm(), 2e-3);
+}
+
 TEST(ChiSquare, KnownQuantiles) {
   // Tabulated upper quantiles (e.g. NIST/SEMATECH e-Handbook, table 1.3.6.7.4).
   EXPECT_NEAR(chiSquareUpperQuantile(1, 0.05), 3.841, 1e-3);
@@ -222,7 +319,7 @@ TEST(MeasurementModel, CorrectedPseudorangeMatchesTheDocumentedModel) {
   const auto measurements = prepareMeasurements(epoch, store, truth.position_m, options);
   ASSERT_EQ(measurements.size(), epoch.satellites.size());
   for (const PreparedMeasurement& m : measurements) {
-    ASSERT_TRUE(m.usable) << m.reason;
+    ASSERT_TRUE(m.usable) << measurementRejectionText(m.rejection);
     EXPECT_GT(m.ionosphere_delay_m, 0.5);
     EXPECT_GT(m.troposphere_delay_m, 2.0);
     const double receiver_clock_m =

@@ -1,5 +1,5 @@
-// Real data with rfgo's default options: every epoch with at least 5 usable satellites is solved, and the
-// rfgo_spp tool writes a readable RTKLIB .pos file and its summary.
+// Real data with rfgo's default (robust) options and with plain WLS: every epoch with at least 5 usable
+// satellites is solved, and the rfgo_spp tool writes a readable RTKLIB .pos file and its summary.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -21,11 +21,9 @@ struct Availability {
 };
 
 Availability run(const std::filesystem::path& obs, const std::vector<std::filesystem::path>& navs,
-                 const std::vector<Constellation>& systems, bool raim) {
+                 const std::vector<Constellation>& systems, SppOptions options) {
   EphemerisStore store;
   for (const auto& nav : navs) store.add(readRinexNavigation(nav.string()).data);
-  SppOptions options;
-  options.enable_raim_fde = raim;
   options.measurement.enabled_constellations.fill(false);
   for (Constellation c : systems) options.measurement.enabled_constellations[static_cast<std::size_t>(c)] = true;
   RinexObservationReader reader(obs.string());
@@ -59,9 +57,10 @@ TEST(SppRealData, TstSolvesEveryEpochWithFiveSatellites) {
   RFGO_REQUIRE_SHARED_DATA(obs, "urbannav_hk_20190428_tst/rover_ublox_m8t.obs");
   RFGO_REQUIRE_SHARED_DATA(gps_nav, "urbannav_hk_20190428_tst/hksc1180.19n");
   RFGO_REQUIRE_SHARED_DATA(bds_nav, "urbannav_hk_20190428_tst/hksc1180.19b");
-  for (bool raim : {false, true}) {
-    const Availability a = run(obs, {gps_nav, bds_nav}, {Constellation::kGps, Constellation::kBeidou}, raim);
-    std::cout << "TST" << (raim ? " RAIM" : "") << ": epochs " << a.epochs << ", solved " << a.solved
+  for (bool robust : {false, true}) {
+    const Availability a = run(obs, {gps_nav, bds_nav}, {Constellation::kGps, Constellation::kBeidou},
+                               robust ? SppOptions() : SppOptions::plainWls());
+    std::cout << "TST" << (robust ? " robust default" : " plain WLS") << ": epochs " << a.epochs << ", solved " << a.solved
               << ", with >= 5 usable satellites " << a.with_five << ", of which solved " << a.solved_with_five << "\n";
     EXPECT_EQ(a.epochs, 1760u);
     EXPECT_GT(a.with_five, 1700u);
@@ -73,7 +72,7 @@ TEST(SppRealData, WalkSolvesEveryEpoch) {
   RFGO_REQUIRE_SHARED_DATA(obs, "walk_20250828_boulder/rover.obs");
   RFGO_REQUIRE_SHARED_DATA(nav, "walk_20250828_boulder/rover.nav");
   // rover.nav holds 4 GPS (and BeiDou, not observed) ephemerides: every epoch has exactly 4 usable satellites.
-  const Availability a = run(obs, {nav}, {Constellation::kGps, Constellation::kGalileo}, false);
+  const Availability a = run(obs, {nav}, {Constellation::kGps, Constellation::kGalileo}, SppOptions());
   std::cout << "walk: epochs " << a.epochs << ", solved " << a.solved << ", with >= 5 usable satellites " << a.with_five
             << "\n";
   EXPECT_EQ(a.epochs, 536u);
@@ -110,6 +109,32 @@ TEST(RfgoSppTool, WritesPosFileAndSummary) {
   EXPECT_NE(text.str().find("epochs 500"), std::string::npos) << "progress indicator";
   // Bad usage is refused with a message.
   EXPECT_NE(std::system((tool.string() + " " + obs.string() + " > /dev/null 2>&1").c_str()), 0);
+  const std::string base = tool.string() + " " + obs.string() + " " + nav.string() + " -q -o " + pos.string();
+  EXPECT_EQ(std::system((base + " -m abc 2> " + log.string()).c_str()) >> 8, 2) << "a non-number mask is an error";
+  EXPECT_EQ(std::system((base + " -m 95 2> /dev/null").c_str()) >> 8, 2) << "a mask above 90 deg is an error";
+  EXPECT_EQ(std::system((base + " -m 10x 2> /dev/null").c_str()) >> 8, 2);
+  EXPECT_EQ(std::system((base + " --irls-threshold -1 2> /dev/null").c_str()) >> 8, 2);
+  std::ifstream error_log(log);
+  std::stringstream error_text;
+  error_text << error_log.rdbuf();
+  EXPECT_NE(error_text.str().find("'abc' is not an elevation"), std::string::npos) << error_text.str();
+
+  // --config: the estimator's YAML sets the model; a flag overrides the file.
+  const std::filesystem::path config = dir / "spp.yaml";
+  {
+    std::ofstream yaml(config);
+    yaml << "gnss:\n  constellations: [GPS, Galileo]\n  elevation_mask_deg: 89.5\n";
+  }
+  ASSERT_EQ(std::system((base + " --config " + config.string() + " 2> " + log.string()).c_str()), 0);
+  EXPECT_EQ(eval::readRtklibPos(pos.string()).records.size(), 0u) << "the file's 89.5 deg mask leaves no fix";
+  ASSERT_EQ(std::system((base + " --config " + config.string() + " -m 10 2> /dev/null").c_str()), 0);
+  EXPECT_EQ(eval::readRtklibPos(pos.string()).records.size(), 536u) << "-m overrides the file's mask";
+  {
+    std::ofstream yaml(config);
+    yaml << "gnss:\n  elevation_mask: 10\n";
+  }
+  EXPECT_EQ(std::system((base + " --config " + config.string() + " 2> " + log.string()).c_str()) >> 8, 1)
+      << "an unknown key in the file is an error";
   std::filesystem::remove_all(dir);
 }
 

@@ -236,7 +236,7 @@ TEST(SimulatedDataset, PseudorangeErrorsPerClassMatchConfiguration) {
     const double clock_m = at.extra_values[static_cast<std::size_t>(clock_column)];
     const double heading = eval::rollPitchHeadingFromAttitude(*at.attitude_enu_body).z();
     for (const gnss::PreparedMeasurement& m : gnss::prepareMeasurements(epoch, store, at.position_ecef_m, model)) {
-      ASSERT_TRUE(m.usable) << m.reason;
+      ASSERT_TRUE(m.usable) << gnss::measurementRejectionText(m.rejection);
       const TruthRow& row = truth.at({towKey(epoch.time), m.satellite.toString()});
       const double error = m.corrected_pseudorange_m - (m.geometric_range_m + clock_m);
       const double sine = std::sin(m.elevation_rad);
