@@ -71,12 +71,18 @@ TEST(SppRealData, TstSolvesEveryEpochWithFiveSatellites) {
 TEST(SppRealData, WalkSolvesEveryEpoch) {
   RFGO_REQUIRE_SHARED_DATA(obs, "walk_20250828_boulder/rover.obs");
   RFGO_REQUIRE_SHARED_DATA(nav, "walk_20250828_boulder/rover.nav");
-  // rover.nav holds 4 GPS (and BeiDou, not observed) ephemerides: every epoch has exactly 4 usable satellites.
+  // rover.nav holds 4 GPS (and BeiDou, not observed) ephemerides: every epoch has at most 4 usable satellites.
+  // On 8 epochs one of them has an L2 pseudorange only: by default (one band per constellation) those epochs
+  // have 3 satellites and no fix, as in RTKLIB (528 epochs); with the signal fallback all 536 are solved.
   const Availability a = run(obs, {nav}, {Constellation::kGps, Constellation::kGalileo}, SppOptions());
-  std::cout << "walk: epochs " << a.epochs << ", solved " << a.solved << ", with >= 5 usable satellites " << a.with_five
-            << "\n";
+  SppOptions fallback;
+  fallback.measurement.allow_signal_fallback = true;
+  const Availability with_fallback = run(obs, {nav}, {Constellation::kGps, Constellation::kGalileo}, fallback);
+  std::cout << "walk: epochs " << a.epochs << ", solved " << a.solved << " (with L2 fallback " << with_fallback.solved
+            << "), with >= 5 usable satellites " << a.with_five << "\n";
   EXPECT_EQ(a.epochs, 536u);
-  EXPECT_EQ(a.solved, a.epochs);
+  EXPECT_EQ(a.solved, 528u);
+  EXPECT_EQ(with_fallback.solved, 536u);
   EXPECT_EQ(a.solved_with_five, a.with_five);
 }
 
@@ -93,7 +99,7 @@ TEST(RfgoSppTool, WritesPosFileAndSummary) {
   ASSERT_EQ(std::system(command.c_str()), 0);
   const eval::RtklibPosFile file = eval::readRtklibPos(pos.string());
   EXPECT_TRUE(file.report.clean());
-  ASSERT_EQ(file.records.size(), 536u);
+  ASSERT_EQ(file.records.size(), 528u);  // 8 epochs have a satellite with an L2 pseudorange only
   for (const eval::RtklibPosRecord& r : file.records) {
     EXPECT_EQ(r.quality, eval::kQualitySingle);
     EXPECT_EQ(r.satellites, 4);
@@ -104,7 +110,7 @@ TEST(RfgoSppTool, WritesPosFileAndSummary) {
   std::ifstream in(log);
   std::stringstream text;
   text << in.rdbuf();
-  EXPECT_NE(text.str().find("summary: epochs 536, epochs solved 536 (100.0 %), mean satellites used 4.00"),
+  EXPECT_NE(text.str().find("summary: epochs 536, epochs solved 528 (98.5 %), mean satellites used 4.00"),
             std::string::npos) << text.str();
   EXPECT_NE(text.str().find("epochs 500"), std::string::npos) << "progress indicator";
   // Bad usage is refused with a message.
@@ -128,7 +134,9 @@ TEST(RfgoSppTool, WritesPosFileAndSummary) {
   ASSERT_EQ(std::system((base + " --config " + config.string() + " 2> " + log.string()).c_str()), 0);
   EXPECT_EQ(eval::readRtklibPos(pos.string()).records.size(), 0u) << "the file's 89.5 deg mask leaves no fix";
   ASSERT_EQ(std::system((base + " --config " + config.string() + " -m 10 2> /dev/null").c_str()), 0);
-  EXPECT_EQ(eval::readRtklibPos(pos.string()).records.size(), 536u) << "-m overrides the file's mask";
+  EXPECT_EQ(eval::readRtklibPos(pos.string()).records.size(), 528u) << "-m overrides the file's mask";
+  ASSERT_EQ(std::system((base + " --signal-fallback 2> /dev/null").c_str()), 0);
+  EXPECT_EQ(eval::readRtklibPos(pos.string()).records.size(), 536u) << "L2 where L1 is missing";
   {
     std::ofstream yaml(config);
     yaml << "gnss:\n  elevation_mask: 10\n";
