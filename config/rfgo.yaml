@@ -31,13 +31,24 @@ gnss:
   constellations: [GPS, GLONASS, Galileo, BeiDou, QZSS]  # constellations used; any of GPS, GLONASS, Galileo, BeiDou, QZSS, SBAS, NavIC
   # RINEX 3 codes per constellation, first present is used
   signal_priority:
-    G: [1C, 1W, 1P, 1X, 1L, 1S, 2W, 2L, 2S, 2X, 5Q, 5X, 5I]  # GPS
-    R: [1C, 1P, 2C, 2P]                     # GLONASS
-    E: [1C, 1X, 1B, 5Q, 5X, 5I, 7Q, 7X, 7I]  # Galileo
-    C: [2I, 1I, 2Q, 2X, 7I, 7Q, 6I, 1P, 1D, 1X, 5P, 5X]  # BeiDou
-    J: [1C, 1X, 1L, 1S, 2L, 2X, 5Q, 5X]     # QZSS
+    G: [1C, 1W, 1P, 1X, 1L, 1S]             # GPS
+    R: [1C, 1P]                             # GLONASS
+    E: [1C, 1X, 1B]                         # Galileo
+    C: [2I, 1I, 2Q, 2X]                     # BeiDou
+    J: [1C, 1X, 1L, 1S]                     # QZSS
     S: [1C]                                 # SBAS
     I: [5A]                                 # NavIC
+  allow_signal_fallback: false              # use another band (signal_fallback) when no signal_priority code has a pseudorange (one receiver clock for both)
+  # RINEX 3 codes of other bands per constellation, tried only with allow_signal_fallback
+  signal_fallback:
+    G: [2W, 2L, 2S, 2X, 5Q, 5X, 5I]         # GPS
+    R: [2C, 2P]                             # GLONASS
+    E: [5Q, 5X, 5I, 7Q, 7X, 7I]             # Galileo
+    C: [7I, 7Q, 6I, 1P, 1D, 1X, 5P, 5X]     # BeiDou
+    J: [2L, 2X, 5Q, 5X]                     # QZSS
+    S: []                                   # SBAS
+    I: []                                   # NavIC
+  rtklib_compatible_sagnac_rate: false      # RTKLIB 2.4.3's Sagnac range-rate sign (for agreement with RTKLIB only; not the derivative of the range)
   elevation_mask_deg: 10                    # satellites below are not used [deg]; [0, 90]
   minimum_cn0_dbhz: 0                       # C/N0 mask, 0: none [dB-Hz]; >= 0
   ionosphere: true                          # broadcast Klobuchar correction
@@ -74,6 +85,10 @@ gnss:
   raim_fde: false                           # chi-square RAIM fault detection and exclusion in single-point positioning
   raim_false_alarm_probability: 0.001       # of the chi-square test; (0, 1)
   raim_max_exclusions: 3                    # satellites RAIM may exclude per epoch; >= 0
+  irls_kernel: cauchy                       # robust single-point solution: iteratively reweighted least squares kernel (none: the paper's plain WLS); none, huber, cauchy
+  irls_threshold: 2.385                     # IRLS kernel scale [whitened residual]; > 0
+  irls_iterations: 50                       # IRLS re-weightings at most; >= 1
+  irls_convergence_m: 0.001                 # IRLS stops when the position moves less [m]; > 0
   # the single-point solver
   spp:
     max_iterations: 10                      # Gauss-Newton iterations; >= 1

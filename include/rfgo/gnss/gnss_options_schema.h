@@ -79,6 +79,18 @@ void visit(Visitor& v, MeasurementModelOptions& o) {
                         constellationName(constellation));
     }
   });
+  v.flag("allow_signal_fallback", o.allow_signal_fallback,
+         "use another band (signal_fallback) when no signal_priority code has a pseudorange (one receiver clock for both)");
+  v.section("signal_fallback", "RINEX 3 codes of other bands per constellation, tried only with allow_signal_fallback",
+            [&](auto& fallback) {
+              for (int c = 0; c < kConstellationCount; ++c) {
+                const Constellation constellation = static_cast<Constellation>(c);
+                fallback.textList(std::string(1, constellationLetter(constellation)), o.signal_fallback[c],
+                                  constellationName(constellation));
+              }
+            });
+  v.flag("rtklib_compatible_sagnac_rate", o.rtklib_compatible_sagnac_rate,
+         "RTKLIB 2.4.3's Sagnac range-rate sign (for agreement with RTKLIB only; not the derivative of the range)");
   v.degrees("elevation_mask_deg", o.elevation_mask_rad, "satellites below are not used [deg]", Range::between(0.0, 90.0));
   v.number("minimum_cn0_dbhz", o.minimum_cn0_dbhz, "C/N0 mask, 0: none [dB-Hz]", Range::nonNegative());
   v.flag("ionosphere", o.apply_ionosphere, "broadcast Klobuchar correction");
@@ -104,6 +116,14 @@ void visit(Visitor& v, SppOptions& o) {
   v.number("raim_false_alarm_probability", o.raim_false_alarm_probability, "of the chi-square test",
            Range{0.0, 1.0, true, true, false});
   v.integer("raim_max_exclusions", o.raim_max_exclusions, "satellites RAIM may exclude per epoch", Range::atLeast(0));
+  static const schema::Choices<SppRobustKernel> kIrlsKernels{
+      {"none", SppRobustKernel::kNone}, {"huber", SppRobustKernel::kHuber}, {"cauchy", SppRobustKernel::kCauchy}};
+  v.choice("irls_kernel", o.irls_kernel,
+           "robust single-point solution: iteratively reweighted least squares kernel (none: the paper's plain WLS)",
+           kIrlsKernels);
+  v.number("irls_threshold", o.irls_threshold, "IRLS kernel scale [whitened residual]", Range::positive());
+  v.integer("irls_iterations", o.irls_iterations, "IRLS re-weightings at most", Range::atLeast(1));
+  v.number("irls_convergence_m", o.irls_convergence_m, "IRLS stops when the position moves less [m]", Range::positive());
   v.section("spp", "the single-point solver", [&](auto& spp) {
     spp.integer("max_iterations", o.max_iterations, "Gauss-Newton iterations", Range::atLeast(1));
     spp.number("convergence_threshold_m", o.convergence_threshold_m, "stop when |dx| is below [m]", Range::positive());
