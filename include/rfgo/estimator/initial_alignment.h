@@ -44,7 +44,11 @@ struct AlignmentResult {
 
 class InitialAlignment {
  public:
-  explicit InitialAlignment(const InitializationOptions& options) : options_(options) {}
+  /// `antenna_lever_arm_body_m`: the GNSS antenna in the body frame [m]; the fix is the antenna's, the
+  /// aligned state the body's (position p_ant - R l, velocity v_ant - R (omega x l)).
+  explicit InitialAlignment(const InitializationOptions& options,
+                            const Eigen::Vector3d& antenna_lever_arm_body_m = Eigen::Vector3d::Zero())
+      : options_(options), antenna_lever_arm_body_m_(antenna_lever_arm_body_m) {}
 
   /// A body-frame IMU sample (already rotated into the body frame).
   void addImuSample(const imu::ImuSample& body_sample);
@@ -62,10 +66,11 @@ class InitialAlignment {
   bool imuShowsRestAt(double time_s) const;
 
  private:
-  /// Drops the samples older than the averaging window before `time_s`.
-  void dropSamplesBefore(double time_s);
+  /// The samples from accelerometer_averaging_s before `time_s` to maximum_imu_lag_s after it.
+  std::vector<imu::ImuSample> averagingWindow(double time_s) const;
 
   InitializationOptions options_;
+  Eigen::Vector3d antenna_lever_arm_body_m_;
   std::deque<imu::ImuSample> recent_samples_;
   bool have_previous_velocity_ = false;
   double previous_time_s_ = 0.0;

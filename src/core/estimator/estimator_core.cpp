@@ -26,7 +26,7 @@ EstimatorCore::EstimatorCore(const EstimatorOptions& options)
       ephemerides_(options.ephemeris),
       pseudorange_loss_(options.pseudorange_loss),
       doppler_loss_(options.doppler_loss),
-      alignment_(options.initialization) {
+      alignment_(options.initialization, options.antenna_lever_arm_body_m) {
   if (options_.adaptive_shape.enabled) {
     robust::AlphaEstimatorOptions alpha_options;
     alpha_options.alpha_min = options_.adaptive_shape.alpha_min;

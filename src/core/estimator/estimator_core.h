@@ -40,8 +40,12 @@ class EstimatorCore {
   void predict(const Keyframe& previous, const imu::Preintegration& preintegration, KeyframeBlocks* predicted) const;
   /// Turns the usable prepared measurements into factors of `keyframe` (clock warm start, jump detection,
   /// gross-error gate); fills the usage of every signal into `reports`.
+  /// `angular_rate_body_rad_per_s`: the gyro reading at the epoch, for the antenna velocity of the lever arm.
   void attachMeasurements(const std::vector<gnss::PreparedMeasurement>& prepared, const Keyframe* previous,
-                          Keyframe* keyframe, std::vector<SatelliteResidualReport>* reports) const;
+                          const Eigen::Vector3d& angular_rate_body_rad_per_s, Keyframe* keyframe,
+                          std::vector<SatelliteResidualReport>* reports) const;
+  /// The body angular rate at `time_s`, interpolated between the samples around it [rad/s].
+  static Eigen::Vector3d angularRateAt(const std::vector<imu::ImuSample>& samples, double time_s);
   void addInitialPrior(const AlignmentResult& alignment);
   /// While aligning: report the single-point fix itself (flagged gnss_only).
   void fillGnssOnlySolution(const gnss::SppSolution& fix, EpochSolution* solution);

@@ -54,7 +54,7 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
 
   const Eigen::Vector3d predicted_ecef = frame_->enuToEcef(Eigen::Map<const Eigen::Vector3d>(keyframe->blocks.position_enu_m));
   gnss::applyReceiverGeometry(predicted_ecef, epoch.time, ephemerides_.ionosphere(), options_.spp.measurement, &prepared);
-  attachMeasurements(prepared, &previous, keyframe.get(), &solution.residuals);
+  attachMeasurements(prepared, &previous, angularRateAt(samples, end_s), keyframe.get(), &solution.residuals);
   const int used = static_cast<int>(keyframe->signals.size());
   window_.push_back(std::move(keyframe));
 
@@ -139,7 +139,19 @@ EpochSolution EstimatorCore::predictAt(const gnss::GnssTime& time, double outage
   return solution;
 }
 
+Eigen::Vector3d EstimatorCore::angularRateAt(const std::vector<imu::ImuSample>& samples, double time_s) {
+  if (samples.empty()) return Eigen::Vector3d::Zero();
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    if (samples[i].time_s < time_s) continue;
+    const double span = samples[i].time_s - samples[i - 1].time_s;
+    const double weight = span > 0.0 ? (time_s - samples[i - 1].time_s) / span : 1.0;
+    return (1.0 - weight) * samples[i - 1].angular_rate_rad_per_s + weight * samples[i].angular_rate_rad_per_s;
+  }
+  return samples.back().angular_rate_rad_per_s;
+}
+
 void EstimatorCore::attachMeasurements(const std::vector<gnss::PreparedMeasurement>& prepared, const Keyframe* previous,
+                                       const Eigen::Vector3d& angular_rate_body_rad_per_s,
                                        Keyframe* keyframe, std::vector<SatelliteResidualReport>* reports) const {
   const Eigen::Vector3d antenna_enu =
       Eigen::Map<const Eigen::Vector3d>(keyframe->blocks.position_enu_m) +
@@ -220,7 +232,10 @@ void EstimatorCore::attachMeasurements(const std::vector<gnss::PreparedMeasureme
     signal.clock_index = s;
     signal.report_index = report_index;
     signal.pseudorange_factor = std::make_unique<PseudorangeFactor>(measurement, *frame_, options_.antenna_lever_arm_body_m);
-    if (measurement.hasRangeRate()) signal.doppler_factor = std::make_unique<DopplerFactor>(measurement, *frame_);
+    if (measurement.hasRangeRate()) {
+      signal.doppler_factor = std::make_unique<DopplerFactor>(measurement, *frame_, options_.antenna_lever_arm_body_m,
+                                                              angular_rate_body_rad_per_s);
+    }
     keyframe->signals.push_back(std::move(signal));
   }
 }
@@ -277,7 +292,8 @@ void EstimatorCore::solveWindow(EpochSolution* solution) {
     report.robust_weight = rho[1] / rho_at_zero[1];  // 1 = the weight of a zero residual
     if (signal.doppler_factor) {
       report.doppler_residual_m_per_s = signal.doppler_factor->residualMetresPerSecond(
-          newest.blocks.position_enu_m, newest.blocks.velocity_enu_m_per_s, newest.blocks.clock_drift_m_per_s);
+          newest.blocks.position_enu_m, newest.blocks.orientation_xyzw, newest.blocks.velocity_enu_m_per_s,
+          newest.blocks.imu_biases, newest.blocks.clock_drift_m_per_s);
     }
     ++solution->satellites_used;
     if (report.robust_weight < options_.downweight_threshold) ++solution->satellites_downweighted;

@@ -22,24 +22,31 @@ bool imuShowsRest(const std::vector<imu::ImuSample>& samples, const Initializati
   return mean_rate < options.static_gyro_threshold_rad_per_s && spread < options.static_accelerometer_std_m_per_s2;
 }
 
+namespace {
+// Samples are kept this much longer than the averaging window: the sequencer delivers the IMU up to a lead
+// (or a gap) past the epoch before the epoch itself.
+constexpr double kKeptBeyondAveragingS = 5.0;
+}  // namespace
+
 void InitialAlignment::addImuSample(const imu::ImuSample& body_sample) {
   recent_samples_.push_back(body_sample);
-  dropSamplesBefore(body_sample.time_s);
-}
-
-void InitialAlignment::dropSamplesBefore(double time_s) {
-  while (!recent_samples_.empty() && recent_samples_.front().time_s < time_s - options_.accelerometer_averaging_s) {
+  while (!recent_samples_.empty() &&
+         recent_samples_.front().time_s < body_sample.time_s - options_.accelerometer_averaging_s - kKeptBeyondAveragingS) {
     recent_samples_.pop_front();
   }
 }
 
-bool InitialAlignment::imuShowsRestAt(double time_s) const {
+std::vector<imu::ImuSample> InitialAlignment::averagingWindow(double time_s) const {
   std::vector<imu::ImuSample> window;
   for (const imu::ImuSample& sample : recent_samples_) {
-    if (sample.time_s >= time_s - options_.accelerometer_averaging_s) window.push_back(sample);
+    if (sample.time_s >= time_s - options_.accelerometer_averaging_s && sample.time_s <= time_s + options_.maximum_imu_lag_s) {
+      window.push_back(sample);
+    }
   }
-  return imuShowsRest(window, options_);
+  return window;
 }
+
+bool InitialAlignment::imuShowsRestAt(double time_s) const { return imuShowsRest(averagingWindow(time_s), options_); }
 
 void InitialAlignment::reset() {
   have_previous_velocity_ = false;
@@ -68,10 +75,13 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
     *reason = "aligning: no Doppler velocity (" + fix.velocity_failure_reason + ")";
     return std::nullopt;
   }
-  // Only the IMU data of the averaging window before the epoch counts, and it must reach the epoch.
-  dropSamplesBefore(time_s);
-  const bool imu_reaches_epoch =
-      !recent_samples_.empty() && recent_samples_.back().time_s >= time_s - options_.maximum_imu_lag_s;
+  // Only the IMU data of the averaging window up to the epoch counts, and it must reach the epoch (samples
+  // after a gap that spans the epoch do not).
+  const std::vector<imu::ImuSample> window = averagingWindow(time_s);
+  bool imu_reaches_epoch = false;
+  for (const imu::ImuSample& sample : window) {
+    imu_reaches_epoch = imu_reaches_epoch || std::abs(sample.time_s - time_s) <= options_.maximum_imu_lag_s;
+  }
   if (!frame->has_value()) frame->emplace(fix.position_ecef_m);
   const geodesy::LocalEnuFrame& enu = frame->value();
   const Eigen::Vector3d velocity_enu = enu.rotateEcefToEnu(fix.velocity_ecef_m_per_s);
@@ -85,7 +95,7 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
   previous_time_s_ = time_s;
   have_previous_velocity_ = true;
   if (!imu_reaches_epoch) {
-    *reason = recent_samples_.empty() ? "aligning: no IMU samples in the averaging window before the epoch"
+    *reason = window.empty() ? "aligning: no IMU samples in the averaging window before the epoch"
                                       : "aligning: the IMU data does not reach the epoch";
     return std::nullopt;
   }
@@ -109,8 +119,8 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
   // Up direction in the body frame from the mean specific force, corrected by the vehicle acceleration
   // expressed in the heading frame (roll and pitch are small for a ground vehicle).
   Eigen::Vector3d mean_force = Eigen::Vector3d::Zero();
-  for (const imu::ImuSample& sample : recent_samples_) mean_force += sample.specific_force_m_per_s2;
-  mean_force /= static_cast<double>(recent_samples_.size());
+  for (const imu::ImuSample& sample : window) mean_force += sample.specific_force_m_per_s2;
+  mean_force /= static_cast<double>(window.size());
   const Eigen::Vector3d acceleration_heading =
       Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()) * acceleration_enu;
   const Eigen::Vector3d gravity_part = mean_force - acceleration_heading;
@@ -121,10 +131,16 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
                                          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
 
   AlignmentResult result;
-  const Eigen::Vector3d position_enu = enu.ecefToEnu(fix.position_ecef_m);
+  // The fix is the antenna's: the body is the antenna minus the rotated lever arm, and moves with the
+  // antenna velocity minus the rotation-induced R (omega x l) (omega: the mean gyro reading).
+  Eigen::Vector3d mean_rate = Eigen::Vector3d::Zero();
+  for (const imu::ImuSample& sample : window) mean_rate += sample.angular_rate_rad_per_s;
+  mean_rate /= static_cast<double>(window.size());
+  const Eigen::Vector3d position_enu = enu.ecefToEnu(fix.position_ecef_m) - orientation * antenna_lever_arm_body_m_;
+  const Eigen::Vector3d body_velocity_enu = velocity_enu - orientation * mean_rate.cross(antenna_lever_arm_body_m_);
   for (int i = 0; i < 3; ++i) {
     result.blocks.position_enu_m[i] = position_enu(i);
-    result.blocks.velocity_enu_m_per_s[i] = velocity_enu(i);
+    result.blocks.velocity_enu_m_per_s[i] = body_velocity_enu(i);
     result.position_std_m(i) = std::max(options_.position_std_floor_m, 2.0 * std::sqrt(fix.position_covariance_enu_m2(i, i)));
   }
   result.blocks.orientation_xyzw[0] = orientation.x();

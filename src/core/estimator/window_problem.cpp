@@ -122,7 +122,8 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
                                  &keyframe.blocks.clock_bias_m[signal.clock_index]});
       if (signal.doppler_factor) {
         problem->AddResidualBlock(signal.doppler_factor.get(), losses.doppler,
-                                  {keyframe.blocks.position_enu_m, keyframe.blocks.velocity_enu_m_per_s,
+                                  {keyframe.blocks.position_enu_m, keyframe.blocks.orientation_xyzw,
+                                   keyframe.blocks.velocity_enu_m_per_s, keyframe.blocks.imu_biases,
                                    keyframe.blocks.clock_drift_m_per_s});
       }
     }
@@ -168,7 +169,8 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
                              losses.pseudorange_prior_minimum_weight});
     if (signal.doppler_factor) {
       input.factors.push_back({signal.doppler_factor.get(), losses.doppler,
-                               {oldest.blocks.position_enu_m, oldest.blocks.velocity_enu_m_per_s,
+                               {oldest.blocks.position_enu_m, oldest.blocks.orientation_xyzw,
+                                oldest.blocks.velocity_enu_m_per_s, oldest.blocks.imu_biases,
                                 oldest.blocks.clock_drift_m_per_s}});
     }
   }

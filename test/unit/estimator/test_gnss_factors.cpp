@@ -82,11 +82,15 @@ TEST(DopplerFactor, ResidualAndJacobians) {
   const double rate = (s - r).normalized().dot(sv - rv) +
                       omega_over_c * (sv.x() * r.y() + s.x() * rv.y() - sv.y() * r.x() - s.y() * rv.x());
   measurement.corrected_range_rate_m_per_s = rate + drift - 0.4;
-  const DopplerFactor factor(measurement, tstFrame());
-  EXPECT_NEAR(factor.residualMetresPerSecond(position_enu.data(), velocity_enu.data(), &drift), -0.4, 1e-9);
+  const DopplerFactor factor(measurement, tstFrame());  // no lever arm: the antenna is the body origin
+  const double identity_xyzw[4] = {0.0, 0.0, 0.0, 1.0}, biases[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  EXPECT_NEAR(factor.residualMetresPerSecond(position_enu.data(), identity_xyzw, velocity_enu.data(), biases, &drift),
+              -0.4, 1e-9);
 
   std::vector<test::RowMajorMatrix> numeric;
-  const auto analytic = test::compareJacobians(factor, {{5.0, 8.0, -1.0}, {9.0, -4.0, 0.2}, {drift}}, &numeric, 1e-3);
+  const auto analytic = test::compareJacobians(
+      factor, {{5.0, 8.0, -1.0}, {0.0, 0.0, 0.0, 1.0}, {9.0, -4.0, 0.2}, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, {drift}},
+      &numeric, 1e-3);
   for (std::size_t b = 0; b < analytic.size(); ++b) {
     EXPECT_LT((analytic[b] - numeric[b]).cwiseAbs().maxCoeff(), 1e-6) << "block " << b;
   }
