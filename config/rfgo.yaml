@@ -136,7 +136,7 @@ clock:
   inter_system_bias_noise_density_m2_per_s: 0.001  # q_isb: random walk of each inter-system bias [m^2/s] (shared model); > 0
   minimum_sigma_m: 0.001                    # floor on the bias step sigma [m]; > 0
 solver:
-  max_iterations: 10                        # Levenberg-Marquardt iterations per epoch; >= 1
+  max_iterations: 20                        # Levenberg-Marquardt iterations per epoch; >= 1
   max_solver_time_s: 0.1                    # wall-time budget of one solve, live [s]; > 0
   wall_time_budget_offline: false           # apply max_solver_time_s in offline replays too (false: iteration limit only, deterministic)
   linear_solver: sparse_normal_cholesky     # Ceres linear solver; sparse_normal_cholesky, dense_schur, sparse_schur, dense_qr, dense_normal_cholesky

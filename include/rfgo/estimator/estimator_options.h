@@ -18,7 +18,9 @@ namespace rfgo::estimator {
 
 /// Ceres solve per epoch.
 struct SolverOptions {
-  int max_iterations = 10;                  ///< Levenberg-Marquardt iterations per epoch
+  /// Levenberg-Marquardt iterations per epoch (most epochs converge in 2-4; the cap matters when the window
+  /// must move far, e.g. leaving a stop in a canyon: urban_canyon Barron 6.84 m at 10, 6.74 m at 20).
+  int max_iterations = 20;
   double max_solver_time_s = 0.1;           ///< wall-time budget of one solve [s] (live; see below)
   /// Apply max_solver_time_s in offline replays too. Default false: offline the solver stops on
   /// max_iterations only, so that a replay's output does not depend on the machine's load.

@@ -86,7 +86,8 @@ TEST(SimulatedScenarios, BarronBeatsL2InTheUrbanCanyon) {
   const fs::path directory = simulate("urban_canyon");
   // The drive starts with a 30 s stop at a spot where the street leaves a poor geometry: there no loss can
   // tell the NLOS satellites apart (the static biases are consistent with a shifted position), and both
-  // losses give the same ~25 m. The comparison of the losses is over the drive, from the first motion.
+  // losses give about 20 m. The stop is fused (static start) and scored in the whole-run figure; the
+  // comparison of the losses is over the drive, from the first motion.
   const gnss::GnssTime moving = firstMotion(directory);
   const ScenarioRun l2 = run(directory, "urban_canyon", "l2", moving);
   const ScenarioRun barron = run(directory, "urban_canyon", "barron", moving);
@@ -99,8 +100,14 @@ TEST(SimulatedScenarios, BarronBeatsL2InTheUrbanCanyon) {
               barron_all.metrics.horizontal.rmse_m);
   EXPECT_EQ(l2.metrics.matched_epochs, barron.metrics.matched_epochs);
   EXPECT_GT(barron.metrics.availability_percent, 99.0);
-  EXPECT_LE(barron.metrics.horizontal.rmse_m, 0.6 * l2.metrics.horizontal.rmse_m);
+  // Barron clearly beats L2 over the drive. (The bound was 0.6 when the stop was not fused: fusing the stop
+  // from its first epoch helped L2 most, 5.92 -> 5.09 m, while Barron went 3.35 -> 3.19 m.)
+  EXPECT_LE(barron.metrics.horizontal.rmse_m, 0.65 * l2.metrics.horizontal.rmse_m);
   EXPECT_LE(barron_all.metrics.horizontal.rmse_m, l2_all.metrics.horizontal.rmse_m);
+  // No worse than before the stop was fused (waiting in ALIGNING with single-point fixes through the stop:
+  // 3.35 m from the first motion, 6.80 m including the stop).
+  EXPECT_LE(barron.metrics.horizontal.rmse_m, 3.35);
+  EXPECT_LE(barron_all.metrics.horizontal.rmse_m, 6.80);
   fs::remove_all(directory);
 }
 
