@@ -153,6 +153,7 @@ initialization:
   minimum_speed_for_yaw_m_per_s: 2          # yaw from the Doppler velocity heading above this speed [m/s]; >= 0
   maximum_horizontal_std_m: 30              # SPP fixes worse than this are not used [m]; > 0
   raim_fde: false                           # RAIM FDE in the aligning fix
+  robust_fix: false                         # the aligning fix with gnss.irls_kernel (false: plain WLS)
   accelerometer_averaging_s: 1              # window for roll/pitch from gravity [s]; > 0
   maximum_imu_lag_s: 0.1                    # an epoch is fused only if the IMU data reaches it within this [s]; > 0
   static_alignment: true                    # also align at rest (yaw fixed when the vehicle moves)

@@ -45,6 +45,9 @@ struct InitializationOptions {
   double minimum_speed_for_yaw_m_per_s = 2.0;  ///< yaw from the Doppler velocity heading above this speed
   double maximum_horizontal_std_m = 30.0;   ///< SPP fixes worse than this are not used to align
   bool raim_fde = false;                    ///< RAIM fault detection and exclusion in the aligning fix
+  /// The aligning fix (and the GNSS-only fixes reported while aligning) with gnss.irls_kernel, the robust
+  /// single-point default; false: plain WLS (see estimator_core.cpp for the case that decided it).
+  bool robust_fix = false;
   double accelerometer_averaging_s = 1.0;   ///< window before the epoch for roll/pitch from gravity [s]
   /// An epoch is aligned or fused only when the IMU samples reach to within this of its time [s]; when the
   /// IMU stream stops, the estimator re-initializes and reports GNSS-only fixes instead of a fused state.

@@ -56,6 +56,7 @@ void visit(Visitor& v, InitializationOptions& o) {
   v.number("maximum_horizontal_std_m", o.maximum_horizontal_std_m, "SPP fixes worse than this are not used [m]",
            Range::positive());
   v.flag("raim_fde", o.raim_fde, "RAIM FDE in the aligning fix");
+  v.flag("robust_fix", o.robust_fix, "the aligning fix with gnss.irls_kernel (false: plain WLS)");
   v.number("accelerometer_averaging_s", o.accelerometer_averaging_s, "window for roll/pitch from gravity [s]",
            Range::positive());
   v.number("maximum_imu_lag_s", o.maximum_imu_lag_s,

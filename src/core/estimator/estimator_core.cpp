@@ -132,11 +132,11 @@ EpochSolution EstimatorCore::align(const gnss::ObservationEpoch& epoch, std::vec
   // The first fix decides the prior of the whole run: exclude faulty satellites (RAIM FDE) when asked.
   gnss::SppOptions alignment_spp = options_.spp;
   alignment_spp.enable_raim_fde = alignment_spp.enable_raim_fde || options_.initialization.raim_fde;
-  // Not the single-point IRLS default: with a third of the GPS satellites biased by 40 m
-  // (SlidingWindowEstimator.RobustLossResistsBiasedSatellites) the Cauchy IRLS fix converges to the biased
-  // mode (21 m off against 12 m for plain WLS) and the Barron tracking then stays there (22.8 m instead of
-  // 0.59 m 2D RMS).
-  alignment_spp.irls_kernel = gnss::SppRobustKernel::kNone;
+  // Not the single-point IRLS default unless asked (initialization.robust_fix): with a third of the GPS
+  // satellites biased by 40 m (SlidingWindowEstimator.RobustLossResistsBiasedSatellites) the Cauchy IRLS fix
+  // converges to the biased mode (21 m off against 12 m for plain WLS) and the Barron tracking then stays
+  // there (22.8 m instead of 0.59 m 2D RMS).
+  if (!options_.initialization.robust_fix) alignment_spp.irls_kernel = gnss::SppRobustKernel::kNone;
   const gnss::SppSolution fix =
       gnss::solveSppFromSatellites(std::move(prepared), epoch.time, ephemerides_.ionosphere(), alignment_spp, initial);
   std::string reason;
