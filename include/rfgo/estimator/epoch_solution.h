@@ -28,6 +28,36 @@ enum class EstimatorState : std::uint8_t {
 };
 std::string estimatorStateName(EstimatorState state);
 
+/// Why the estimator is in its state: one value per transition or waiting condition of the state machine
+/// (estimator_state_machine.h). EpochSolution::state_reason is its text plus the details.
+enum class StatusReason : std::uint8_t {
+  kNone = 0,
+  kWaitingForEphemeris,          ///< fewer than 4 satellites with a usable ephemeris
+  kAligningNoFix,                ///< no single-point fix
+  kAligningTooFewSatellites,     ///< fewer than initialization.minimum_satellites in the fix
+  kAligningPoorFix,              ///< the fix is more uncertain than initialization.maximum_horizontal_std_m
+  kAligningNoVelocity,           ///< no Doppler velocity
+  kAligningNoImu,                ///< the IMU data do not reach the epoch
+  kAligningMeasuringAcceleration,///< a second Doppler velocity is needed to separate gravity
+  kAligningWaitingForMotion,     ///< static alignment off and the vehicle slower than the yaw speed
+  kAligned,                      ///< aligned at this epoch
+  kTracking,                     ///< fused
+  kTrackingHeadingUnknown,       ///< fused at rest, the yaw not yet observed
+  kHeadingAligned,               ///< the one-time heading fix when the vehicle first moves
+  kGnssOutage,                   ///< IMU-only propagation (DEGRADED)
+  kEpochNotAfterPrevious,        ///< epoch skipped
+  kReinitializedImuGap,          ///< re-initialized: the IMU data do not bridge the interval
+  kReinitializedResidualsDiverged,  ///< re-initialized: median whitened residual too large for too long
+  kReinitializedStateDiverged,   ///< re-initialized: speed not finite or above health.maximum_speed_m_per_s
+  kReinitializedOutageTooLong,   ///< re-initialized: IMU-only bridging longer than health.maximum_outage_s
+  kPredicted,                    ///< predict(): IMU propagation from the newest keyframe
+  kPredictedThroughOutage,       ///< predict() beyond the outage threshold (DEGRADED)
+  kNoStateToPropagate,           ///< predict() before alignment
+  kNoImuForPrediction,           ///< predict() without IMU data up to the requested time
+};
+/// The reason's text, e.g. "GNSS outage: IMU-only propagation".
+std::string statusReasonText(StatusReason reason);
+
 /// How a signal entered the solve (values match SatelliteResidual.msg USAGE_*).
 enum class SignalUsage : std::uint8_t {
   kUsed = 0, kBelowElevationMask = 1, kBelowCn0Mask = 2, kNoEphemeris = 3, kUnhealthy = 4, kRejected = 5,
@@ -54,7 +84,8 @@ struct EpochSolution {
   /// REINITIALIZING); orientation and biases are then not estimated.
   bool gnss_only = false;
   EstimatorState state = EstimatorState::kWaitingForEphemeris;
-  std::string state_reason;
+  StatusReason status_reason = StatusReason::kNone;
+  std::string state_reason;           ///< statusReasonText(status_reason) and the details
 
   // The state at the epoch (local ENU frame anchored at initialization, body = forward-left-up).
   Eigen::Vector3d position_enu_m = Eigen::Vector3d::Zero();

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "rfgo/common/geodesy.h"
+#include "rfgo/estimator/epoch_solution.h"
 #include "rfgo/estimator/estimator_options.h"
 #include "rfgo/estimator/keyframe.h"
 #include "rfgo/gnss/spp.h"
@@ -53,11 +54,11 @@ class InitialAlignment {
   /// A body-frame IMU sample (already rotated into the body frame).
   void addImuSample(const imu::ImuSample& body_sample);
 
-  /// Tries to align at an epoch with the given SPP fix. Returns nothing (and sets `reason`) when the fix
+  /// Tries to align at an epoch with the given SPP fix. Returns nothing (and sets `reason` and `detail`) when the fix
   /// is not good enough, the vehicle is too slow for yaw, or there is no IMU data yet.
   /// `frame` is the ENU anchor; when it is not yet set it is anchored at this fix.
   std::optional<AlignmentResult> tryAlign(const gnss::SppSolution& fix, std::optional<geodesy::LocalEnuFrame>* frame,
-                                          std::string* reason);
+                                          StatusReason* reason, std::string* detail);
 
   /// Forgets the accumulated velocity history (after a re-initialization).
   void reset();

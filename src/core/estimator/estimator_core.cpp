@@ -106,16 +106,16 @@ EpochSolution EstimatorCore::processEpoch(const gnss::ObservationEpoch& epoch) {
   std::vector<gnss::PreparedMeasurement> prepared = gnss::computeSatellites(epoch, ephemerides_, options_.spp.measurement);
   const int with_satellite = static_cast<int>(std::count_if(prepared.begin(), prepared.end(),
                                                             [](const auto& m) { return m.satellite_valid; }));
-  if (state_ == EstimatorState::kWaitingForEphemeris) {
+  if (status_.state() == EstimatorState::kWaitingForEphemeris) {
     if (with_satellite < 4) {
-      solution.state = state_;
-      solution.state_reason = "waiting for ephemeris: " + std::to_string(with_satellite) +
-                              " of " + std::to_string(prepared.size()) + " satellites have a usable ephemeris";
+      status_.waitForEphemeris(std::to_string(with_satellite) + " of " + std::to_string(prepared.size()) +
+                               " satellites have a usable ephemeris");
+      status_.report(&solution);
       return solution;
     }
-    state_ = EstimatorState::kAligning;
+    status_.ephemerisAvailable();
   }
-  if (state_ == EstimatorState::kAligning || state_ == EstimatorState::kReinitializing) {
+  if (status_.aligning()) {
     return align(epoch, std::move(prepared), std::move(solution));
   }
   return track(epoch, std::move(prepared), std::move(solution));
@@ -139,11 +139,12 @@ EpochSolution EstimatorCore::align(const gnss::ObservationEpoch& epoch, std::vec
   if (!options_.initialization.robust_fix) alignment_spp.irls_kernel = gnss::SppRobustKernel::kNone;
   const gnss::SppSolution fix =
       gnss::solveSppFromSatellites(std::move(prepared), epoch.time, ephemerides_.ionosphere(), alignment_spp, initial);
-  std::string reason;
-  const std::optional<AlignmentResult> aligned = alignment_.tryAlign(fix, &frame_, &reason);
-  solution.state = state_;
+  StatusReason reason = StatusReason::kNone;
+  std::string detail;
+  const std::optional<AlignmentResult> aligned = alignment_.tryAlign(fix, &frame_, &reason, &detail);
   if (!aligned) {
-    solution.state_reason = (state_ == EstimatorState::kReinitializing ? state_reason_ + "; " : "") + reason;
+    status_.notAligned(reason, detail);
+    status_.report(&solution);
     if (fix.valid) fillGnssOnlySolution(fix, &solution);
     return solution;
   }
@@ -158,17 +159,13 @@ EpochSolution EstimatorCore::align(const gnss::ObservationEpoch& epoch, std::vec
   }
   window_.push_back(std::move(keyframe));
   addInitialPrior(*aligned);
-  heading_unknown_ = aligned->heading_unknown;
   gravity_enu_ = imu::gravityVectorEnu(options_.gravity_m_per_s2 > 0.0
                                            ? options_.gravity_m_per_s2
                                            : imu::defaultGravityMagnitude(frame_->originGeodetic()));
-  state_ = EstimatorState::kRunning;
-  state_reason_ = "aligned from single-point positioning with " + std::to_string(fix.satellites_used) + " satellites" +
-                  (heading_unknown_ ? " at rest (heading unknown until the vehicle moves)" : "");
-  divergent_epochs_ = 0;
-  outage_start_s_ = -1.0;
-  solution.state = state_;
-  solution.state_reason = state_reason_;
+  status_.aligned(aligned->heading_unknown,
+                  std::to_string(fix.satellites_used) + " satellites" +
+                      (aligned->heading_unknown ? ", at rest: heading unknown until the vehicle moves" : ""));
+  status_.report(&solution);
   solution.satellites_used = fix.satellites_used;
   fillSolution(*window_.back(), &solution);
   return solution;

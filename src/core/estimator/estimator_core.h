@@ -14,6 +14,7 @@
 #include "rfgo/imu/orientation_manifold.h"
 #include "rfgo/robust/alpha_estimator.h"
 #include "rfgo/robust/robust_loss.h"
+#include "estimator_state_machine.h"
 #include "window_problem.h"
 
 namespace rfgo::estimator::internal {
@@ -26,7 +27,7 @@ class EstimatorCore {
   void addImuSample(const imu::ImuSample& sensor_sample);
   EpochSolution processEpoch(const gnss::ObservationEpoch& epoch);
   EpochSolution predictAt(const gnss::GnssTime& time, double outage_after_s) const;
-  EstimatorState state() const { return state_; }
+  EstimatorState state() const { return status_.state(); }
   const EstimatorOptions& options() const { return options_; }
   void setPseudorangeLoss(const robust::RobustKernelOptions& loss) { pseudorange_loss_.setOptions(loss); }
   std::size_t rejectedImuSamples() const { return rejected_imu_samples_; }
@@ -53,7 +54,7 @@ class EstimatorCore {
   void marginalizeOldest();
   /// Re-estimates the Barron shape from the whitened pseudorange residuals of the whole window.
   void updateAdaptiveShape();
-  void reinitialize(const std::string& reason);
+  void reinitialize(StatusReason reason, const std::string& detail);
   void fillSolution(const Keyframe& keyframe, EpochSolution* solution) const;
   int clockIndex(gnss::Constellation constellation) const;
   std::vector<imu::ImuSample> samplesBetween(double start_s, double end_s) const;
@@ -68,14 +69,11 @@ class EstimatorCore {
   std::optional<geodesy::LocalEnuFrame> frame_;
   Eigen::Vector3d gravity_enu_ = Eigen::Vector3d(0.0, 0.0, -9.80665);
 
-  EstimatorState state_ = EstimatorState::kWaitingForEphemeris;
-  std::string state_reason_;
+  EstimatorStateMachine status_;
   Window window_;
   std::unique_ptr<MarginalizationPrior> prior_;
   std::deque<imu::ImuSample> imu_buffer_;   ///< body frame
   std::size_t rejected_imu_samples_ = 0;
-  int divergent_epochs_ = 0;
-  bool heading_unknown_ = false;   ///< aligned at rest: yaw to be set when the vehicle moves
   /// Turns every keyframe of the window (and the prior's orientation linearization points) about the
   /// vertical so that the newest body x axis follows the estimated velocity heading (one-time heading fix
   /// of a vehicle aligned at rest; the information of the stop is kept).
@@ -84,7 +82,6 @@ class EstimatorCore {
   /// the interval and the estimated speed is below static_speed_threshold_m_per_s at both ends.
   void attachStandstillFactors(const std::vector<imu::ImuSample>& samples, const Keyframe& previous,
                                Keyframe* keyframe) const;
-  double outage_start_s_ = -1.0;
   /// Reference constellation of the shared receiver clock (ClockModel::kSharedClockWithInterSystemBias),
   /// chosen at alignment; -1 with independent clocks or before alignment.
   int reference_clock_ = -1;

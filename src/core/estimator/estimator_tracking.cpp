@@ -17,8 +17,7 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
   const double start_s = previous.time.gpsSeconds();
   const double end_s = epoch.time.gpsSeconds();
   if (!(end_s > start_s)) {
-    solution.state = state_;
-    solution.state_reason = "epoch not after the previous one: skipped";
+    describeSolution(status_.state(), StatusReason::kEpochNotAfterPrevious, "", &solution);
     return solution;
   }
   const std::vector<imu::ImuSample> samples = samplesBetween(start_s, end_s);
@@ -31,7 +30,7 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
   if (samples.size() < 2 || samples.front().time_s > start_s + options_.health.maximum_imu_gap_s ||
       samples.back().time_s < end_s - maximum_lag_s ||
       largest_gap_s > options_.health.maximum_imu_gap_s) {
-    reinitialize("IMU gap of " + std::to_string(largest_gap_s) + " s before the epoch");
+    reinitialize(StatusReason::kReinitializedImuGap, "of " + std::to_string(largest_gap_s) + " s before the epoch");
     return align(epoch, std::move(prepared), std::move(solution));
   }
 
@@ -58,23 +57,15 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
   const int used = static_cast<int>(keyframe->signals.size());
   window_.push_back(std::move(keyframe));
 
-  if (used < options_.health.minimum_satellites_for_gnss_update) {
-    if (outage_start_s_ < 0.0) outage_start_s_ = end_s;
-    state_ = EstimatorState::kDegraded;
-    state_reason_ = "GNSS outage: IMU-only propagation for " + std::to_string(end_s - outage_start_s_ + dt) + " s";
-  } else {
-    outage_start_s_ = -1.0;
-    state_ = EstimatorState::kRunning;
-    state_reason_ = "tracking";
-  }
+  status_.tracked(used >= options_.health.minimum_satellites_for_gnss_update, end_s, dt);
   solveWindow(&solution);
-  if (heading_unknown_) {
+  if (status_.headingUnknown()) {
     const Eigen::Map<const Eigen::Vector3d> velocity(window_.back()->blocks.velocity_enu_m_per_s);
     if (velocity.head<2>().norm() >= options_.initialization.minimum_speed_for_yaw_m_per_s) {
       alignHeadingToVelocity();
       solveWindow(&solution);  // again, with the corrected heading
     } else {
-      state_reason_ = "tracking at rest (heading unknown until the vehicle moves)";
+      status_.trackingHeadingUnknown();
     }
   }
 
@@ -87,22 +78,24 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
   }
   const bool residuals_diverged =
       whitened.size() >= 4 && upperMedian(whitened) > options_.health.divergence_median_whitened_residual;
-  divergent_epochs_ = residuals_diverged ? divergent_epochs_ + 1 : 0;
-  const bool outage_too_long = outage_start_s_ >= 0.0 && end_s - outage_start_s_ > options_.health.maximum_outage_s;
+  const int divergent_epochs = status_.recordDivergence(residuals_diverged);
+  const bool outage_too_long = status_.outageDuration(end_s) > options_.health.maximum_outage_s;
   const bool state_invalid = !std::isfinite(speed) || speed > options_.health.maximum_speed_m_per_s;
-  if (divergent_epochs_ >= options_.health.divergence_epochs || outage_too_long || state_invalid) {
-    const std::string reason = state_invalid ? "state diverged (speed " + std::to_string(speed) + " m/s)"
-                               : outage_too_long ? "outage longer than the IMU-only limit"
-                                                 : "pseudorange residuals diverged";
-    reinitialize(reason);
-    solution.state = state_;
-    solution.state_reason = reason;
+  if (divergent_epochs >= options_.health.divergence_epochs || outage_too_long || state_invalid) {
+    if (state_invalid) {
+      reinitialize(StatusReason::kReinitializedStateDiverged, "speed " + std::to_string(speed) + " m/s");
+    } else if (outage_too_long) {
+      reinitialize(StatusReason::kReinitializedOutageTooLong, "");
+    } else {
+      reinitialize(StatusReason::kReinitializedResidualsDiverged,
+                   "for " + std::to_string(divergent_epochs) + " epochs");
+    }
+    status_.report(&solution);
     solution.valid = false;
     return solution;
   }
   if (static_cast<int>(window_.size()) > options_.window_size) marginalizeOldest();
-  solution.state = state_;
-  solution.state_reason = state_reason_;
+  status_.report(&solution);
   fillSolution(*window_.back(), &solution);
   return solution;
 }
@@ -110,16 +103,15 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
 EpochSolution EstimatorCore::predictAt(const gnss::GnssTime& time, double outage_after_s) const {
   EpochSolution solution;
   solution.time = time;
-  solution.state = state_;
-  if (window_.empty() || (state_ != EstimatorState::kRunning && state_ != EstimatorState::kDegraded)) {
-    solution.state_reason = "no state to propagate: " + state_reason_;
+  if (window_.empty() || !status_.tracking()) {
+    describeSolution(status_.state(), StatusReason::kNoStateToPropagate, status_.describe(), &solution);
     return solution;
   }
   const Keyframe& newest = *window_.back();
   const double start_s = newest.time.gpsSeconds(), end_s = time.gpsSeconds();
   const std::vector<imu::ImuSample> samples = samplesBetween(start_s, end_s);
   if (!(end_s > start_s) || samples.size() < 2 || samples.back().time_s < end_s - options_.health.maximum_imu_gap_s) {
-    solution.state_reason = "no IMU data up to the requested time";
+    describeSolution(status_.state(), StatusReason::kNoImuForPrediction, "", &solution);
     return solution;
   }
   const auto preintegration = imu::preintegrateBuffer(samples, start_s, end_s, options_.preintegration, options_.imu_noise,
@@ -131,10 +123,10 @@ EpochSolution EstimatorCore::predictAt(const gnss::GnssTime& time, double outage
   solution.window_keyframes = static_cast<int>(window_.size());
   solution.window_span_s = end_s - window_.front()->time.gpsSeconds();
   if (end_s - start_s > outage_after_s) {
-    solution.state = EstimatorState::kDegraded;
-    solution.state_reason = "GNSS outage: IMU-only propagation for " + std::to_string(end_s - start_s) + " s";
+    describeSolution(EstimatorState::kDegraded, StatusReason::kPredictedThroughOutage,
+                     "for " + std::to_string(end_s - start_s) + " s", &solution);
   } else {
-    solution.state_reason = "IMU propagation from the last epoch";
+    describeSolution(status_.state(), StatusReason::kPredicted, "", &solution);
   }
   return solution;
 }
@@ -344,8 +336,7 @@ void EstimatorCore::alignHeadingToVelocity() {
     }
     prior_ = std::make_unique<MarginalizationPrior>(std::move(turned));
   }
-  heading_unknown_ = false;
-  state_reason_ = "heading aligned to the velocity (turned by " + std::to_string(geodesy::radToDeg(correction)) + " deg)";
+  status_.headingAligned("turned by " + std::to_string(geodesy::radToDeg(correction)) + " deg");
 }
 
 void EstimatorCore::marginalizeOldest() {
@@ -367,15 +358,11 @@ void EstimatorCore::marginalizeOldest() {
   oldest.zero_rotation_factor.reset();
 }
 
-void EstimatorCore::reinitialize(const std::string& reason) {
-  heading_unknown_ = false;
+void EstimatorCore::reinitialize(StatusReason reason, const std::string& detail) {
   window_.clear();
   prior_.reset();
   alignment_.reset();
-  divergent_epochs_ = 0;
-  outage_start_s_ = -1.0;
-  state_ = EstimatorState::kReinitializing;
-  state_reason_ = "re-initializing: " + reason;
+  status_.reinitialize(reason, detail);
 }
 
 void EstimatorCore::fillSolution(const Keyframe& keyframe, EpochSolution* solution) const {

@@ -54,25 +54,28 @@ void InitialAlignment::reset() {
 
 std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolution& fix,
                                                           std::optional<geodesy::LocalEnuFrame>* frame,
-                                                          std::string* reason) {
+                                                          StatusReason* reason, std::string* detail) {
   const double time_s = fix.time.gpsSeconds();
   if (!fix.valid) {
-    *reason = "no single-point fix: " + fix.failure_reason;
+    *reason = StatusReason::kAligningNoFix;
+    *detail = fix.failure_reason;
     have_previous_velocity_ = false;
     return std::nullopt;
   }
   if (fix.satellites_used < options_.minimum_satellites) {
-    *reason = "aligning: " + std::to_string(fix.satellites_used) + " satellites, need " +
+    *reason = StatusReason::kAligningTooFewSatellites;
+    *detail = std::to_string(fix.satellites_used) + " satellites, need " +
               std::to_string(options_.minimum_satellites);
     return std::nullopt;
   }
   const double horizontal_std = std::sqrt(fix.position_covariance_enu_m2(0, 0) + fix.position_covariance_enu_m2(1, 1));
   if (!(horizontal_std <= options_.maximum_horizontal_std_m)) {
-    *reason = "aligning: single-point fix too uncertain";
+    *reason = StatusReason::kAligningPoorFix;
     return std::nullopt;
   }
   if (!fix.velocity_valid) {
-    *reason = "aligning: no Doppler velocity (" + fix.velocity_failure_reason + ")";
+    *reason = StatusReason::kAligningNoVelocity;
+    *detail = fix.velocity_failure_reason;
     return std::nullopt;
   }
   // Only the IMU data of the averaging window up to the epoch counts, and it must reach the epoch (samples
@@ -95,12 +98,12 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
   previous_time_s_ = time_s;
   have_previous_velocity_ = true;
   if (!imu_reaches_epoch) {
-    *reason = window.empty() ? "aligning: no IMU samples in the averaging window before the epoch"
-                                      : "aligning: the IMU data does not reach the epoch";
+    *reason = StatusReason::kAligningNoImu;
+    *detail = window.empty() ? "no IMU samples in the averaging window before the epoch" : "";
     return std::nullopt;
   }
   if (!acceleration_known) {
-    *reason = "aligning: measuring the vehicle acceleration";
+    *reason = StatusReason::kAligningMeasuringAcceleration;
     return std::nullopt;
   }
 
@@ -109,7 +112,7 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
   const bool imu_at_rest = imuShowsRestAt(time_s);
   const bool at_rest = !moving && options_.static_alignment && imu_at_rest;
   if (!moving && !at_rest) {
-    *reason = "aligning: waiting for motion to observe the heading";
+    *reason = StatusReason::kAligningWaitingForMotion;
     return std::nullopt;
   }
 

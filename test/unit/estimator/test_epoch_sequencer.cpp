@@ -172,7 +172,9 @@ TEST_F(EpochSequencerTest, GnssGapGetsImuOnlyOutputsOnTheEpochGrid) {
     EXPECT_LT(positionError(drive_, outputs[e]), 0.05) << e;
     if (e >= 10 && e <= 14) {
       EXPECT_EQ(outputs[e].state, EstimatorState::kDegraded) << e;
-      EXPECT_NE(outputs[e].state_reason.find("IMU-only"), std::string::npos) << outputs[e].state_reason;
+      EXPECT_TRUE(outputs[e].status_reason == StatusReason::kPredictedThroughOutage ||
+                  outputs[e].status_reason == StatusReason::kGnssOutage)
+          << outputs[e].state_reason;
       EXPECT_EQ(outputs[e].satellites_received, 0);
     } else {
       EXPECT_EQ(outputs[e].state, EstimatorState::kRunning) << e << ": " << outputs[e].state_reason;

@@ -58,7 +58,7 @@ TEST(EstimatorRecovery, GnssOutageIsBridgedAndReported) {
     // Exact IMU: the bridged position stays within centimetres.
     EXPECT_LT(positionError(drive, result.solutions[e], static_cast<double>(e)), 0.05) << "epoch " << e;
   }
-  EXPECT_NE(result.solutions[39].state_reason.find("outage"), std::string::npos) << result.solutions[39].state_reason;
+  EXPECT_EQ(result.solutions[39].status_reason, StatusReason::kGnssOutage) << result.solutions[39].state_reason;
   EXPECT_EQ(result.solutions[40].state, EstimatorState::kRunning);
   EXPECT_GE(result.solutions[40].satellites_used, 8);
 }
@@ -126,7 +126,7 @@ TEST(EstimatorRecovery, ImuGapReinitializesAndRecovers) {
   const ReplayResult result = runReplay(drive.epochs, navigationOf(drive), with_gap, options);
   bool reinitialized = false;
   for (std::size_t e = 21; e <= 24; ++e) {
-    reinitialized = reinitialized || result.solutions[e].state_reason.find("IMU gap") != std::string::npos;
+    reinitialized = reinitialized || result.solutions[e].status_reason == StatusReason::kReinitializedImuGap;
   }
   EXPECT_TRUE(reinitialized) << "the IMU gap must be reported";
   // Every epoch inside and after the gap: GNSS-only fixes while the IMU data does not reach the epoch
@@ -176,7 +176,9 @@ TEST(EstimatorRecovery, StandingReceiverIsFusedFromTheSecondEpoch) {
     const EpochSolution& solution = result.solutions[e];
     EXPECT_EQ(solution.state, EstimatorState::kRunning) << e << ": " << solution.state_reason;
     EXPECT_FALSE(solution.gnss_only) << e;
-    EXPECT_NE(solution.state_reason.find("heading unknown"), std::string::npos) << e << ": " << solution.state_reason;
+    EXPECT_TRUE(solution.status_reason == StatusReason::kTrackingHeadingUnknown ||
+                (e == 1 && solution.status_reason == StatusReason::kAligned))
+        << e << ": " << solution.state_reason;
     EXPECT_LT(positionError(drive, solution, static_cast<double>(e)), 0.05) << "epoch " << e;
     EXPECT_LT(solution.velocity_enu_m_per_s.norm(), 0.01) << "epoch " << e;
     // Roll and pitch from gravity: the body z axis stays up.
@@ -196,7 +198,7 @@ TEST(EstimatorRecovery, RejectsRepeatedEpochsAndOldImuSamples) {
   for (const gnss::ObservationEpoch& epoch : drive.epochs) estimator.processEpoch(epoch);
   const EpochSolution repeated = estimator.processEpoch(drive.epochs.back());
   EXPECT_FALSE(repeated.valid);
-  EXPECT_NE(repeated.state_reason.find("not after"), std::string::npos) << repeated.state_reason;
+  EXPECT_EQ(repeated.status_reason, StatusReason::kEpochNotAfterPrevious) << repeated.state_reason;
   EXPECT_EQ(estimator.state(), EstimatorState::kRunning);
 }
 
@@ -216,7 +218,7 @@ TEST(EstimatorRecovery, WaitsForEphemerisThenAligns) {
     const EpochSolution solution = feed(drive.epochs[e]);
     EXPECT_EQ(solution.state, EstimatorState::kWaitingForEphemeris);
     EXPECT_FALSE(solution.valid);
-    EXPECT_NE(solution.state_reason.find("ephemeris"), std::string::npos) << solution.state_reason;
+    EXPECT_EQ(solution.status_reason, StatusReason::kWaitingForEphemeris) << solution.state_reason;
   }
   for (const gnss::KeplerEphemeris& ephemeris : drive.ephemerides) estimator.addEphemeris(ephemeris);
   EXPECT_EQ(feed(drive.epochs[3]).state, EstimatorState::kAligning);
