@@ -58,9 +58,11 @@ if [[ -f "$tst/rover_ublox_m8t.obs" && -z "${RFGO_RESULTS_SIM_ONLY:-}" ]]; then
   "$tools/rfgo_spp" "$tst/rover_ublox_m8t.obs" "$tst/hksc1180.19n" "$tst/hksc1180.19b" -s GC -q -o "$work/tst_wls.pos" \
     ${RFGO_SPP_ARGS:-} >/dev/null 2>&1
   printf "| UrbanNav TST | WLS (rfgo_spp) | %s | |\n" "$(rmse "$span" "pos:$work/tst_wls.pos")"
-  for method in l2 huber cauchy tukey barron adaptive; do
+  # huber/cauchy/tukey at the configuration's scale (1.2 sigma, as Barron); tukey_4.685 at its 95 %-efficiency constant.
+  for method in l2 huber cauchy tukey tukey_4.685 barron adaptive; do
     extra=(--loss "$method")
     [[ $method == adaptive ]] && extra=(--adaptive)
+    [[ $method == tukey_4.685 ]] && extra=(--loss tukey --scale 4.685)
     "$tools/rfgo_replay" --quiet --obs "$tst/rover_ublox_m8t.obs" "${nav[@]}" --imu "$work/tst/imu.csv" \
       --config "$repo/config/urbannav_tst.yaml" --start 46701 --end 47186 "${extra[@]}" -o "$work/tst_$method" 2>/dev/null
     printf "| UrbanNav TST | %s | %s | %s |\n" "$method" "$(rmse "$span" "rfgo:$work/tst_$method.csv")" \
