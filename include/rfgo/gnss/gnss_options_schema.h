@@ -65,6 +65,18 @@ void visit(Visitor& v, KlobucharCoefficients& o) {
   v.numberList("beta", o.beta.data(), o.beta.size(), "beta_0..3 [s, s/semicircle, s/semicircle^2, s/semicircle^3]");
 }
 
+/// A section with one list of RINEX 3 signal codes per constellation, keyed by its letter (G, R, E, C, J, S, I).
+template <typename Visitor>
+void visitCodesPerConstellation(Visitor& v, const std::string& key, const std::string& comment,
+                                std::array<std::vector<std::string>, kConstellationCount>& codes) {
+  v.section(key, comment, [&](auto& section) {
+    for (int c = 0; c < kConstellationCount; ++c) {
+      const Constellation constellation = static_cast<Constellation>(c);
+      section.textList(std::string(1, constellationLetter(constellation)), codes[c], constellationName(constellation));
+    }
+  });
+}
+
 /// The measurement-model keys, written into the enclosing section (`gnss`).
 template <typename Visitor>
 void visit(Visitor& v, MeasurementModelOptions& o) {
@@ -72,23 +84,13 @@ void visit(Visitor& v, MeasurementModelOptions& o) {
   v.choiceSet("constellations", o.enabled_constellations, "constellations used", constellationChoices());
   v.check(std::find(o.enabled_constellations.begin(), o.enabled_constellations.end(), true) != o.enabled_constellations.end(),
           "constellations", "must name at least one constellation");
-  v.section("signal_priority", "RINEX 3 codes per constellation, first present is used", [&](auto& priority) {
-    for (int c = 0; c < kConstellationCount; ++c) {
-      const Constellation constellation = static_cast<Constellation>(c);
-      priority.textList(std::string(1, constellationLetter(constellation)), o.signal_priority[c],
-                        constellationName(constellation));
-    }
-  });
+  visitCodesPerConstellation(v, "signal_priority", "RINEX 3 codes per constellation, first present is used",
+                             o.signal_priority);
   v.flag("allow_signal_fallback", o.allow_signal_fallback,
          "use another band (signal_fallback) when no signal_priority code has a pseudorange (one receiver clock for both)");
-  v.section("signal_fallback", "RINEX 3 codes of other bands per constellation, tried only with allow_signal_fallback",
-            [&](auto& fallback) {
-              for (int c = 0; c < kConstellationCount; ++c) {
-                const Constellation constellation = static_cast<Constellation>(c);
-                fallback.textList(std::string(1, constellationLetter(constellation)), o.signal_fallback[c],
-                                  constellationName(constellation));
-              }
-            });
+  visitCodesPerConstellation(v, "signal_fallback",
+                             "RINEX 3 codes of other bands per constellation, tried only with allow_signal_fallback",
+                             o.signal_fallback);
   v.flag("rtklib_compatible_sagnac_rate", o.rtklib_compatible_sagnac_rate,
          "RTKLIB 2.4.3's Sagnac range-rate sign (for agreement with RTKLIB only; not the derivative of the range)");
   v.degrees("elevation_mask_deg", o.elevation_mask_rad, "satellites below are not used [deg]", Range::between(0.0, 90.0));

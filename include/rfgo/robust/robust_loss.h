@@ -83,6 +83,10 @@ class RobustLoss final : public ceres::LossFunction {
 std::unique_ptr<RobustLoss> makeRobustLoss(const std::string& name, double alpha = 2.0, double scale = 1.0,
                                            BarronScaling barron_scaling = BarronScaling::kUnitCurvature);
 
+/// The weight a loss gives a squared whitened residual relative to a zero residual, rho'(s) / rho'(0)
+/// (1 = full weight; rho'(s) itself where rho'(0) is not positive).
+double relativeWeight(const ceres::LossFunction& loss, double squared_residual);
+
 /// Validates the options (the checks of makeKernelOptions); throws std::invalid_argument.
 void validateKernelOptions(const RobustKernelOptions& options);
 

@@ -42,7 +42,7 @@ class EstimatorCore {
   /// Turns the usable prepared measurements into factors of `keyframe` (clock warm start, jump detection,
   /// gross-error gate); fills the usage of every signal into `reports`.
   /// `angular_rate_body_rad_per_s`: the gyro reading at the epoch, for the antenna velocity of the lever arm.
-  void attachMeasurements(const std::vector<gnss::PreparedMeasurement>& prepared, const Keyframe* previous,
+  void attachMeasurements(const std::vector<gnss::PreparedMeasurement>& prepared,
                           const Eigen::Vector3d& angular_rate_body_rad_per_s, Keyframe* keyframe,
                           std::vector<SatelliteResidualReport>* reports) const;
   /// The body angular rate at `time_s`, interpolated between the samples around it [rad/s].

@@ -34,12 +34,20 @@ std::string statusReasonText(StatusReason reason) {
 }
 
 namespace internal {
+namespace {
+
+// "reason text (detail)".
+std::string statusText(StatusReason reason, const std::string& detail) {
+  std::string text = statusReasonText(reason);
+  if (!detail.empty()) text += text.empty() ? detail : " (" + detail + ")";
+  return text;
+}
+
+}  // namespace
 
 std::string EstimatorStateMachine::describe() const {
-  std::string text = statusReasonText(reason_);
-  if (!detail_.empty()) text += text.empty() ? detail_ : " (" + detail_ + ")";
-  if (!waiting_.empty()) text += "; " + waiting_;
-  return text;
+  const std::string text = statusText(reason_, detail_);
+  return waiting_.empty() ? text : text + "; " + waiting_;
 }
 
 void EstimatorStateMachine::report(EpochSolution* solution) const {
@@ -64,10 +72,8 @@ void EstimatorStateMachine::ephemerisAvailable() {
 }
 
 void EstimatorStateMachine::notAligned(StatusReason reason, std::string detail) {
-  std::string text = statusReasonText(reason);
-  if (!detail.empty()) text += " (" + detail + ")";
   if (state_ == EstimatorState::kReinitializing) {
-    waiting_ = std::move(text);  // the reason stays the re-initialization's; what alignment waits for is added
+    waiting_ = statusText(reason, detail);  // the reason stays the re-initialization's; what alignment waits for is added
     return;
   }
   enter(EstimatorState::kAligning, reason, std::move(detail));
@@ -115,8 +121,7 @@ void EstimatorStateMachine::reinitialize(StatusReason reason, std::string detail
 void describeSolution(EstimatorState state, StatusReason reason, const std::string& detail, EpochSolution* solution) {
   solution->state = state;
   solution->status_reason = reason;
-  solution->state_reason = statusReasonText(reason);
-  if (!detail.empty()) solution->state_reason += " (" + detail + ")";
+  solution->state_reason = statusText(reason, detail);
 }
 
 }  // namespace internal

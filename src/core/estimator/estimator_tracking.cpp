@@ -53,7 +53,7 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
 
   const Eigen::Vector3d predicted_ecef = frame_->enuToEcef(Eigen::Map<const Eigen::Vector3d>(keyframe->blocks.position_enu_m));
   gnss::applyReceiverGeometry(predicted_ecef, epoch.time, ephemerides_.ionosphere(), options_.spp.measurement, &prepared);
-  attachMeasurements(prepared, &previous, angularRateAt(samples, end_s), keyframe.get(), &solution.residuals);
+  attachMeasurements(prepared, angularRateAt(samples, end_s), keyframe.get(), &solution.residuals);
   const int used = static_cast<int>(keyframe->signals.size());
   window_.push_back(std::move(keyframe));
 
@@ -142,7 +142,7 @@ Eigen::Vector3d EstimatorCore::angularRateAt(const std::vector<imu::ImuSample>& 
   return samples.back().angular_rate_rad_per_s;
 }
 
-void EstimatorCore::attachMeasurements(const std::vector<gnss::PreparedMeasurement>& prepared, const Keyframe* previous,
+void EstimatorCore::attachMeasurements(const std::vector<gnss::PreparedMeasurement>& prepared,
                                        const Eigen::Vector3d& angular_rate_body_rad_per_s,
                                        Keyframe* keyframe, std::vector<SatelliteResidualReport>* reports) const {
   const Eigen::Vector3d antenna_enu =
@@ -182,16 +182,14 @@ void EstimatorCore::attachMeasurements(const std::vector<gnss::PreparedMeasureme
     if (clock_innovations[s].empty()) continue;
     clock_step[s] = upperMedian(clock_innovations[s]);
     const auto constellation = static_cast<gnss::Constellation>(s);
-    bool seen_in_window = false;
-    for (const auto& kept : window_) seen_in_window = seen_in_window || kept->observes(constellation);
-    continued[s] = (previous && previous->observes(constellation)) || seen_in_window;
+    // The window holds the previous keyframe too.
+    for (const auto& kept : window_) continued[s] = continued[s] || kept->observes(constellation);
     if (continued[s]) continued_steps.push_back(clock_step[s]);
   }
-  if (reference_clock_ >= 0 && !continued_steps.empty() &&
-      std::abs(upperMedian(continued_steps)) > options_.health.clock_jump_threshold_m) {
+  const double jump_m = continued_steps.empty() ? 0.0 : upperMedian(continued_steps);
+  if (reference_clock_ >= 0 && std::abs(jump_m) > options_.health.clock_jump_threshold_m) {
     // One receiver clock: a jump (u-blox millisecond steps) moves every constellation's bias alike. The
     // reference clock's random walk is cut; the inter-system biases stay linked.
-    const double jump_m = upperMedian(continued_steps);
     for (int s = 0; s < gnss::kConstellationCount; ++s) {
       keyframe->blocks.clock_bias_m[s] += jump_m;
       clock_step[s] -= jump_m;
@@ -278,10 +276,7 @@ void EstimatorCore::solveWindow(EpochSolution* solution) {
     report.pseudorange_residual_m = residual;
     report.pseudorange_sigma_m = signal.measurement.pseudorange_sigma_m;
     report.whitened_residual = residual / signal.measurement.pseudorange_sigma_m;
-    double rho[3], rho_at_zero[3];
-    pseudorange_loss_.Evaluate(report.whitened_residual * report.whitened_residual, rho);
-    pseudorange_loss_.Evaluate(0.0, rho_at_zero);
-    report.robust_weight = rho[1] / rho_at_zero[1];  // 1 = the weight of a zero residual
+    report.robust_weight = robust::relativeWeight(pseudorange_loss_, report.whitened_residual * report.whitened_residual);
     if (signal.doppler_factor) {
       report.doppler_residual_m_per_s = signal.doppler_factor->residualMetresPerSecond(
           newest.blocks.position_enu_m, newest.blocks.orientation_xyzw, newest.blocks.velocity_enu_m_per_s,

@@ -1,5 +1,7 @@
 #include "rfgo/estimator/marginalization.h"
 
+#include "rfgo/robust/robust_loss.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -68,11 +70,9 @@ LinearizedPrior marginalize(const std::vector<MarginalizationFactor>& factors,
     }
     double weight = 1.0;
     if (factor.loss_function) {
-      double rho[3], rho_at_zero[3];
+      double rho[3];
       factor.loss_function->Evaluate(residual.squaredNorm(), rho);
-      factor.loss_function->Evaluate(0.0, rho_at_zero);
-      const double relative_weight = rho_at_zero[1] > 0.0 ? rho[1] / rho_at_zero[1] : rho[1];
-      if (relative_weight < factor.minimum_robust_weight) {
+      if (robust::relativeWeight(*factor.loss_function, residual.squaredNorm()) < factor.minimum_robust_weight) {
         ++factors_left_out;
         continue;
       }

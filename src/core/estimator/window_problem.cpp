@@ -19,53 +19,74 @@ bool priorHolds(const MarginalizationPrior* prior, const double* block) {
   return false;
 }
 
-struct ClockLink {
-  ceres::CostFunction* factor = nullptr;
+// One factor of the window with its loss and parameter blocks (the form both the problem and the
+// marginalization take).
+struct WindowFactor {
+  ceres::CostFunction* cost = nullptr;
+  ceres::LossFunction* loss = nullptr;
   std::vector<double*> blocks;
+  double minimum_robust_weight = 0.0;  ///< for the marginalization (marginalization.h)
 };
 
-// The clock random-walk factors between keyframes index-1 (previous) and index (current) whose blocks are active.
-std::vector<ClockLink> clockLinks(Keyframe& current, Keyframe& previous, const ClockActivity& activity,
-                                  std::size_t index) {
-  std::vector<ClockLink> links;
+// The factors on one keyframe alone: pseudorange and Doppler per used signal, the zero-velocity factor.
+std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const SharedLosses& losses) {
+  std::vector<WindowFactor> factors;
+  KeyframeBlocks& b = keyframe.blocks;
+  for (UsedSignal& signal : keyframe.signals) {
+    factors.push_back({signal.pseudorange_factor.get(), pseudorangeLossOf(keyframe, losses),
+                       {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index]},
+                       losses.pseudorange_prior_minimum_weight});
+    if (signal.doppler_factor) {
+      factors.push_back({signal.doppler_factor.get(), losses.doppler,
+                         {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases,
+                          b.clock_drift_m_per_s}});
+    }
+  }
+  if (keyframe.zero_velocity_factor) factors.push_back({keyframe.zero_velocity_factor.get(), nullptr, {b.velocity_enu_m_per_s}});
+  return factors;
+}
+
+// The factors that link keyframe `index` (current) to `index - 1` (previous) and whose blocks are active:
+// IMU preintegration, clock random walks (bias, inter-system bias, drift), zero rotation.
+std::vector<WindowFactor> linkFactors(Keyframe& current, Keyframe& previous, const ClockActivity& activity,
+                                      std::size_t index) {
+  std::vector<WindowFactor> factors;
+  KeyframeBlocks& p = previous.blocks;
+  KeyframeBlocks& c = current.blocks;
+  if (current.imu_factor) {
+    factors.push_back({current.imu_factor.get(), nullptr,
+                       {p.position_enu_m, p.orientation_xyzw, p.velocity_enu_m_per_s, p.imu_biases,
+                        c.position_enu_m, c.orientation_xyzw, c.velocity_enu_m_per_s, c.imu_biases}});
+  }
   const auto active_in_both = [&](int s) { return activity.active[index][s] && activity.active[index - 1][s]; };
+  const int r = activity.reference;
   for (int s = 0; s < kClockCount; ++s) {
     if (current.clock_reset[s] || !active_in_both(s)) continue;
     if (current.clock_bias_factors[s]) {
-      links.push_back({current.clock_bias_factors[s].get(),
-                       {&previous.blocks.clock_bias_m[s], previous.blocks.clock_drift_m_per_s,
-                        &current.blocks.clock_bias_m[s]}});
+      factors.push_back({current.clock_bias_factors[s].get(), nullptr,
+                         {&p.clock_bias_m[s], p.clock_drift_m_per_s, &c.clock_bias_m[s]}});
     }
-    const int r = activity.reference;
     if (current.inter_system_bias_factors[s] && r >= 0 && r != s && active_in_both(r)) {
-      links.push_back({current.inter_system_bias_factors[s].get(),
-                       {&previous.blocks.clock_bias_m[s], &previous.blocks.clock_bias_m[r],
-                        &current.blocks.clock_bias_m[s], &current.blocks.clock_bias_m[r]}});
+      factors.push_back({current.inter_system_bias_factors[s].get(), nullptr,
+                         {&p.clock_bias_m[s], &p.clock_bias_m[r], &c.clock_bias_m[s], &c.clock_bias_m[r]}});
     }
   }
-  return links;
+  if (current.clock_drift_factor) {
+    factors.push_back({current.clock_drift_factor.get(), nullptr, {p.clock_drift_m_per_s, c.clock_drift_m_per_s}});
+  }
+  if (current.zero_rotation_factor) {
+    factors.push_back({current.zero_rotation_factor.get(), nullptr, {p.orientation_xyzw, c.orientation_xyzw}});
+  }
+  return factors;
 }
 
-void addImuAndClockLinks(Keyframe& current, Keyframe& previous, const ClockActivity& activity, std::size_t index,
-                         ceres::Problem* problem) {
-  const Keyframe& keyframe = current;
-  if (keyframe.imu_factor) {
-    problem->AddResidualBlock(keyframe.imu_factor.get(), nullptr,
-                              {previous.blocks.position_enu_m, previous.blocks.orientation_xyzw,
-                               previous.blocks.velocity_enu_m_per_s, previous.blocks.imu_biases,
-                               current.blocks.position_enu_m, current.blocks.orientation_xyzw,
-                               current.blocks.velocity_enu_m_per_s, current.blocks.imu_biases});
-  }
-  for (const ClockLink& link : clockLinks(current, previous, activity, index)) {
-    problem->AddResidualBlock(link.factor, nullptr, link.blocks);
-  }
-  if (keyframe.clock_drift_factor) {
-    problem->AddResidualBlock(keyframe.clock_drift_factor.get(), nullptr,
-                              {previous.blocks.clock_drift_m_per_s, current.blocks.clock_drift_m_per_s});
-  }
-  if (keyframe.zero_rotation_factor) {
-    problem->AddResidualBlock(keyframe.zero_rotation_factor.get(), nullptr,
-                              {previous.blocks.orientation_xyzw, current.blocks.orientation_xyzw});
+void addToProblem(const std::vector<WindowFactor>& factors, ceres::Problem* problem) {
+  for (const WindowFactor& factor : factors) problem->AddResidualBlock(factor.cost, factor.loss, factor.blocks);
+}
+
+void addToMarginalization(const std::vector<WindowFactor>& factors, MarginalizationInput* input) {
+  for (const WindowFactor& factor : factors) {
+    input->factors.push_back({factor.cost, factor.loss, factor.blocks, factor.minimum_robust_weight});
   }
 }
 
@@ -115,22 +136,8 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
     problem->AddResidualBlock(prior, nullptr, blocks);
   }
   for (std::size_t k = 0; k < window.size(); ++k) {
-    Keyframe& keyframe = *window[k];
-    for (UsedSignal& signal : keyframe.signals) {
-      problem->AddResidualBlock(signal.pseudorange_factor.get(), pseudorangeLossOf(keyframe, losses),
-                                {keyframe.blocks.position_enu_m, keyframe.blocks.orientation_xyzw,
-                                 &keyframe.blocks.clock_bias_m[signal.clock_index]});
-      if (signal.doppler_factor) {
-        problem->AddResidualBlock(signal.doppler_factor.get(), losses.doppler,
-                                  {keyframe.blocks.position_enu_m, keyframe.blocks.orientation_xyzw,
-                                   keyframe.blocks.velocity_enu_m_per_s, keyframe.blocks.imu_biases,
-                                   keyframe.blocks.clock_drift_m_per_s});
-      }
-    }
-    if (keyframe.zero_velocity_factor) {
-      problem->AddResidualBlock(keyframe.zero_velocity_factor.get(), nullptr, {keyframe.blocks.velocity_enu_m_per_s});
-    }
-    if (k > 0) addImuAndClockLinks(keyframe, *window[k - 1], activity, k, problem);
+    addToProblem(ownFactors(*window[k], losses), problem);
+    if (k > 0) addToProblem(linkFactors(*window[k], *window[k - 1], activity, k), problem);
   }
 }
 
@@ -161,40 +168,10 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
     for (const MarginalizationBlock& block : prior->prior().blocks) factor.parameter_blocks.push_back(block.data);
     input.factors.push_back(factor);
   }
-  for (UsedSignal& signal : oldest.signals) {
-    // Linearized with its robust weight at the final estimate; left out below the floor (an outlier).
-    input.factors.push_back({signal.pseudorange_factor.get(), pseudorangeLossOf(oldest, losses),
-                             {oldest.blocks.position_enu_m, oldest.blocks.orientation_xyzw,
-                              &oldest.blocks.clock_bias_m[signal.clock_index]},
-                             losses.pseudorange_prior_minimum_weight});
-    if (signal.doppler_factor) {
-      input.factors.push_back({signal.doppler_factor.get(), losses.doppler,
-                               {oldest.blocks.position_enu_m, oldest.blocks.orientation_xyzw,
-                                oldest.blocks.velocity_enu_m_per_s, oldest.blocks.imu_biases,
-                                oldest.blocks.clock_drift_m_per_s}});
-    }
-  }
-  if (next.imu_factor) {
-    input.factors.push_back({next.imu_factor.get(), nullptr,
-                             {oldest.blocks.position_enu_m, oldest.blocks.orientation_xyzw,
-                              oldest.blocks.velocity_enu_m_per_s, oldest.blocks.imu_biases,
-                              next.blocks.position_enu_m, next.blocks.orientation_xyzw,
-                              next.blocks.velocity_enu_m_per_s, next.blocks.imu_biases}});
-  }
-  for (const ClockLink& link : clockLinks(next, oldest, activity, 1)) {
-    input.factors.push_back({link.factor, nullptr, link.blocks});
-  }
-  if (next.clock_drift_factor) {
-    input.factors.push_back({next.clock_drift_factor.get(), nullptr,
-                             {oldest.blocks.clock_drift_m_per_s, next.blocks.clock_drift_m_per_s}});
-  }
-  if (oldest.zero_velocity_factor) {
-    input.factors.push_back({oldest.zero_velocity_factor.get(), nullptr, {oldest.blocks.velocity_enu_m_per_s}});
-  }
-  if (next.zero_rotation_factor) {
-    input.factors.push_back({next.zero_rotation_factor.get(), nullptr,
-                             {oldest.blocks.orientation_xyzw, next.blocks.orientation_xyzw}});
-  }
+  // Pseudorange factors are linearized with their robust weight at the final estimate and left out below
+  // losses.pseudorange_prior_minimum_weight (outliers).
+  addToMarginalization(ownFactors(oldest, losses), &input);
+  addToMarginalization(linkFactors(next, oldest, activity, 1), &input);
   return input;
 }
 

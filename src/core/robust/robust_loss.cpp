@@ -118,4 +118,11 @@ void RobustLoss::setScale(double scale) {
   setOptions(updated);
 }
 
+double relativeWeight(const ceres::LossFunction& loss, double squared_residual) {
+  double rho[3], rho_at_zero[3];
+  loss.Evaluate(squared_residual, rho);
+  loss.Evaluate(0.0, rho_at_zero);
+  return rho_at_zero[1] > 0.0 ? rho[1] / rho_at_zero[1] : rho[1];
+}
+
 }  // namespace rfgo::robust

@@ -109,7 +109,9 @@ int expectStatesConsistentWithImu(const test::SyntheticDrive& drive, const std::
           << "epoch " << e << " without IMU data is " << estimatorStateName(solution.state) << ": " << solution.state_reason;
       EXPECT_TRUE(solution.gnss_only) << "epoch " << e << ": " << solution.state_reason;
     }
-    if (solution.gnss_only) EXPECT_NE(solution.state, EstimatorState::kRunning) << "epoch " << e;
+    if (solution.gnss_only) {
+      EXPECT_NE(solution.state, EstimatorState::kRunning) << "epoch " << e;
+    }
   }
   return fused;
 }
