@@ -30,13 +30,8 @@ for entry in "${datasets[@]}"; do
     for window in 10 20; do
       # shellcheck disable=SC2086
       "$tools/rfgo_replay" --quiet $arguments --window "$window" --linear-solver "$solver" -o "$work/run" 2>/dev/null
-      /usr/bin/python3 - "$work/run_status.csv" "$name" "$solver" "$window" <<'PY'
-import csv, sys
-rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["state"] in ("running", "degraded") and float(r["solve_time_s"]) > 0]
-times = sorted(1e3 * float(r["solve_time_s"]) for r in rows)
-pick = lambda q: times[min(len(times) - 1, int(q * len(times)))]
-print(f"{sys.argv[2]:<14} {sys.argv[3]:<24} {sys.argv[4]:>4} {len(times):>8} {pick(0.5):>12.2f} {pick(0.9):>12.2f} {pick(0.99):>12.2f}")
-PY
+      read -r epochs median p90 p99 < <(/usr/bin/python3 "$repo/bench/solve_time_stats.py" "$work/run_status.csv")
+      printf "%-14s %-24s %4s %8s %12s %12s %12s\n" "$name" "$solver" "$window" "$epochs" "$median" "$p90" "$p99"
     done
   done
 done

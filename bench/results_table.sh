@@ -28,13 +28,9 @@ PY
 
 # Median and p99 solve time [ms] of the fused epochs of a replay's status CSV.
 solve_times() {
-  /usr/bin/python3 - "$1" <<'PY'
-import csv, sys
-rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["state"] in ("running", "degraded") and float(r["solve_time_s"]) > 0]
-t = sorted(1e3 * float(r["solve_time_s"]) for r in rows)
-pick = lambda q: t[min(len(t) - 1, int(q * len(t)))] if t else float("nan")
-print(f"{pick(0.5):.2f} / {pick(0.99):.2f}")
-PY
+  local epochs median p90 p99
+  read -r epochs median p90 p99 < <(/usr/bin/python3 "$repo/bench/solve_time_stats.py" "$1")
+  echo "$median / $p99"
 }
 
 # Fraction [%] of the epochs of a status CSV that are fused (valid, not GNSS-only).
@@ -68,7 +64,7 @@ if [[ -f "$tst/rover_ublox_m8t.obs" && -z "${RFGO_RESULTS_SIM_ONLY:-}" ]]; then
     printf "| UrbanNav TST | %s | %s | %s |\n" "$method" "$(rmse "$span" "rfgo:$work/tst_$method.csv")" \
       "$(solve_times "$work/tst_${method}_status.csv")"
   done
-else
+elif [[ -z "${RFGO_RESULTS_SIM_ONLY:-}" ]]; then
   echo "results_table: shared data not found at $data: UrbanNav TST skipped" >&2
 fi
 
