@@ -154,10 +154,17 @@ solver:
   max_solver_time_s: 0.1                    # wall-time budget of one solve, live [s]; > 0
   wall_time_budget_offline: false           # apply max_solver_time_s in offline replays too (false: iteration limit only, deterministic)
   linear_solver: sparse_normal_cholesky     # Ceres linear solver; sparse_normal_cholesky, dense_schur, sparse_schur, dense_qr, dense_normal_cholesky
+  sparse_library: suite_sparse              # sparse Cholesky of the sparse solvers (CHOLMOD or Eigen's); suite_sparse, eigen_sparse
+  function_tolerance: 1e-07                 # stop when the relative cost decrease is below this; > 0
+  gradient_tolerance: 1e-10                 # stop when the max-norm of the projected gradient is below this; > 0
+  parameter_tolerance: 1e-08                # stop when the relative step is below this; > 0
+  initial_trust_region_radius: 10000000     # Levenberg-Marquardt's first trust-region radius; > 0
   threads: 1                                # Ceres threads; >= 1
 # marginal covariance of the newest keyframe
 covariance:
   enabled: true                             # marginal covariance of the newest keyframe's position, velocity, orientation after each solve
+  algorithm: normal_equations               # normal_equations: LDL^T of the scaled information (fast); sparse_qr: Ceres Covariance (the reference); normal_equations, sparse_qr
+  minimum_relative_pivot: 1e-12             # normal_equations: smallest pivot of the unit-diagonal information; below it the window is rank deficient; [0, 1]
 # ordering of IMU samples and GNSS epochs, live and offline
 sequencer:
   imu_lead_s: 0.05                          # an epoch waits until the IMU has passed its time + this [s]; >= 0

@@ -11,7 +11,8 @@ uint8 state
 string state_reason            # human-readable cause of the current state
 
 # the solve
-float64 solve_time_s           # [s] wall time of the Ceres solve
+float64 solve_time_s           # [s] wall time of the Ceres solve (the covariance excluded)
+float64 covariance_time_s      # [s] wall time of the newest keyframe's marginal covariance (0: not computed)
 uint16 iterations              # Ceres iterations
 float64 initial_cost           # Ceres cost before the solve
 float64 final_cost             # Ceres cost after the solve

@@ -376,6 +376,7 @@ rfgo::FusionStatus toFusionStatusMessage(const estimator::EpochSolution& solutio
   message.state = static_cast<std::uint8_t>(solution.state);
   message.state_reason = solution.state_reason;
   message.solve_time_s = solution.solve_time_s;
+  message.covariance_time_s = solution.covariance_time_s;
   message.iterations = static_cast<std::uint16_t>(std::max(solution.iterations, 0));
   message.initial_cost = solution.initial_cost;
   message.final_cost = solution.final_cost;

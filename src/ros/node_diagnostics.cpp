@@ -112,6 +112,7 @@ void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("satellites used", last.satellites_used);
   status.add("satellites down-weighted", last.satellites_downweighted);
   status.add("solve time [s]", last.solve_time_s);
+  status.add("covariance time [s]", last.covariance_time_s);
   status.add("robust alpha", last.robust_alpha);
   status.add("covariance valid", last.covariance_valid);
   status.add("IMU-GNSS time offset [s]", last.imu_time_offset_s);

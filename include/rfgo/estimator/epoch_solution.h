@@ -111,7 +111,7 @@ struct EpochSolution {
   bool imu_time_offset_estimated = false;  ///< imu_time_offset_s is an online estimate
 
   // The solve.
-  double solve_time_s = 0.0;
+  double solve_time_s = 0.0;          ///< wall time of the window's Ceres solve(s), the covariance excluded [s]
   double covariance_time_s = 0.0;     ///< wall time of the covariance computation (included in no other figure) [s]
   int iterations = 0;
   double initial_cost = 0.0, final_cost = 0.0;

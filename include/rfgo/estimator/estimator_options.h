@@ -31,13 +31,44 @@ struct SolverOptions {
   /// SPARSE_NORMAL_CHOLESKY (SuiteSparse) by default: see docs/estimator.md for the benchmark
   /// against DENSE_SCHUR at N = 10 and 20.
   ceres::LinearSolverType linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;
+  /// The sparse Cholesky of sparse_normal_cholesky / sparse_schur: SuiteSparse (CHOLMOD) or Eigen's.
+  ceres::SparseLinearAlgebraLibraryType sparse_library = ceres::SUITE_SPARSE;
+  /// Ceres' convergence tolerances: the solve stops when the relative cost decrease is below
+  /// function_tolerance, the max-norm of the projected gradient below gradient_tolerance, or the relative step
+  /// below parameter_tolerance (the last two are Ceres' defaults; function_tolerance is 10x tighter).
+  double function_tolerance = 1e-7;
+  double gradient_tolerance = 1e-10;
+  double parameter_tolerance = 1e-8;
+  /// Levenberg-Marquardt's first trust-region radius of every solve. The window starts from the previous
+  /// solution, so the solve can begin close to Gauss-Newton (1e7) instead of Ceres' cautious 1e4, whose radius
+  /// needs ~5 iterations of growth before the weakly observed directions (yaw, biases) move. On UrbanNav TST,
+  /// N = 20: a median 3 iterations instead of 7, ending 9 mm (median) from the fully converged window instead
+  /// of 48 mm (docs/estimator.md, "Solve time"). 1e8 saves little more and let one-iteration solves (a live
+  /// wall-time budget) diverge on open_sky; LM still shrinks the radius on every rejected step.
+  double initial_trust_region_radius = 1e7;
   int threads = 1;
 };
 
 /// The marginal covariance of the newest keyframe (EpochSolution::covariance_position_velocity_orientation).
 struct CovarianceOptions {
-  /// Compute it after every solve (Ceres Covariance on the window problem, marginalization prior included).
+  /// How the marginal covariance is computed from the window problem (every factor with its robust weight at
+  /// the solution, marginalization prior included).
+  enum class Algorithm {
+    /// The information matrix J^T J of the whole window, Jacobi-scaled, factored by a sparse LDL^T, and solved
+    /// for the newest keyframe's 9 columns; rank deficient when a scaled pivot falls below
+    /// minimum_relative_pivot. About 20x cheaper than sparse_qr on a 20-keyframe window (docs/estimator.md).
+    kNormalEquations,
+    /// Ceres Covariance with SPARSE_QR on the window Jacobian: the reference (a QR never squares the
+    /// condition number), slower.
+    kSparseQr,
+  };
+  /// Compute it after every solve.
   bool enabled = true;
+  Algorithm algorithm = Algorithm::kNormalEquations;
+  /// normal_equations: the information is rank deficient (no covariance) when a pivot of the Jacobi-scaled
+  /// (unit-diagonal) information matrix is below this, i.e. a state direction is determined to less than
+  /// sqrt(this) of its own information.
+  double minimum_relative_pivot = 1e-12;
 };
 
 /// Online estimation of the IMU-GNSS time offset as a state of the window (as VINS-Mono does for camera-IMU):

@@ -35,12 +35,33 @@ void visit(Visitor& v, SolverOptions& o) {
   v.flag("wall_time_budget_offline", o.wall_time_budget_offline,
          "apply max_solver_time_s in offline replays too (false: iteration limit only, deterministic)");
   v.choice("linear_solver", o.linear_solver, "Ceres linear solver", linearSolverChoices());
+  static const schema::Choices<ceres::SparseLinearAlgebraLibraryType> kSparseLibraries{
+      {"suite_sparse", ceres::SUITE_SPARSE}, {"eigen_sparse", ceres::EIGEN_SPARSE}};
+  v.choice("sparse_library", o.sparse_library, "sparse Cholesky of the sparse solvers (CHOLMOD or Eigen's)",
+           kSparseLibraries);
+  v.number("function_tolerance", o.function_tolerance, "stop when the relative cost decrease is below this",
+           Range::positive());
+  v.number("gradient_tolerance", o.gradient_tolerance, "stop when the max-norm of the projected gradient is below this",
+           Range::positive());
+  v.number("parameter_tolerance", o.parameter_tolerance, "stop when the relative step is below this", Range::positive());
+  v.number("initial_trust_region_radius", o.initial_trust_region_radius, "Levenberg-Marquardt's first trust-region radius",
+           Range::positive());
   v.integer("threads", o.threads, "Ceres threads", Range::atLeast(1));
 }
 
 template <typename Visitor>
 void visit(Visitor& v, CovarianceOptions& o) {
+  using schema::Range;
+  static const schema::Choices<CovarianceOptions::Algorithm> kAlgorithms{
+      {"normal_equations", CovarianceOptions::Algorithm::kNormalEquations},
+      {"sparse_qr", CovarianceOptions::Algorithm::kSparseQr}};
   v.flag("enabled", o.enabled, "marginal covariance of the newest keyframe's position, velocity, orientation after each solve");
+  v.choice("algorithm", o.algorithm,
+           "normal_equations: LDL^T of the scaled information (fast); sparse_qr: Ceres Covariance (the reference)",
+           kAlgorithms);
+  v.number("minimum_relative_pivot", o.minimum_relative_pivot,
+           "normal_equations: smallest pivot of the unit-diagonal information; below it the window is rank deficient",
+           Range::between(0.0, 1.0));
 }
 
 template <typename Visitor>

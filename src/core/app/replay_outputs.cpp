@@ -33,17 +33,17 @@ std::ofstream openForWriting(const std::string& path) {
 }  // namespace
 
 void writeStatusCsvHeader(std::ostream& stream) {
-  stream << "gps_week,gps_tow_s,state,valid,gnss_only,solve_time_s,iterations,initial_cost,final_cost,converged,"
+  stream << "gps_week,gps_tow_s,state,valid,gnss_only,solve_time_s,covariance_time_s,iterations,initial_cost,final_cost,converged,"
             "window_keyframes,window_span_s,satellites_received,satellites_used,satellites_downweighted,"
             "loss,alpha,scale,imu_time_offset_s,imu_time_offset_estimated,covariance_valid,state_reason\n";
 }
 
 void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& solution) {
   char numbers[512];
-  std::snprintf(numbers, sizeof(numbers), "%d,%.3f,%s,%d,%d,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%s,%.4f,%.4f,%.6f,%d,%d,",
+  std::snprintf(numbers, sizeof(numbers), "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%s,%.4f,%.4f,%.6f,%d,%d,",
                 solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(),
                 estimator::estimatorStateName(solution.state).c_str(), solution.valid ? 1 : 0, solution.gnss_only ? 1 : 0,
-                solution.solve_time_s, solution.iterations, solution.initial_cost, solution.final_cost,
+                solution.solve_time_s, solution.covariance_time_s, solution.iterations, solution.initial_cost, solution.final_cost,
                 solution.converged ? 1 : 0, solution.window_keyframes, solution.window_span_s,
                 solution.satellites_received, solution.satellites_used, solution.satellites_downweighted,
                 solution.loss_name.c_str(), solution.robust_alpha, solution.robust_scale, solution.imu_time_offset_s,

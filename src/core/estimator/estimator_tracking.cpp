@@ -261,6 +261,11 @@ void EstimatorCore::solveWindow(EpochSolution* solution) {
   const auto started = std::chrono::steady_clock::now();
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = options_.solver.linear_solver;
+  solver_options.sparse_linear_algebra_library_type = options_.solver.sparse_library;
+  solver_options.function_tolerance = options_.solver.function_tolerance;
+  solver_options.gradient_tolerance = options_.solver.gradient_tolerance;
+  solver_options.parameter_tolerance = options_.solver.parameter_tolerance;
+  solver_options.initial_trust_region_radius = options_.solver.initial_trust_region_radius;
   solver_options.max_num_iterations = options_.solver.max_iterations;
   solver_options.max_solver_time_in_seconds = options_.solver.max_solver_time_s;
   solver_options.num_threads = options_.solver.threads;
@@ -281,7 +286,9 @@ void EstimatorCore::solveWindow(EpochSolution* solution) {
       newest_covariance_valid_ = false;
       if (options_.covariance.enabled) {
         const auto covariance_started = std::chrono::steady_clock::now();
-        newest_covariance_valid_ = newestKeyframeCovariance(&problem, &window_.back()->blocks, &newest_covariance_);
+        newest_covariance_valid_ =
+            newestKeyframeCovariance(&problem, parameterBlocksInWindowOrder(window_, problem), &window_.back()->blocks,
+                                     options_.covariance, &newest_covariance_);
         solution->covariance_time_s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - covariance_started).count();
       }
@@ -307,7 +314,9 @@ void EstimatorCore::solveWindow(EpochSolution* solution) {
   } else if (!std::isfinite(summary.final_cost)) {
     solve_failure_ = "non-finite cost";
   }
-  solution->solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  // The solve alone: the covariance has its own figure.
+  solution->solve_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() - solution->covariance_time_s;
 
   // Residuals of the newest keyframe at the solution.
   Keyframe& newest = *window_.back();

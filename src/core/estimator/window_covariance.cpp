@@ -1,15 +1,21 @@
 #include "window_covariance.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 
+#include <array>
 #include <vector>
 
 namespace rfgo::estimator::internal {
+namespace {
 
-bool newestKeyframeCovariance(ceres::Problem* problem, KeyframeBlocks* newest, Eigen::Matrix<double, 9, 9>* covariance) {
+using TangentCovariance = Eigen::Matrix<double, 9, 9, Eigen::RowMajor>;  // [p (3), d (3), v (3)]
+
+/// Ceres Covariance, sparse QR of the window Jacobian (robust weights applied, as the solver saw them); rank
+/// deficiency (an unobservable direction) makes Compute fail rather than return a pseudo-inverse.
+bool tangentCovarianceBySparseQr(ceres::Problem* problem, KeyframeBlocks* newest, TangentCovariance* tangent) {
   ceres::Covariance::Options options;
-  // Sparse QR of the window Jacobian (robust weights applied, as the solver saw them); rank deficiency
-  // (an unobservable direction) makes Compute fail rather than return a pseudo-inverse.
   options.algorithm_type = ceres::SPARSE_QR;
   options.apply_loss_function = true;
   ceres::Covariance estimator(options);
@@ -20,13 +26,92 @@ bool newestKeyframeCovariance(ceres::Problem* problem, KeyframeBlocks* newest, E
       {position, position}, {position, velocity}, {position, orientation},
       {velocity, velocity}, {velocity, orientation}, {orientation, orientation}};
   if (!estimator.Compute(pairs, problem)) return false;
-  // Tangent order of the request: [p (3), d (3), v (3)].
-  Eigen::Matrix<double, 9, 9, Eigen::RowMajor> tangent;
-  if (!estimator.GetCovarianceMatrixInTangentSpace({position, orientation, velocity}, tangent.data())) return false;
-  if (!tangent.allFinite()) return false;
+  return estimator.GetCovarianceMatrixInTangentSpace({position, orientation, velocity}, tangent->data());
+}
+
+/// The same marginal from the normal equations: H = J^T J in the tangent space (Problem::Evaluate applies the
+/// manifolds and the robust losses, as the solver's last linearization), accumulated row by row, scaled to unit
+/// diagonal (H_s = S H S, S = diag(H)^-1/2), factored by a simplicial LDL^T in the window's (banded) order, and
+/// solved for the 9 unit columns of the newest keyframe: Cov = S (H_s^-1)_newest S.
+bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vector<double*>& blocks,
+                                        KeyframeBlocks* newest, double minimum_relative_pivot, TangentCovariance* tangent) {
+  ceres::Problem::EvaluateOptions evaluate;
+  evaluate.parameter_blocks = blocks;
+  evaluate.apply_loss_function = true;
+  evaluate.num_threads = 1;
+  // Tangent column of the first coordinate of the requested blocks, in the request order [p, d, v].
+  const std::array<const double*, 3> requested = {newest->position_enu_m, newest->orientation_xyzw,
+                                                  newest->velocity_enu_m_per_s};
+  std::array<int, 3> first_column = {-1, -1, -1};
+  int columns = 0;
+  for (double* block : blocks) {
+    for (std::size_t r = 0; r < requested.size(); ++r) {
+      if (block == requested[r]) first_column[r] = columns;
+    }
+    columns += problem->ParameterBlockTangentSize(block);
+  }
+  for (const int column : first_column) {
+    if (column < 0) return false;
+  }
+  ceres::CRSMatrix jacobian;
+  if (!problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &jacobian) || jacobian.num_cols != columns) return false;
+  // The lower triangle of J^T J, dense (a few hundred columns): one outer product per row of J.
+  Eigen::MatrixXd information = Eigen::MatrixXd::Zero(columns, columns);
+  for (int row = 0; row < jacobian.num_rows; ++row) {
+    for (int a = jacobian.rows[row]; a < jacobian.rows[row + 1]; ++a) {
+      const int i = jacobian.cols[a];
+      const double value = jacobian.values[a];
+      for (int b = jacobian.rows[row]; b < jacobian.rows[row + 1]; ++b) {
+        const int j = jacobian.cols[b];
+        if (j <= i) information(i, j) += value * jacobian.values[b];
+      }
+    }
+  }
+  const Eigen::VectorXd diagonal = information.diagonal();
+  if (!diagonal.allFinite() || (diagonal.array() <= 0.0).any()) return false;  // a direction without information
+  const Eigen::VectorXd scale = diagonal.cwiseSqrt().cwiseInverse();
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(columns) * 48);
+  for (int j = 0; j < columns; ++j) {
+    for (int i = j; i < columns; ++i) {
+      if (information(i, j) != 0.0) entries.emplace_back(i, j, information(i, j) * scale(i) * scale(j));
+    }
+  }
+  Eigen::SparseMatrix<double> scaled(columns, columns);
+  scaled.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> factor(scaled);
+  if (factor.info() != Eigen::Success) return false;
+  const Eigen::VectorXd pivots = factor.vectorD();
+  if (!pivots.allFinite() || pivots.minCoeff() < minimum_relative_pivot) return false;
+  std::array<int, 9> index{};
+  for (int r = 0; r < 3; ++r) {
+    for (int i = 0; i < 3; ++i) index[3 * r + i] = first_column[r] + i;
+  }
+  Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(columns, 9);
+  for (int j = 0; j < 9; ++j) unit(index[j], j) = 1.0;
+  const Eigen::MatrixXd solved = factor.solve(unit);
+  if (factor.info() != Eigen::Success) return false;
+  for (int i = 0; i < 9; ++i) {
+    for (int j = 0; j < 9; ++j) (*tangent)(i, j) = scale(index[i]) * solved(index[i], j) * scale(index[j]);
+  }
+  return true;
+}
+
+}  // namespace
+
+bool newestKeyframeCovariance(ceres::Problem* problem, const std::vector<double*>& blocks_in_window_order,
+                              KeyframeBlocks* newest, const CovarianceOptions& options,
+                              Eigen::Matrix<double, 9, 9>* covariance) {
+  TangentCovariance tangent;
+  const bool computed = options.algorithm == CovarianceOptions::Algorithm::kSparseQr
+                            ? tangentCovarianceBySparseQr(problem, newest, &tangent)
+                            : tangentCovarianceByNormalEquations(problem, blocks_in_window_order, newest,
+                                                                 options.minimum_relative_pivot, &tangent);
+  if (!computed || !tangent.allFinite()) return false;
   // Reorder to [p, v, d] and turn the body perturbation d into the ENU rotation vector e = R d.
   Eigen::Matrix<double, 9, 9> transform = Eigen::Matrix<double, 9, 9>::Zero();
-  const Eigen::Matrix3d rotation = Eigen::Map<const Eigen::Quaterniond>(orientation).normalized().toRotationMatrix();
+  const Eigen::Matrix3d rotation =
+      Eigen::Map<const Eigen::Quaterniond>(newest->orientation_xyzw).normalized().toRotationMatrix();
   transform.block<3, 3>(0, 0).setIdentity();   // p <- p
   transform.block<3, 3>(3, 6).setIdentity();   // v <- v
   transform.block<3, 3>(6, 3) = rotation;      // e <- R d

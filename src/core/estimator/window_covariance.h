@@ -1,11 +1,14 @@
 #pragma once
 // Internal: the marginal covariance of the newest keyframe's position, velocity and orientation from the
 // information of the whole window problem (every factor with its robust weight, and the marginalization
-// prior), by Ceres Covariance.
+// prior): by the window's normal equations (default) or by Ceres Covariance (sparse QR, the reference).
 #include <ceres/ceres.h>
 
 #include <Eigen/Core>
 
+#include <vector>
+
+#include "rfgo/estimator/estimator_options.h"
 #include "rfgo/estimator/keyframe.h"
 
 namespace rfgo::estimator::internal {
@@ -13,7 +16,12 @@ namespace rfgo::estimator::internal {
 /// Fills `covariance` in the EpochSolution convention: [p ENU (m), v ENU (m/s), orientation error (rad)] with
 /// the orientation error a rotation vector in the ENU frame (q_true = Exp(e) q_estimate). The problem's
 /// orientation tangent is the right (body) perturbation q Exp(d) (imu/orientation_manifold.h), so e = R d.
-/// Returns false when the information is rank deficient or Ceres fails (the covariance is then not filled).
-bool newestKeyframeCovariance(ceres::Problem* problem, KeyframeBlocks* newest, Eigen::Matrix<double, 9, 9>* covariance);
+/// `blocks_in_window_order`: every parameter block of the problem, keyframe by keyframe from the oldest (then
+/// the blocks of no keyframe): the information matrix is then banded and factored without a fill-reducing
+/// ordering (normal_equations). Returns false when the information is rank deficient or the computation fails
+/// (the covariance is then not filled).
+bool newestKeyframeCovariance(ceres::Problem* problem, const std::vector<double*>& blocks_in_window_order,
+                              KeyframeBlocks* newest, const CovarianceOptions& options,
+                              Eigen::Matrix<double, 9, 9>* covariance);
 
 }  // namespace rfgo::estimator::internal

@@ -165,6 +165,26 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
   }
 }
 
+std::vector<double*> parameterBlocksInWindowOrder(const Window& window, const ceres::Problem& problem) {
+  std::vector<double*> ordered;
+  ordered.reserve(static_cast<std::size_t>(problem.NumParameterBlocks()));
+  for (const auto& keyframe : window) {
+    KeyframeBlocks& b = keyframe->blocks;
+    for (double* block : {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases, b.clock_drift_m_per_s}) {
+      if (problem.HasParameterBlock(block)) ordered.push_back(block);
+    }
+    for (double& clock : b.clock_bias_m) {
+      if (problem.HasParameterBlock(&clock)) ordered.push_back(&clock);
+    }
+  }
+  std::vector<double*> all;
+  problem.GetParameterBlocks(&all);
+  for (double* block : all) {
+    if (std::find(ordered.begin(), ordered.end(), block) == ordered.end()) ordered.push_back(block);
+  }
+  return ordered;
+}
+
 MarginalizationInput collectOldestKeyframe(const Window& window, const MarginalizationPrior* prior,
                                            const ClockActivity& activity, const SharedLosses& losses) {
   MarginalizationInput input;

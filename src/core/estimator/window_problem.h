@@ -48,6 +48,10 @@ struct SharedLosses {
 void buildProblem(const Window& window, MarginalizationPrior* prior, const ClockActivity& activity,
                   const SharedLosses& losses, ceres::Problem* problem);
 
+/// Every parameter block of `problem`, keyframe by keyframe from the oldest (position, orientation, velocity,
+/// IMU biases, clock drift, the clock biases in the problem), then the blocks of no keyframe (the time offset).
+std::vector<double*> parameterBlocksInWindowOrder(const Window& window, const ceres::Problem& problem);
+
 /// The factors and blocks that marginalizing the oldest keyframe involves.
 struct MarginalizationInput {
   std::vector<MarginalizationFactor> factors;

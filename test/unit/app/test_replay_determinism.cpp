@@ -27,14 +27,16 @@ std::string readWhole(const fs::path& path) {
   return text.str();
 }
 
-/// The status file without its solve_time_s column (the 6th), the one wall-clock measurement.
+/// The status file without its solve_time_s and covariance_time_s columns (the 6th and 7th), the two
+/// wall-clock measurements.
 std::string withoutSolveTime(const std::string& status) {
   std::istringstream lines(status);
   std::string line, kept;
   while (std::getline(lines, line)) {
     std::size_t start = 0;
     for (int comma = 0; comma < 5 && start != std::string::npos; ++comma) start = line.find(',', start) + 1;
-    const std::size_t end = line.find(',', start);
+    std::size_t end = line.find(',', start);
+    if (end != std::string::npos) end = line.find(',', end + 1);
     kept += line.substr(0, start) + (end == std::string::npos ? "" : line.substr(end + 1)) + "\n";
   }
   return kept;
@@ -65,9 +67,10 @@ TEST(ReplayDeterminism, TwoReplaysOfTheSameInputWriteIdenticalFiles) {
   const std::string first_status = readWhole(directory / "first_status.csv");
   const std::string header = withoutSolveTime(first_status.substr(0, first_status.find('\n')));
   EXPECT_EQ(header.find("solve_time_s"), std::string::npos) << "the 6th column moved: " << header;
+  EXPECT_EQ(header.find("covariance_time_s"), std::string::npos) << "the 7th column moved: " << header;
   EXPECT_NE(header.find("gnss_only,iterations"), std::string::npos) << header;
   EXPECT_TRUE(withoutSolveTime(first_status) == withoutSolveTime(readWhole(directory / "second_status.csv")))
-      << "the status files differ beyond solve_time_s";
+      << "the status files differ beyond solve_time_s and covariance_time_s";
   fs::remove_all(directory);
 }
 

@@ -96,6 +96,43 @@ TEST(CovarianceConsistency, UrbanCanyonNeesIsReported) {
   EXPECT_GT(c.mean_nees_2d, 0.0);
 }
 
+// The normal-equations covariance (the default) against Ceres Covariance's sparse QR of the window Jacobian,
+// an independent computation of the same marginal: the same epochs have one, and every entry agrees to 1e-6
+// of the geometric mean of its two variances. The covariance does not feed back into the estimate, so the
+// two replays run the same windows.
+TEST(CovarianceConsistency, NormalEquationsMatchCeresSparseQr) {
+  for (const char* scenario : {"open_sky", "urban_canyon"}) {
+    test::SimulatedDrive drive = test::simulateDrive(scenario);
+    ASSERT_FALSE(drive.epochs.empty());
+    drive.epochs.resize(std::min<std::size_t>(drive.epochs.size(), 90));
+    EstimatorOptions options = driveOptions();
+    options.covariance.algorithm = CovarianceOptions::Algorithm::kNormalEquations;
+    const app::ReplayResult normal = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
+    options.covariance.algorithm = CovarianceOptions::Algorithm::kSparseQr;
+    const app::ReplayResult qr = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
+    ASSERT_EQ(normal.solutions.size(), qr.solutions.size());
+    int compared = 0;
+    double worst = 0.0;
+    for (std::size_t e = 0; e < qr.solutions.size(); ++e) {
+      const EpochSolution& a = normal.solutions[e];
+      const EpochSolution& b = qr.solutions[e];
+      ASSERT_EQ(a.covariance_valid, b.covariance_valid) << scenario << " epoch " << e;
+      if (!a.covariance_valid) continue;
+      ++compared;
+      const Eigen::Matrix<double, 9, 9>& ca = a.covariance_position_velocity_orientation;
+      const Eigen::Matrix<double, 9, 9>& cb = b.covariance_position_velocity_orientation;
+      for (int i = 0; i < 9; ++i) {
+        for (int j = 0; j < 9; ++j) {
+          worst = std::max(worst, std::abs(ca(i, j) - cb(i, j)) / std::sqrt(cb(i, i) * cb(j, j)));
+        }
+      }
+    }
+    std::printf("%s: %d covariances compared, largest difference %.2e of the variances\n", scenario, compared, worst);
+    EXPECT_GT(compared, 50) << scenario;
+    EXPECT_LT(worst, 1e-6) << scenario;
+  }
+}
+
 TEST(CovarianceConsistency, TurnedOffLeavesNoCovarianceAndNoStandardDeviation) {
   test::SimulatedDrive drive = test::simulateDrive("open_sky");
   ASSERT_FALSE(drive.epochs.empty());
