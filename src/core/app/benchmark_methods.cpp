@@ -94,6 +94,10 @@ MethodRun runRtklib(const BenchmarkData& data, const estimator::EstimatorOptions
     run.note = "rnx2rtkp not installed";
     return run;
   }
+  if (data.observation_path.empty()) {
+    run.note = "RTKLIB needs RINEX observations (a UBX log was given; rfgo_ubx2rinex converts it)";
+    return run;
+  }
   std::string systems;
   for (int c = 0; c < gnss::kConstellationCount; ++c) {
     if (!options.spp.measurement.enabled_constellations[c]) continue;

@@ -5,13 +5,15 @@
 
 namespace rfgo::tools {
 
-const char* kBenchmarkUsage = R"(usage: rfgo_benchmark (--obs OBS --nav NAV [--nav NAV2] --imu IMU.csv | --scenario SIM.yaml)
-                      --reference [FORMAT:]FILE --output-dir DIR [options]
+const char* kBenchmarkUsage = R"(usage: rfgo_benchmark (--obs OBS --nav NAV [--nav NAV2] --imu IMU.csv | --ubx LOG.ubx [--nav NAV] --imu IMU.csv |
+                       --scenario SIM.yaml) --reference [FORMAT:]FILE --output-dir DIR [options]
 
 Runs the paper's methods on one dataset (WLS, RTKLIB SPP when rnx2rtkp is installed, TC EKF and robust EKF,
 LC FGO/RFGO, SFGO, FGO-Huber/Cauchy/Tukey, RFGO fixed and adaptive, N=10 variants, batch SFGO/RFGO) and
 writes metrics.csv, errors.csv, trajectories.csv, satellites.csv, the PNG figures and report.md.
-With --scenario, rfgo_sim makes the data (and the reference, its ground truth) into DIR/sim.
+With --scenario, rfgo_sim makes the data (and the reference, its ground truth) into DIR/sim. With --ubx, the
+observations and ephemerides (CNAV included) come from a u-blox log, decoded with the configuration's `ubx`
+section; RTKLIB SPP then needs RINEX and is left out (rfgo_ubx2rinex converts a log).
 
 options:
   --config FILE          the dataset's rfgo YAML (models, masks, noise, loss scale, window); default built-ins
@@ -67,6 +69,7 @@ bool parseBenchmarkArguments(int argc, char** argv, BenchmarkArguments* a) {
     if (option == "-h" || option == "--help") return false;
     else if (option == "--obs") a->observation_path = value();
     else if (option == "--nav") a->navigation_paths.push_back(value());
+    else if (option == "--ubx") a->ubx_path = value();
     else if (option == "--imu") a->imu_path = value();
     else if (option == "--scenario") a->scenario_path = value();
     else if (option == "--reference") a->reference = value();
@@ -91,9 +94,13 @@ bool parseBenchmarkArguments(int argc, char** argv, BenchmarkArguments* a) {
     else if (option == "--quiet") a->quiet = true;
     else throw std::runtime_error("unknown option " + option);
   }
-  const bool files = !a->observation_path.empty() && !a->navigation_paths.empty() && !a->imu_path.empty();
-  if (files == !a->scenario_path.empty()) throw std::runtime_error("give either --obs/--nav/--imu or --scenario");
-  if (a->scenario_path.empty() && a->reference.empty()) throw std::runtime_error("--reference is required with --obs");
+  if (!a->ubx_path.empty() && !a->observation_path.empty()) throw std::runtime_error("give --obs or --ubx, not both");
+  const bool rinex = !a->observation_path.empty() && !a->navigation_paths.empty();
+  const bool files = (rinex || !a->ubx_path.empty()) && !a->imu_path.empty();
+  if (files == !a->scenario_path.empty()) {
+    throw std::runtime_error("give either --obs/--nav/--imu, --ubx/--imu or --scenario");
+  }
+  if (a->scenario_path.empty() && a->reference.empty()) throw std::runtime_error("--reference is required with --obs or --ubx");
   if (a->threads < 1) throw std::runtime_error("--threads must be at least 1");
   return true;
 }

@@ -20,6 +20,7 @@
 #include "rfgo/eval/trajectory_source.h"
 #include "rfgo/gnss/rinex_nav_reader.h"
 #include "rfgo/gnss/rinex_obs_reader.h"
+#include "rfgo/gnss/ubx/ubx_log_reader.h"
 #include "rfgo/imu/imu_csv.h"
 
 namespace fs = std::filesystem;
@@ -88,21 +89,46 @@ void simulateScenario(tools::BenchmarkArguments* arguments) {
   }
 }
 
-app::BenchmarkData loadData(const tools::BenchmarkArguments& arguments, double* start_s, double* end_s) {
+/// The first few problems of one input and how many there were (the run goes on with what could be read).
+void warnAbout(const InputReport& report) {
+  for (std::size_t i = 0; i < std::min<std::size_t>(report.issues.size(), 5); ++i) {
+    std::cerr << "rfgo_benchmark: warning: " << report.issues[i].toString() << "\n";
+  }
+  const std::size_t total = report.issues.size() + report.dropped_issue_count;
+  if (total > 5) std::cerr << "rfgo_benchmark: warning: " << total << " problems in all\n";
+  if (report.skipped_records > 0) std::cerr << "rfgo_benchmark: warning: " << report.skipped_records << " records skipped\n";
+}
+
+app::BenchmarkData loadData(const tools::BenchmarkArguments& arguments, const estimator::EstimatorOptions& options,
+                            double* start_s, double* end_s) {
   app::BenchmarkData data;
   data.observation_path = arguments.observation_path;
   data.navigation_paths = arguments.navigation_paths;
   for (const std::string& path : arguments.navigation_paths) data.navigation.merge(gnss::readRinexNavigation(path).data);
-  gnss::RinexObservationFile observations = gnss::readRinexObservationFile(arguments.observation_path);
-  const int week = observations.epochs.empty() ? 0 : observations.epochs.front().time.gpsWeek();
+  std::vector<gnss::ObservationEpoch> epochs;
+  if (!arguments.ubx_path.empty()) {
+    gnss::ubx::UbxLogReadOptions ubx_options;
+    ubx_options.decoder = options.ubx;
+    gnss::ubx::UbxLogContent log = gnss::ubx::readUbxLog(arguments.ubx_path, ubx_options);
+    warnAbout(log.report);
+    data.navigation.merge(log.navigation);
+    epochs = std::move(log.epochs);
+    std::cerr << gnss::ubx::summarizeUbxLog(log);
+  } else {
+    gnss::RinexObservationFile observations = gnss::readRinexObservationFile(arguments.observation_path);
+    warnAbout(observations.report);
+    epochs = std::move(observations.epochs);
+  }
+  const int week = epochs.empty() ? 0 : epochs.front().time.gpsWeek();
   *start_s = arguments.start_tow_s >= 0.0 ? gnss::GnssTime::fromGpsWeekSeconds(week, arguments.start_tow_s).gpsSeconds() : -1e300;
   *end_s = arguments.end_tow_s >= 0.0 ? gnss::GnssTime::fromGpsWeekSeconds(week, arguments.end_tow_s).gpsSeconds() : 1e300;
-  for (gnss::ObservationEpoch& epoch : observations.epochs) {
+  for (gnss::ObservationEpoch& epoch : epochs) {
     const double t = epoch.time.gpsSeconds();
     if (t >= *start_s && t <= *end_s) data.epochs.push_back(std::move(epoch));
   }
   InputReport imu_report;
   data.imu_samples = imu::readImuCsv(arguments.imu_path, &imu_report);
+  warnAbout(imu_report);
   if (data.epochs.empty()) throw std::runtime_error("no observation epoch in the span");
   return data;
 }
@@ -197,7 +223,7 @@ int main(int argc, char** argv) {
         arguments.config_path.empty() ? estimator::EstimatorOptions() : estimator::loadEstimatorOptions(arguments.config_path);
     if (arguments.window_size > 0) options.window_size = arguments.window_size;
     double start_s = 0.0, end_s = 0.0;
-    const app::BenchmarkData data = loadData(arguments, &start_s, &end_s);
+    const app::BenchmarkData data = loadData(arguments, options, &start_s, &end_s);
     InputReport reference_report;
     eval::Trajectory reference = eval::readTrajectory(arguments.reference, eval::TumReadOptions{}, &reference_report);
     reference.name = "reference";

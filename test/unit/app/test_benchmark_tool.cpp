@@ -2,6 +2,8 @@
 // the methods, and writes the tables, metrics.csv, the per-epoch CSVs, the figures and report.md.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -73,8 +75,29 @@ TEST(BenchmarkTool, RunsEndToEndOnATinyScenario) {
 }
 
 TEST(BenchmarkTool, RejectsMissingInputs) {
-  const std::string command = test::toolPath("rfgo_benchmark").string() + " --obs x.obs > /dev/null 2>&1";
-  EXPECT_NE(std::system(command.c_str()), 0);
+  const fs::path log = fs::temp_directory_path() / ("rfgo_benchmark_inputs_" + std::to_string(::getpid()) + ".log");
+  const auto run = [&](const std::string& arguments) {
+    const std::string command = test::toolPath("rfgo_benchmark").string() + " " + arguments + " > " + log.string() + " 2>&1";
+    const int status = std::system(command.c_str());
+    std::ifstream file(log);
+    std::stringstream text;
+    text << file.rdbuf();
+    return std::make_pair(status, text.str());
+  };
+  EXPECT_NE(run("--obs x.obs").first, 0);
+  // A UBX log replaces --obs/--nav, never both; without --imu it is incomplete.
+  const auto both = run("--obs x.obs --ubx x.ubx --nav x.nav --imu imu.csv --reference span:x.csv");
+  EXPECT_NE(both.first, 0);
+  EXPECT_NE(both.second.find("--obs or --ubx, not both"), std::string::npos) << both.second;
+  const auto no_imu = run("--ubx x.ubx --reference span:x.csv");
+  EXPECT_NE(no_imu.first, 0);
+  EXPECT_NE(no_imu.second.find("--ubx/--imu"), std::string::npos) << no_imu.second;
+  // A log that does not exist is named.
+  const auto missing = run("--ubx /nonexistent/walk.ubx --imu imu.csv --reference span:x.csv --no-plots --output-dir " +
+                           (fs::temp_directory_path() / "rfgo_benchmark_missing_ubx").string());
+  EXPECT_NE(missing.first, 0);
+  EXPECT_NE(missing.second.find("/nonexistent/walk.ubx"), std::string::npos) << missing.second;
+  fs::remove(log);
 }
 
 }  // namespace
