@@ -4,7 +4,9 @@
 # TST drive (real pseudoranges, IMU synthesized from SPAN), at N = 10 and 20 keyframes with each linear
 # solver, and prints the solve-time distribution (median, p90, p99 of the fused epochs, from the status CSVs)
 # and the replay throughput: seconds of data (first to last output) per second of wall time of the whole
-# rfgo_replay run (reading, solving, writing). Every figure of one invocation comes from the same machine
+# rfgo_replay run (reading, solving, writing). Columns: median iterations; the solve (Ceres) median, p90, p99;
+# the covariance median ("-": a build whose solve time included it); the total per epoch (solve + covariance)
+# median and p99; for other builds, their positions' median / max 3D distance from this build's. Every figure of one invocation comes from the same machine
 # state: compare configurations (e.g. before/after a change: RFGO_TIMING_TOOLS=old/devel/lib/rfgo) as
 # medians and ratios of one run.
 # Usage: bench/estimator_timing.sh [BUILD_DIR]   (after scripts/build.sh)
@@ -34,8 +36,8 @@ else
   echo "estimator_timing: shared data not found at $data: UrbanNav TST skipped"
 fi
 
-printf "%-14s %-24s %4s %-10s %8s %11s %9s %9s %14s\n" dataset linear_solver N build epochs "median[ms]" "p90[ms]" \
-  "p99[ms]" "throughput[x]"
+printf "%-14s %-22s %3s %-7s %6s %5s %12s %9s %9s %9s %12s %10s %11s %s\n" dataset linear_solver N build epochs iter \
+  "solve[ms]" "p90[ms]" "p99[ms]" "cov[ms]" "total[ms]" "p99[ms]" "throughput" "vs this"
 for entry in "${datasets[@]}"; do
   name="${entry%%|*}"; arguments="${entry#*|}"
   for solver in $solvers; do
@@ -44,16 +46,24 @@ for entry in "${datasets[@]}"; do
         label="build$index"; [[ $index == 0 ]] && label="this"
         start_ns=$(date +%s%N)
         # shellcheck disable=SC2086
-        "${replays[$index]}/rfgo_replay" --quiet $arguments --window "$window" --linear-solver "$solver" -o "$work/run" 2>/dev/null
+        "${replays[$index]}/rfgo_replay" --quiet $arguments --window "$window" --linear-solver "$solver" \
+          -o "$work/run$index" 2>/dev/null
         wall_s=$(( $(date +%s%N) - start_ns ))
-        read -r epochs median p90 p99 < <(/usr/bin/python3 "$repo/bench/solve_time_stats.py" "$work/run_status.csv")
+        read -r epochs median p90 p99 covariance total total_p99 iterations < <(/usr/bin/python3 \
+          "$repo/bench/solve_time_stats.py" "$work/run${index}_status.csv")
         throughput=$(/usr/bin/python3 -c "
 import csv, sys
-rows = list(csv.DictReader(open('$work/run_status.csv')))
+rows = list(csv.DictReader(open('$work/run${index}_status.csv')))
 span = float(rows[-1]['gps_tow_s']) - float(rows[0]['gps_tow_s']) if rows else 0.0
-print(f'{span / ($wall_s * 1e-9):.1f}')")
-        printf "%-14s %-24s %4s %-10s %8s %11s %9s %9s %14s\n" "$name" "$solver" "$window" "$label" "$epochs" "$median" \
-          "$p90" "$p99" "$throughput"
+print(f'{span / ($wall_s * 1e-9):.1f}x')")
+        # Other builds: how far their positions are from this build's (median / max 3D) [m].
+        difference="-"
+        if [[ $index != 0 ]]; then
+          difference=$(/usr/bin/python3 "$repo/bench/position_difference.py" "$work/run0.csv" "$work/run$index.csv" |
+            sed -n 's/.*median \([0-9.]*\) m.*max \([0-9.]*\) m.*/\1 \/ \2 m/p' || true)
+        fi
+        printf "%-14s %-22s %3s %-7s %6s %5s %12s %9s %9s %9s %12s %10s %11s %s\n" "$name" "$solver" "$window" "$label" \
+          "$epochs" "$iterations" "$median" "$p90" "$p99" "$covariance" "$total" "$total_p99" "$throughput" "$difference"
       done
     done
   done

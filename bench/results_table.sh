@@ -28,8 +28,8 @@ PY
 
 # Median and p99 solve time [ms] of the fused epochs of a replay's status CSV.
 solve_times() {
-  local epochs median p90 p99
-  read -r epochs median p90 p99 < <(/usr/bin/python3 "$repo/bench/solve_time_stats.py" "$1")
+  local epochs median p90 p99 _
+  read -r epochs median p90 p99 _ < <(/usr/bin/python3 "$repo/bench/solve_time_stats.py" "$1")
   echo "$median / $p99"
 }
 
