@@ -21,6 +21,7 @@ import os
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.colors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -248,7 +249,11 @@ def grid_plot(directory, title):
     for axis, (values, label) in zip(axes[0], panels):
         finite = values[np.isfinite(values)]
         vmax = np.nanpercentile(finite, 90) if finite.size else 1.0  # outliers of bad points must not flatten the map
-        image = axis.imshow(values, origin="lower", aspect="auto", cmap="viridis", vmax=vmax,
+        rmse_panel = label.startswith("2D")
+        # The RMSE on a log scale: the good region (within a few tens of percent of the best) must not be one colour.
+        norm = (matplotlib.colors.LogNorm(vmin=finite.min(), vmax=max(vmax, finite.min() * 1.01))
+                if rmse_panel and finite.size and finite.min() > 0 else matplotlib.colors.Normalize(vmax=vmax))
+        image = axis.imshow(values, origin="lower", aspect="auto", cmap="viridis", norm=norm,
                             extent=[scales[0] - 0.05, scales[-1] + 0.05, alphas[0] - 0.25, alphas[-1] + 0.25])
         fig.colorbar(image, ax=axis, label=label)
         axis.plot(scales[best[1]], alphas[best[0]], marker="*", color="red", markersize=14, linestyle="none",
@@ -261,7 +266,8 @@ def grid_plot(directory, title):
                       label=f"least RMSE: alpha {alphas[low[0]]:.2f}, c {scales[low[1]]:.1f}")
         axis.set_xlabel("scale c (whitened units)")
         axis.set_ylabel("shape alpha")
-        axis.set_title(label + "\n(white: not evaluated; colour clipped at the 90th percentile)", fontsize=10)
+        axis.set_title(label + "\n(white: not evaluated; colour clipped at the 90th percentile" +
+                       ("; log scale)" if rmse_panel else ")"), fontsize=10)
         axis.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), fontsize=8, ncol=1)
     fig.suptitle(f"{title}: grid search of the Barron (alpha, c)", y=1.02)
     save(fig, directory, "grid_search.png")
