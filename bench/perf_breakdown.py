@@ -4,6 +4,11 @@ symbol name into residual/Jacobian evaluation, the linear solver (and the LM ste
 construction, marginalization, IMU preintegration, input/output, and the rest.
 
 Usage: perf record -F 499 -o perf.data rfgo_replay ...; bench/perf_breakdown.py perf.data [perf.data ...]
+
+With a call-graph profile (perf record --call-graph dwarf), it also prints the inclusive share of the
+estimator's stages (the Ceres solve and inside it the linear solver and the residual/Jacobian evaluation; the
+covariance; problem construction; marginalization; preintegration; reading the inputs), which the flat
+grouping cannot tell apart (the covariance's sparse QR runs in the same SuiteSparse as the solver).
 """
 import re
 import subprocess
@@ -40,6 +45,35 @@ def profile(path):
     return rows
 
 
+STAGES = [
+    ("Ceres solve (all)", "ceres::Solver::Solve"),
+    ("  linear solver", "ceres::internal::TypedLinearSolver<ceres::internal::BlockSparseMatrix>::Solve"),
+    ("  residuals+Jacobians", "ceres::internal::ProgramEvaluator<ceres::internal::BlockEvaluatePreparer"),
+    ("  preprocessing", "ceres::internal::TrustRegionPreprocessor::Preprocess"),
+    ("covariance", "rfgo::estimator::internal::newestKeyframeCovariance"),
+    ("problem construction", "rfgo::estimator::internal::buildProblem"),
+    ("marginalization", "rfgo::estimator::internal::EstimatorCore::marginalizeOldest"),
+    ("IMU preintegration", "rfgo::imu::preintegrateBuffer"),
+    ("reading RINEX", "rfgo::gnss::RinexObservationReader::Impl::next"),
+    ("reading the IMU CSV", "rfgo::imu::ImuCsvReader::next"),
+]
+
+
+def inclusive(path):
+    """Inclusive (children) share of each stage; empty without call graphs."""
+    text = subprocess.run(["perf", "report", "-i", path, "--children", "--sort", "symbol", "--stdio", "-g", "none"],
+                          capture_output=True, text=True, check=True).stdout
+    shares = {}
+    for line in text.splitlines():
+        match = re.match(r"\s+([0-9.]+)%\s+([0-9.]+)%\s+\[[.k]\]\s+(.*?)\s*$", line)
+        if not match:
+            continue
+        for name, prefix in STAGES:
+            if match.group(3).startswith(prefix) and name not in shares:
+                shares[name] = float(match.group(1))
+    return shares
+
+
 for path in sys.argv[1:]:
     totals = {name: 0.0 for name, _ in GROUPS}
     totals["other"] = 0.0
@@ -53,3 +87,8 @@ for path in sys.argv[1:]:
     print(path)
     for name, percent in totals.items():
         print(f"  {name:22s} {percent:6.1f} %")
+    stages = inclusive(path)
+    if stages and stages.get("Ceres solve (all)", 0.0) > 0.0:
+        print("  inclusive, by stage (call graph):")
+        for name, _ in STAGES:
+            print(f"  {name:22s} {stages.get(name, 0.0):6.1f} %")
