@@ -5,6 +5,7 @@
 #include <Eigen/SparseCore>
 
 #include <array>
+#include <unordered_map>
 #include <vector>
 
 namespace rfgo::estimator::internal {
@@ -29,41 +30,65 @@ bool tangentCovarianceBySparseQr(ceres::Problem* problem, KeyframeBlocks* newest
   return estimator.GetCovarianceMatrixInTangentSpace({position, orientation, velocity}, tangent->data());
 }
 
-/// The same marginal from the normal equations: H = J^T J in the tangent space (Problem::Evaluate applies the
-/// manifolds and the robust losses, as the solver's last linearization), accumulated row by row, scaled to unit
-/// diagonal (H_s = S H S, S = diag(H)^-1/2), factored by a simplicial LDL^T in the window's (banded) order, and
-/// solved for the 9 unit columns of the newest keyframe: Cov = S (H_s^-1)_newest S.
+/// The same marginal from the normal equations: H = J^T J in the tangent space, accumulated residual block by
+/// residual block (Problem::EvaluateResidualBlock applies the manifolds and the robust losses, as the solver's
+/// last linearization), scaled to unit diagonal (H_s = S H S, S = diag(H)^-1/2), factored by a simplicial LDL^T
+/// in the window's (banded) order, and solved for the 9 unit columns of the newest keyframe:
+/// Cov = S (H_s^-1)_newest S.
 bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vector<double*>& blocks,
                                         KeyframeBlocks* newest, double minimum_relative_pivot, TangentCovariance* tangent) {
-  ceres::Problem::EvaluateOptions evaluate;
-  evaluate.parameter_blocks = blocks;
-  evaluate.apply_loss_function = true;
-  evaluate.num_threads = 1;
+  struct Column {
+    int first = 0, size = 0;
+  };
+  std::unordered_map<const double*, Column> column_of;
+  int columns = 0;
+  for (double* block : blocks) {
+    if (problem->IsParameterBlockConstant(block)) continue;  // held fixed: no column
+    const int size = problem->ParameterBlockTangentSize(block);
+    column_of[block] = {columns, size};
+    columns += size;
+  }
   // Tangent column of the first coordinate of the requested blocks, in the request order [p, d, v].
   const std::array<const double*, 3> requested = {newest->position_enu_m, newest->orientation_xyzw,
                                                   newest->velocity_enu_m_per_s};
-  std::array<int, 3> first_column = {-1, -1, -1};
-  int columns = 0;
-  for (double* block : blocks) {
-    for (std::size_t r = 0; r < requested.size(); ++r) {
-      if (block == requested[r]) first_column[r] = columns;
-    }
-    columns += problem->ParameterBlockTangentSize(block);
+  std::array<int, 3> first_column{};
+  for (std::size_t r = 0; r < requested.size(); ++r) {
+    const auto found = column_of.find(requested[r]);
+    if (found == column_of.end()) return false;
+    first_column[r] = found->second.first;
   }
-  for (const int column : first_column) {
-    if (column < 0) return false;
-  }
-  ceres::CRSMatrix jacobian;
-  if (!problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &jacobian) || jacobian.num_cols != columns) return false;
-  // The lower triangle of J^T J, dense (a few hundred columns): one outer product per row of J.
+  // J^T J, dense (a few hundred columns), one residual block at a time.
   Eigen::MatrixXd information = Eigen::MatrixXd::Zero(columns, columns);
-  for (int row = 0; row < jacobian.num_rows; ++row) {
-    for (int a = jacobian.rows[row]; a < jacobian.rows[row + 1]; ++a) {
-      const int i = jacobian.cols[a];
-      const double value = jacobian.values[a];
-      for (int b = jacobian.rows[row]; b < jacobian.rows[row + 1]; ++b) {
-        const int j = jacobian.cols[b];
-        if (j <= i) information(i, j) += value * jacobian.values[b];
+  std::vector<ceres::ResidualBlockId> residual_blocks;
+  problem->GetResidualBlocks(&residual_blocks);
+  std::vector<double*> parameters;
+  std::vector<Column> parameter_columns;
+  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> jacobians;
+  std::vector<double*> jacobian_pointers;
+  std::vector<double> residuals;
+  for (const ceres::ResidualBlockId id : residual_blocks) {
+    problem->GetParameterBlocksForResidualBlock(id, &parameters);
+    const int rows = problem->GetCostFunctionForResidualBlock(id)->num_residuals();
+    residuals.resize(static_cast<std::size_t>(rows));
+    jacobians.resize(parameters.size());
+    jacobian_pointers.assign(parameters.size(), nullptr);
+    parameter_columns.resize(parameters.size());
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+      if (problem->IsParameterBlockConstant(parameters[i])) continue;
+      const auto found = column_of.find(parameters[i]);
+      if (found == column_of.end()) return false;  // a block not in the list: the order is incomplete
+      parameter_columns[i] = found->second;
+      jacobians[i].resize(rows, found->second.size);
+      jacobian_pointers[i] = jacobians[i].data();
+    }
+    double cost = 0.0;
+    if (!problem->EvaluateResidualBlock(id, true, &cost, residuals.data(), jacobian_pointers.data())) return false;
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+      if (!jacobian_pointers[i]) continue;
+      for (std::size_t j = 0; j < parameters.size(); ++j) {
+        if (!jacobian_pointers[j]) continue;
+        information.block(parameter_columns[i].first, parameter_columns[j].first, parameter_columns[i].size,
+                          parameter_columns[j].size) += jacobians[i].transpose() * jacobians[j];
       }
     }
   }
