@@ -33,19 +33,18 @@ struct SolverOptions {
   ceres::LinearSolverType linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;
   /// The sparse Cholesky of sparse_normal_cholesky / sparse_schur: SuiteSparse (CHOLMOD) or Eigen's.
   ceres::SparseLinearAlgebraLibraryType sparse_library = ceres::SUITE_SPARSE;
-  /// Ceres' convergence tolerances: the solve stops when the relative cost decrease is below
+  /// Ceres' convergence tolerances (Ceres' defaults): the solve stops when the relative cost decrease is below
   /// function_tolerance, the max-norm of the projected gradient below gradient_tolerance, or the relative step
-  /// below parameter_tolerance (the last two are Ceres' defaults; function_tolerance is 10x tighter).
-  double function_tolerance = 1e-7;
+  /// below parameter_tolerance.
+  double function_tolerance = 1e-6;
   double gradient_tolerance = 1e-10;
   double parameter_tolerance = 1e-8;
-  /// Levenberg-Marquardt's first trust-region radius of every solve. The window starts from the previous
-  /// solution, so the solve can begin close to Gauss-Newton (1e7) instead of Ceres' cautious 1e4, whose radius
-  /// needs ~5 iterations of growth before the weakly observed directions (yaw, biases) move. On UrbanNav TST,
-  /// N = 20: a median 3 iterations instead of 7, ending 9 mm (median) from the fully converged window instead
-  /// of 48 mm (docs/estimator.md, "Solve time"). 1e8 saves little more and let one-iteration solves (a live
-  /// wall-time budget) diverge on open_sky; LM still shrinks the radius on every rejected step.
-  double initial_trust_region_radius = 1e7;
+  /// Levenberg-Marquardt's first trust-region radius of every solve (Ceres' default). Larger radii start closer
+  /// to Gauss-Newton and take fewer iterations (UrbanNav TST, N = 20: 1e7 with function_tolerance 1e-7, a median
+  /// 3 iterations instead of 7), but on the Boulder walk at N = 10 a radius of 1e6 or more sends the window into
+  /// another minimum of the robust cost (2D RMSE 29 m instead of 0.48 m; 1e5 is still fine): the cautious first
+  /// steps keep the window in the basin it is in (docs/estimator.md, "Solve time").
+  double initial_trust_region_radius = 1e4;
   int threads = 1;
 };
 
