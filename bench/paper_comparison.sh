@@ -22,9 +22,9 @@ if [[ -f "$tst/rover_ublox_m8t.obs" ]]; then
 pseudoranges and Dopplers; the IMU is SYNTHESIZED from the SPAN reference (rfgo_sim --reference-imu, Xsens MTi-10 noise, \
 seed 1): the dataset has no IMU"
   if [[ "${2:-}" == --grid ]]; then
-    # 340 runs: the first 150 s of the reference span, N = 10, both cores, niced (see docs/benchmark.md).
-    nice -n 10 "$tools/rfgo_benchmark" "${tst_inputs[@]}" --start-tow 46701 --end-tow 46850 --window 10 --grid-search \
-      --threads 2 --output-dir "$out/tst_grid" --title "UrbanNav HK TST, TOW 46701-46850, N = 10"
+    # 340 runs of the whole reference span at N = 20, both cores, niced: about 50 minutes (docs/benchmark.md).
+    nice -n 10 "$tools/rfgo_benchmark" "${tst_inputs[@]}" --start-tow 46701 --end-tow 47186 --window 20 --grid-search \
+      --threads 2 --output-dir "$out/tst_grid" --title "UrbanNav HK TST, TOW 46701-47186, N = 20"
   fi
 else
   echo "paper_comparison: $tst not found: TST skipped" >&2
@@ -35,12 +35,15 @@ nice -n 10 "$tools/rfgo_benchmark" --scenario "$repo/config/sim/urban_canyon.yam
   --data-description "rfgo_sim urban_canyon (25 % NLOS by reflection geometry, MEMS IMU), ground truth at 10 Hz scored on the 1 s grid"
 
 walk="$data/walk_20250828_boulder"
-if [[ -f "$walk/rover.obs" ]]; then
-  nice -n 10 "$tools/rfgo_benchmark" --obs "$walk/rover.obs" --nav "$walk/rover.nav" --imu "$walk/imu.csv" \
+if [[ -f "$walk/rover.ubx" ]]; then
+  # Every satellite of rover.ubx (GPS LNAV + CNAV, Galileo, BeiDou: 19 per epoch), as config/walk_boulder.yaml
+  # is tuned for; convbin's rover.obs/rover.nav hold ephemerides for 4 satellites only (docs/gnss_ubx.md).
+  nice -n 10 "$tools/rfgo_benchmark" --ubx "$walk/rover.ubx" --imu "$walk/imu.csv" \
     --reference "pos:$walk/reference_rtk.pos" --remove-mean-offset --config "$repo/config/walk_boulder.yaml" \
     --output-dir "$out/walk" --title "Boulder walk" --quiet --data-description "walk_20250828_boulder: hand-held u-blox \
-GPS+Galileo at 4 Hz (only 4 GPS ephemerides in rover.nav), REAL IMU at ~150 Hz; reference: the receiver's own RTK solution, \
-scored after removing each method's mean ENU offset (the reference has a constant datum offset, data README)"
+log rover.ubx decoded by rfgo (GPS LNAV + CNAV, Galileo, BeiDou at 4 Hz, 19 satellites per epoch), REAL IMU at \
+~150 Hz; reference: the receiver's own RTK solution, scored after removing each method's mean ENU offset (the reference \
+has a constant datum offset, data README). RTKLIB SPP needs RINEX and is left out."
 else
   echo "paper_comparison: $walk not found: walk skipped" >&2
 fi

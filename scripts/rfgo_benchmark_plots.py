@@ -72,7 +72,7 @@ def trajectory_plot(directory, title, order, tracks, style):
     if ref is not None:
         ax.plot(ref["east_m"], ref["north_m"], color="black", linewidth=2.5, label="reference", zorder=1)
     for m in order:
-        if m == "reference":
+        if m == "reference" or m not in tracks:  # a method that did not run (e.g. RTKLIB without RINEX)
             continue
         _, east, north = with_gaps(tracks[m]["gps_tow_s"], tracks[m]["east_m"], tracks[m]["north_m"])
         ax.plot(east, north, linewidth=0.9, label=m, zorder=2, **style[m])
