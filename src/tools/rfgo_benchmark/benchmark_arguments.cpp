@@ -1,5 +1,7 @@
 #include "benchmark_arguments.h"
 
+#include "rfgo/common/command_line.h"
+
 #include <sstream>
 #include <stdexcept>
 
@@ -47,9 +49,10 @@ std::vector<std::string> splitList(const std::string& text, char separator) {
 void parseRange(const std::string& option, const std::string& text, double* min, double* max, double* step) {
   const std::vector<std::string> parts = splitList(text, ':');
   if (parts.size() != 3) throw std::runtime_error(option + " needs MIN:MAX:STEP, got " + text);
-  *min = std::stod(parts[0]);
-  *max = std::stod(parts[1]);
-  *step = std::stod(parts[2]);
+  *min = schema::flagNumber(option, parts[0]);
+  *max = schema::flagNumber(option, parts[1]);
+  *step = schema::flagNumber(option, parts[2], schema::Range::positive());
+  if (*max < *min) throw std::runtime_error(option + ": MAX is below MIN in " + text);
 }
 
 }  // namespace
@@ -75,10 +78,10 @@ bool parseBenchmarkArguments(int argc, char** argv, BenchmarkArguments* a) {
     else if (option == "--reference") a->reference = value();
     else if (option == "--config") a->config_path = value();
     else if (option == "--output-dir") a->output_dir = value();
-    else if (option == "--start-tow") a->start_tow_s = std::stod(value());
-    else if (option == "--end-tow") a->end_tow_s = std::stod(value());
-    else if (option == "--tolerance") a->tolerance_s = std::stod(value());
-    else if (option == "--reference-step") a->reference_step_s = std::stod(value());
+    else if (option == "--start-tow") a->start_tow_s = schema::flagNumber(option, value(), schema::Range::between(0.0, 604800.0));
+    else if (option == "--end-tow") a->end_tow_s = schema::flagNumber(option, value(), schema::Range::between(0.0, 604800.0));
+    else if (option == "--tolerance") a->tolerance_s = schema::flagNumber(option, value(), schema::Range::positive());
+    else if (option == "--reference-step") a->reference_step_s = schema::flagNumber(option, value(), schema::Range::positive());
     else if (option == "--remove-mean-offset") a->remove_mean_offset = true;
     else if (option == "--methods") a->methods = splitList(value(), ',');
     else if (option == "--no-batch") a->batch = false;
@@ -89,8 +92,8 @@ bool parseBenchmarkArguments(int argc, char** argv, BenchmarkArguments* a) {
     else if (option == "--grid-search") a->grid_search = true;
     else if (option == "--grid-alpha") parseRange(option, value(), &a->grid.alpha_min, &a->grid.alpha_max, &a->grid.alpha_step);
     else if (option == "--grid-scale") parseRange(option, value(), &a->grid.scale_min, &a->grid.scale_max, &a->grid.scale_step);
-    else if (option == "--threads") a->threads = std::stoi(value());
-    else if (option == "--window") a->window_size = std::stoi(value());
+    else if (option == "--threads") a->threads = static_cast<int>(schema::flagInteger(option, value(), schema::Range::between(1, 256)));
+    else if (option == "--window") a->window_size = static_cast<int>(schema::flagInteger(option, value(), schema::Range::between(2, 500)));
     else if (option == "--quiet") a->quiet = true;
     else throw std::runtime_error("unknown option " + option);
   }

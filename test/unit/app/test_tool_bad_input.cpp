@@ -212,5 +212,19 @@ TEST_F(ToolBadInput, EvalEstimateWithNanAndTextRows) {
   });
 }
 
+TEST_F(ToolBadInput, BenchmarkFlags) {
+  const std::string benchmark = "rfgo_benchmark --scenario unused.yaml --output-dir " + (directory_ / "out").string();
+  runTable({
+      {"--window -5", benchmark + " --window -5", 2, {"--window: must be [2, 500], got -5"}},
+      {"--threads abc", benchmark + " --threads abc", 2, {"--threads: 'abc' is not an integer"}},
+      {"--threads 0", benchmark + " --threads 0", 2, {"--threads: must be [1, 256], got 0"}},
+      {"--grid-alpha 1:0:0.5", benchmark + " --grid-alpha 1:0:0.5", 2, {"--grid-alpha: MAX is below MIN in 1:0:0.5"}},
+      {"--grid-scale 0.1:2:0", benchmark + " --grid-scale 0.1:2:0", 2, {"--grid-scale: must be > 0, got 0"}},
+      {"--start-tow 5x", benchmark + " --start-tow 5x", 2, {"--start-tow: '5x' is not a number"}},
+      {"--ubx with --obs", "rfgo_benchmark --ubx a.ubx --obs a.obs --nav a.nav --imu imu.csv --reference span:r.csv", 2,
+       {"give --obs or --ubx, not both"}},
+  });
+}
+
 }  // namespace
 }  // namespace rfgo
