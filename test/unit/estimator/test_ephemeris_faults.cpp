@@ -23,7 +23,12 @@ const test::SimulatedDrive& openSky() {
 }
 
 EstimatorOptions driveOptions() {
-  return loadEstimatorOptions((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+  EstimatorOptions options =
+      loadEstimatorOptions((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+  // The iteration limit only, as offline replays: under a sanitizer's slowdown the live 0.1 s budget cut the
+  // solves short and made them DEGRADED (scripts/sanitize.sh).
+  options.solver.max_solver_time_s = 1e9;
+  return options;
 }
 
 struct FaultRun {

@@ -20,6 +20,7 @@ EstimatorOptions exactOptions(const test::SyntheticDrive& drive) {
   options.spp.measurement.apply_troposphere = false;
   options.gravity_m_per_s2 = drive.gravity_m_per_s2;
   options.window_size = 10;
+  options.solver.max_solver_time_s = 1e9;  // the iteration limit only: no wall time (sanitizer slowdown)
   return options;
 }
 
