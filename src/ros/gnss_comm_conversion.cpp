@@ -199,6 +199,7 @@ bool fromGnssCommEphemeris(const rfgo::GnssCommEphemeris& message, const std::st
   else if (!(message.e >= 0.0 && message.e < 0.5)) bad_field = "e";
   else if (!(message.toe.tow >= 0.0 && message.toe.tow < 604800.0)) bad_field = "toe.tow";
   else if (!(message.toc.tow >= 0.0 && message.toc.tow < 604800.0)) bad_field = "toc.tow";
+  else if (message.ttr.week > 0 && !(message.ttr.tow >= 0.0 && message.ttr.tow < 604800.0)) bad_field = "ttr.tow";
   if (!bad_field.empty()) {
     reject(report, topic, bad_field, "invalid value in the gnss_comm ephemeris of satellite " + std::to_string(message.sat));
     return false;
@@ -287,6 +288,7 @@ bool fromGnssCommGlonassEphemeris(const rfgo::GnssCommGlonassEphemeris& message,
   if (!known || satellite.constellation != gnss::Constellation::kGlonass) bad_field = "sat";
   else if (message.freqo < -7 || message.freqo > 6) bad_field = "freqo";
   else if (!(message.toe.tow >= 0.0 && message.toe.tow < 604800.0)) bad_field = "toe.tow";
+  else if (message.ttr.week > 0 && !(message.ttr.tow >= 0.0 && message.ttr.tow < 604800.0)) bad_field = "ttr.tow";
   else if (!(position.allFinite() && position.norm() > 2.0e7 && position.norm() < 3.0e7)) bad_field = "pos_x/pos_y/pos_z";
   if (!bad_field.empty()) {
     reject(report, topic, bad_field, "invalid value in the gnss_comm GLONASS ephemeris of satellite " +

@@ -9,6 +9,11 @@
 namespace rfgo::ros_adapter {
 namespace {
 
+/// A time of week that may lie in the neighbouring week of the message's week [s] (a transmission or frame
+/// time before the reference time's week began, or after it ended); anything else is corrupt (and a huge value
+/// would overflow the integer seconds of GnssTime).
+bool withinAWeekOf(double seconds_of_week) { return seconds_of_week >= -604800.0 && seconds_of_week < 2.0 * 604800.0; }
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool validConstellation(std::uint8_t value) { return value < gnss::kConstellationCount; }
@@ -162,6 +167,9 @@ bool toKeplerEphemeris(const rfgo::KeplerEphemeris& message, const std::string& 
   else if (message.prn == 0) bad_field = "prn";
   else if (!(message.toe_s >= 0.0 && message.toe_s < 604800.0)) bad_field = "toe_s";
   else if (!(message.toc_s >= 0.0 && message.toc_s < 604800.0)) bad_field = "toc_s";
+  else if (std::isfinite(message.transmission_time_of_week_s) && !withinAWeekOf(message.transmission_time_of_week_s)) {
+    bad_field = "transmission_time_of_week_s";  // NaN: not given (the toe is used)
+  }
   if (!bad_field.empty()) {
     report->add({topic, 0, bad_field, "invalid value in the ephemeris of constellation " +
                                           std::to_string(message.constellation) + " PRN " + std::to_string(message.prn)});
@@ -266,6 +274,9 @@ bool toGlonassEphemeris(const rfgo::GlonassEphemeris& message, const std::string
   if (message.slot == 0 || message.slot > 27) bad_field = "slot";
   else if (message.frequency_channel < -7 || message.frequency_channel > 6) bad_field = "frequency_channel";
   else if (!(message.gps_time_of_week_s >= 0.0 && message.gps_time_of_week_s < 604800.0)) bad_field = "gps_time_of_week_s";
+  else if (std::isfinite(message.frame_time_of_week_s) && !withinAWeekOf(message.frame_time_of_week_s)) {
+    bad_field = "frame_time_of_week_s";  // NaN: not given
+  }
   if (!bad_field.empty()) {
     report->add({topic, 0, bad_field, "invalid value in the GLONASS ephemeris of slot " + std::to_string(message.slot)});
     ++report->skipped_records;

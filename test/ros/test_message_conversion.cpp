@@ -2,9 +2,12 @@
 // the topic and the field.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "rfgo/gnss/rinex_nav_reader.h"
 #include "rfgo/gnss/rinex_obs_reader.h"
 #include "rfgo/gnss/satellite_orbit.h"
+#include "rfgo/ros/gnss_comm_conversion.h"
 #include "rfgo/ros/message_conversion.h"
 #include "test_support.h"
 
@@ -150,6 +153,61 @@ TEST(MessageConversion, CnavRatesSurviveTheMessage) {
   without_rates.semi_major_axis_rate_m_per_s = 0.0;
   without_rates.mean_motion_difference_rate_rad_per_s2 = 0.0;
   EXPECT_GT((gnss::keplerSatelliteState(without_rates, t).position_m - a.position_m).norm(), 10.0);
+}
+
+// Fuzz finding (fuzz_ros_message_conversion, crash-4d9fdf3c): a finite but huge transmission or frame time of
+// week (here DBL_MAX) overflowed GnssTime's integer seconds (UBSan: "outside the range of representable values
+// of type 'long'"). It is now refused and named, for the rfgo messages and the gnss_comm ones; NaN still means
+// "not given". The ephemerides are made up (plausible orbits, no broadcast values).
+TEST(MessageConversion, HugeTransmissionTimesAreRefusedNotOverflowed) {
+  gnss::KeplerEphemeris kepler;
+  kepler.satellite = {gnss::Constellation::kGps, 7};
+  kepler.week = 2100;
+  kepler.toe_seconds_of_week = 3600.0;
+  kepler.toe = gnss::GnssTime::fromGpsWeekSeconds(2100, 3600.0);
+  kepler.toc = kepler.toe;
+  kepler.transmission_time = kepler.toe - 60.0;
+  kepler.sqrt_semi_major_axis_sqrt_m = 5150.0;
+  kepler.eccentricity = 0.01;
+  kepler.inclination_rad = 0.95;
+  for (const double bad : {std::numeric_limits<double>::max(), -1e300, 1e9}) {
+    rfgo::KeplerEphemeris message = toKeplerEphemerisMessage(kepler);
+    message.transmission_time_of_week_s = bad;
+    gnss::KeplerEphemeris back;
+    InputReport report;
+    EXPECT_FALSE(toKeplerEphemeris(message, "/gnss/kepler_ephemeris", &back, &report)) << bad;
+    ASSERT_EQ(report.issues.size(), 1u);
+    EXPECT_EQ(report.issues[0].field, "transmission_time_of_week_s");
+    EXPECT_EQ(report.issues[0].source, "/gnss/kepler_ephemeris");
+
+    rfgo::GnssCommEphemeris comm = toGnssCommEphemeris(kepler);
+    comm.ttr.week = 2100;
+    comm.ttr.tow = bad;
+    InputReport comm_report;
+    EXPECT_FALSE(fromGnssCommEphemeris(comm, "/ublox_driver/ephem", &back, &comm_report)) << bad;
+    ASSERT_EQ(comm_report.issues.size(), 1u);
+    EXPECT_EQ(comm_report.issues[0].field, "ttr.tow");
+  }
+  rfgo::KeplerEphemeris not_given = toKeplerEphemerisMessage(kepler);
+  not_given.transmission_time_of_week_s = std::numeric_limits<double>::quiet_NaN();
+  gnss::KeplerEphemeris back;
+  InputReport report;
+  ASSERT_TRUE(toKeplerEphemeris(not_given, "/gnss/kepler_ephemeris", &back, &report));
+  EXPECT_EQ(back.transmission_time - back.toe, 0.0);
+
+  gnss::GlonassEphemeris glonass;
+  glonass.satellite = {gnss::Constellation::kGlonass, 3};
+  glonass.frequency_channel = 2;
+  glonass.reference_time = gnss::GnssTime::fromGpsWeekSeconds(2100, 4500.0);
+  glonass.frame_time = glonass.reference_time - 30.0;
+  glonass.position_m = Eigen::Vector3d(1.2e7, -1.5e7, 1.6e7);
+  rfgo::GlonassEphemeris glonass_message = toGlonassEphemerisMessage(glonass);
+  glonass_message.frame_time_of_week_s = std::numeric_limits<double>::max();
+  gnss::GlonassEphemeris glonass_back;
+  InputReport glonass_report;
+  EXPECT_FALSE(toGlonassEphemeris(glonass_message, "/gnss/glonass_ephemeris", &glonass_back, &glonass_report));
+  ASSERT_EQ(glonass_report.issues.size(), 1u);
+  EXPECT_EQ(glonass_report.issues[0].field, "frame_time_of_week_s");
 }
 
 TEST(MessageConversion, ImuSamplesAndRejectedImuMessages) {
