@@ -95,8 +95,19 @@ bool parseTimeSystemName(const std::string& name, TimeSystem* system) {
   return false;
 }
 
+namespace {
+constexpr double kLargestFractionS = 1e15;
+}  // namespace
+
 GnssTime::GnssTime(std::int64_t whole_seconds, double fraction_seconds) {
   const double extra = std::floor(fraction_seconds);
+  // No integer seconds for NaN, infinity or beyond +-1e15 s (31 million years): an invalid time, which the
+  // validations see as a non-finite fraction. (Casting such a value to an integer is undefined behaviour.)
+  if (!(std::abs(extra) <= kLargestFractionS)) {
+    whole_seconds_ = whole_seconds;
+    fraction_seconds_ = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
   whole_seconds_ = whole_seconds + static_cast<std::int64_t>(extra);
   fraction_seconds_ = fraction_seconds - extra;
   if (fraction_seconds_ >= 1.0) {  // guards rounding of values just below an integer

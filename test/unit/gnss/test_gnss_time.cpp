@@ -1,6 +1,9 @@
 // GNSS time: GPST/UTC with leap seconds, the other systems, week rollover and GPST -> ROS time.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "rfgo/gnss/gnss_time.h"
 
 namespace rfgo::gnss {
@@ -124,6 +127,22 @@ TEST(GnssTime, FractionsSurviveLargeSeconds) {
   EXPECT_NEAR(b - a, 1e-9, 1e-15);
   EXPECT_LT(a, b);
   EXPECT_NEAR((a + 0.123456789) - a, 0.123456789, 1e-15);
+}
+
+TEST(GnssTime, NonFiniteOrAbsurdFractionsGiveAnInvalidTime) {
+  // The sanitizer run found the cast of floor(NaN) (and the fuzzer of DBL_MAX) to the integer seconds, which is
+  // undefined; such a time is now invalid (NaN fraction), as the validations expect.
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::max(), -2e15}) {
+    const GnssTime time(1000, bad);
+    EXPECT_TRUE(std::isnan(time.fractionSeconds())) << bad;
+    EXPECT_EQ(time.wholeSeconds(), 1000) << bad;
+    EXPECT_TRUE(std::isnan(GnssTime::fromGpsWeekSeconds(2100, bad).gpsSeconds())) << bad;
+  }
+  // The largest accepted fraction still normalizes exactly.
+  const GnssTime far(0, 1e15 + 0.5);
+  EXPECT_EQ(far.wholeSeconds(), 1000000000000000);
+  EXPECT_DOUBLE_EQ(far.fractionSeconds(), 0.5);
 }
 
 TEST(GnssTime, CivilDaysRoundTrip) {
