@@ -15,6 +15,7 @@
 #include "rfgo/app/benchmark_grid_search.h"
 #include "rfgo/app/benchmark_methods.h"
 #include "rfgo/app/benchmark_report.h"
+#include "rfgo/common/input_report_warnings.h"
 #include "rfgo/estimator/config_loader.h"
 #include "rfgo/eval/report.h"
 #include "rfgo/eval/trajectory_source.h"
@@ -89,16 +90,6 @@ void simulateScenario(tools::BenchmarkArguments* arguments) {
   }
 }
 
-/// The first few problems of one input and how many there were (the run goes on with what could be read).
-void warnAbout(const InputReport& report) {
-  for (std::size_t i = 0; i < std::min<std::size_t>(report.issues.size(), 5); ++i) {
-    std::cerr << "rfgo_benchmark: warning: " << report.issues[i].toString() << "\n";
-  }
-  const std::size_t total = report.issues.size() + report.dropped_issue_count;
-  if (total > 5) std::cerr << "rfgo_benchmark: warning: " << total << " problems in all\n";
-  if (report.skipped_records > 0) std::cerr << "rfgo_benchmark: warning: " << report.skipped_records << " records skipped\n";
-}
-
 app::BenchmarkData loadData(const tools::BenchmarkArguments& arguments, const estimator::EstimatorOptions& options,
                             double* start_s, double* end_s) {
   app::BenchmarkData data;
@@ -110,13 +101,13 @@ app::BenchmarkData loadData(const tools::BenchmarkArguments& arguments, const es
     gnss::ubx::UbxLogReadOptions ubx_options;
     ubx_options.decoder = options.ubx;
     gnss::ubx::UbxLogContent log = gnss::ubx::readUbxLog(arguments.ubx_path, ubx_options);
-    warnAbout(log.report);
+    warnAboutInput(std::cerr, "rfgo_benchmark", log.report, "UBX records");
     data.navigation.merge(log.navigation);
     epochs = std::move(log.epochs);
     std::cerr << gnss::ubx::summarizeUbxLog(log);
   } else {
     gnss::RinexObservationFile observations = gnss::readRinexObservationFile(arguments.observation_path);
-    warnAbout(observations.report);
+    warnAboutInput(std::cerr, "rfgo_benchmark", observations.report, "observation epochs");
     epochs = std::move(observations.epochs);
   }
   const int week = epochs.empty() ? 0 : epochs.front().time.gpsWeek();
@@ -128,7 +119,7 @@ app::BenchmarkData loadData(const tools::BenchmarkArguments& arguments, const es
   }
   InputReport imu_report;
   data.imu_samples = imu::readImuCsv(arguments.imu_path, &imu_report);
-  warnAbout(imu_report);
+  warnAboutInput(std::cerr, "rfgo_benchmark", imu_report, "IMU rows");
   if (data.epochs.empty()) throw std::runtime_error("no observation epoch in the span");
   return data;
 }

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "rfgo/app/offline_replay.h"
+#include "rfgo/common/input_report_warnings.h"
 #include "rfgo/app/replay_outputs.h"
 #include "rfgo/common/command_line.h"
 #include "rfgo/estimator/config_loader.h"
@@ -156,19 +157,9 @@ int main(int argc, char** argv) {
         args.inputs, options, [&writer](rfgo::estimator::EpochSolution&& solution) { writer.write(solution); }, progress);
     const rfgo::app::ReplaySummary summary = writer.finish();
     // Every skipped input record is counted, and the first ones are named (file:line: field: message).
-    for (const rfgo::InputReport* report : {&result.observation_report, &result.navigation_report, &result.imu_report}) {
-      for (std::size_t i = 0; i < std::min<std::size_t>(report->issues.size(), 5); ++i) {
-        std::cerr << "rfgo_replay: warning: " << report->issues[i].toString() << "\n";
-      }
-      const std::size_t total = report->issues.size() + report->dropped_issue_count;
-      if (total > 5) std::cerr << "rfgo_replay: warning: ... " << total - 5 << " more issues\n";
-    }
-    const auto skipped = [](const rfgo::InputReport& report, const char* what) {
-      if (report.skipped_records > 0) std::fprintf(stderr, "rfgo_replay: warning: %zu %s skipped\n", report.skipped_records, what);
-    };
-    skipped(result.observation_report, "observation epochs");
-    skipped(result.navigation_report, "navigation records");
-    skipped(result.imu_report, "IMU rows");
+    rfgo::warnAboutInput(std::cerr, "rfgo_replay", result.observation_report, "observation epochs");
+    rfgo::warnAboutInput(std::cerr, "rfgo_replay", result.navigation_report, "navigation records");
+    rfgo::warnAboutInput(std::cerr, "rfgo_replay", result.imu_report, "IMU rows");
     char solve_time[96] = "no fused solve (GNSS-only or not initialized)";
     if (std::isfinite(summary.solve_time_median_s)) {
       std::snprintf(solve_time, sizeof(solve_time), "median %.2f ms, p99 %.2f ms", 1e3 * summary.solve_time_median_s,
