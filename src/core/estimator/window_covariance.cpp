@@ -65,11 +65,9 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
   std::vector<Column> parameter_columns;
   std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> jacobians;
   std::vector<double*> jacobian_pointers;
-  std::vector<double> residuals;
   for (const ceres::ResidualBlockId id : residual_blocks) {
     problem->GetParameterBlocksForResidualBlock(id, &parameters);
     const int rows = problem->GetCostFunctionForResidualBlock(id)->num_residuals();
-    residuals.resize(static_cast<std::size_t>(rows));
     jacobians.resize(parameters.size());
     jacobian_pointers.assign(parameters.size(), nullptr);
     parameter_columns.resize(parameters.size());
@@ -82,7 +80,7 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
       jacobian_pointers[i] = jacobians[i].data();
     }
     double cost = 0.0;
-    if (!problem->EvaluateResidualBlock(id, true, &cost, residuals.data(), jacobian_pointers.data())) return false;
+    if (!problem->EvaluateResidualBlock(id, true, &cost, nullptr, jacobian_pointers.data())) return false;
     for (std::size_t i = 0; i < parameters.size(); ++i) {
       if (!jacobian_pointers[i]) continue;
       for (std::size_t j = 0; j < parameters.size(); ++j) {
