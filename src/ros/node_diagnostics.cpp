@@ -27,11 +27,17 @@ void FusionNode::reportInputs(diagnostic_updater::DiagnosticStatusWrapper& statu
   const double now_s = ros::WallTime::now().toSec();
   // The drops decided by the sequencer (solver thread) become input issues of their topic here.
   const SolverStatistics statistics = solver_->statistics();
-  const std::size_t imu_order_drops = statistics.imu_out_of_order + statistics.imu_duplicates;
-  if (imu_order_drops > last_sequencer_imu_drops_) {
+  // Duplicates and samples older than the previous one are separate kinds: each is warned about on its own.
+  if (statistics.imu_duplicates > last_imu_duplicate_drops_) {
     reportIssue(imu_monitor_, "header.stamp",
-                "not after the previous sample (out of order or duplicate): " +
-                    std::to_string(imu_order_drops - last_sequencer_imu_drops_) + " dropped",
+                "equal to the previous sample's (duplicate stamp): " +
+                    std::to_string(statistics.imu_duplicates - last_imu_duplicate_drops_) + " dropped",
+                now_s);
+  }
+  if (statistics.imu_out_of_order > last_imu_out_of_order_drops_) {
+    reportIssue(imu_monitor_, "header.stamp",
+                "before the previous sample's (out of order): " +
+                    std::to_string(statistics.imu_out_of_order - last_imu_out_of_order_drops_) + " dropped",
                 now_s);
   }
   if (statistics.imu_jump_samples_rejected > last_imu_jump_rejections_) {
@@ -57,7 +63,8 @@ void FusionNode::reportInputs(diagnostic_updater::DiagnosticStatusWrapper& statu
                   now_s);
     }
   }
-  last_sequencer_imu_drops_ = imu_order_drops;
+  last_imu_duplicate_drops_ = statistics.imu_duplicates;
+  last_imu_out_of_order_drops_ = statistics.imu_out_of_order;
   last_imu_jump_rejections_ = statistics.imu_jump_samples_rejected;
   last_sequencer_epoch_drops_ = late;
   last_misstamped_epochs_ = statistics.epochs_misstamped;

@@ -31,8 +31,8 @@ inline std::vector<Fault> schedule() {
   return {
       {FaultKind::kNoEphemerides, "no ephemerides (first 20 s)", 0.0, 20.0, ""},
       {FaultKind::kImuNotFinite, "IMU NaN/inf fields", 50.0, 52.0, "/imu: angular_velocity: not finite"},
-      {FaultKind::kImuDuplicated, "IMU stamps duplicated", 65.0, 67.0, "/imu: header.stamp"},
-      {FaultKind::kImuOutOfOrder, "IMU stamps out of order", 80.0, 82.0, "/imu: header.stamp"},
+      {FaultKind::kImuDuplicated, "IMU stamps duplicated", 65.0, 67.0, "/imu: header.stamp: equal to the previous"},
+      {FaultKind::kImuOutOfOrder, "IMU stamps out of order", 80.0, 82.0, "/imu: header.stamp: before the previous"},
       {FaultKind::kImuJumpBack, "IMU stamps jumping back 10 s (3 samples)", 95.0, 95.03, "/imu: header.stamp"},
       {FaultKind::kImuGap, "5 s IMU gap", 110.0, 115.0, "/imu: (stream): silent"},
       {FaultKind::kZeroPseudoranges, "epochs with zero pseudoranges (3)", 130.0, 133.0, "/gnss/epoch: observations"},

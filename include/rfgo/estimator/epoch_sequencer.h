@@ -51,8 +51,8 @@ namespace rfgo::estimator {
 /// What addImu() did with a sample.
 enum class ImuVerdict {
   kAccepted,            ///< queued for the estimator
-  kDroppedOutOfOrder,   ///< not newer than the last forwarded sample (by less than the jump threshold)
-  kDroppedDuplicate,    ///< same stamp as a held sample
+  kDroppedOutOfOrder,   ///< older than the last forwarded sample (by less than the jump threshold)
+  kDroppedDuplicate,    ///< same stamp as the last forwarded sample or a held one
   kHeldAsJump,          ///< a time jump, held until confirmed (see the file comment)
   kRejectedJump,        ///< back on the old stream: the held jumped samples were rejected (this one accepted)
   kResynchronizedForward,   ///< a confirmed forward jump: the stream continues at the new time

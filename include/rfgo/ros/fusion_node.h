@@ -77,7 +77,8 @@ class FusionNode {
   std::string imu_frame_source_ = "configuration", antenna_frame_source_ = "configuration";
 
   InputMonitor imu_monitor_, gnss_monitor_, ephemeris_monitor_;
-  std::size_t last_sequencer_imu_drops_ = 0, last_sequencer_epoch_drops_ = 0;  ///< reported to the monitors
+  std::size_t last_imu_duplicate_drops_ = 0, last_imu_out_of_order_drops_ = 0;  ///< reported to the monitors
+  std::size_t last_sequencer_epoch_drops_ = 0;
   std::size_t last_imu_jump_rejections_ = 0, last_misstamped_epochs_ = 0;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;

@@ -121,7 +121,7 @@ ImuVerdict EpochSequencer::addImu(const imu::ImuSample& sample) {
 ImuVerdict EpochSequencer::addInOrder(const imu::ImuSample& shifted) {
   if (shifted.time_s <= newest_forwarded_imu_s_) {
     ++dropped_imu_samples_;
-    return ImuVerdict::kDroppedOutOfOrder;
+    return shifted.time_s == newest_forwarded_imu_s_ ? ImuVerdict::kDroppedDuplicate : ImuVerdict::kDroppedOutOfOrder;
   }
   const auto later = std::upper_bound(held_imu_.begin(), held_imu_.end(), shifted.time_s,
                                       [](double t, const imu::ImuSample& held) { return t < held.time_s; });

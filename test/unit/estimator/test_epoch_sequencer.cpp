@@ -132,9 +132,9 @@ TEST_F(EpochSequencerTest, EpochsArePutInOrderAndLateOnesDropped) {
 
 TEST_F(EpochSequencerTest, OutOfOrderImuSamplesAreDroppedOrReorderedWithinTheWindow) {
   EpochSequencer forwarding(exactOptions(drive_));
-  ASSERT_TRUE(forwarding.addImuSample(drive_.imu[1]));
-  EXPECT_FALSE(forwarding.addImuSample(drive_.imu[0]));  // older than the forwarded one
-  EXPECT_FALSE(forwarding.addImuSample(drive_.imu[1]));  // duplicate
+  ASSERT_EQ(forwarding.addImu(drive_.imu[1]), ImuVerdict::kAccepted);
+  EXPECT_EQ(forwarding.addImu(drive_.imu[0]), ImuVerdict::kDroppedOutOfOrder);  // older than the forwarded one
+  EXPECT_EQ(forwarding.addImu(drive_.imu[1]), ImuVerdict::kDroppedDuplicate);   // the forwarded one again
   EXPECT_EQ(forwarding.droppedImuSamples(), 2u);
 
   // With a reorder window, swapped neighbours reach the estimator in order: the results are the same as
