@@ -35,6 +35,8 @@ class DopplerFactor final : public ceres::SizedCostFunction<1, 3, 4, 3, 6, 1> {
   /// Unwhitened residual [m/s] at the given blocks (same order as the parameter blocks).
   double residualMetresPerSecond(const double* position_enu, const double* orientation_xyzw, const double* velocity_enu,
                                  const double* imu_biases, const double* drift) const;
+  /// The antenna is at the body origin: the residual depends on neither the orientation nor the gyro bias.
+  bool leverArmIsZero() const { return lever_arm_is_zero_; }
 
  private:
   GnssMeasurement measurement_;
@@ -42,6 +44,7 @@ class DopplerFactor final : public ceres::SizedCostFunction<1, 3, 4, 3, 6, 1> {
   Eigen::Matrix3d enu_to_ecef_;
   Eigen::Vector3d lever_arm_body_m_;
   Eigen::Vector3d measured_angular_rate_body_rad_per_s_;
+  bool lever_arm_is_zero_;
 };
 
 }  // namespace rfgo::estimator

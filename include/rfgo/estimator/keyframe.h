@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "rfgo/estimator/body_origin_antenna_factors.h"
 #include "rfgo/estimator/clock_factors.h"
 #include "rfgo/estimator/doppler_factor.h"
 #include "rfgo/estimator/gnss_measurement.h"
@@ -43,6 +44,10 @@ struct UsedSignal {
   /// window uses these instead of the plain ones.
   std::unique_ptr<TimeShiftedPseudorangeFactor> shifted_pseudorange_factor;
   std::unique_ptr<TimeShiftedDopplerFactor> shifted_doppler_factor;
+  /// With a zero lever arm: the plain factors on only the blocks they depend on (body_origin_antenna_factors.h);
+  /// the window uses these instead of the plain ones.
+  std::unique_ptr<BodyOriginPseudorangeFactor> body_origin_pseudorange_factor;
+  std::unique_ptr<BodyOriginDopplerFactor> body_origin_doppler_factor;
   /// The receiver clock block the signal's factors use (a constellation index; QZSS may use the GPS clock).
   int clock_index = 0;
   /// Index of the signal's entry in the epoch's EpochSolution::residuals.

@@ -23,7 +23,8 @@ DopplerFactor::DopplerFactor(const GnssMeasurement& measurement, const geodesy::
       origin_ecef_m_(frame.originEcef()),
       enu_to_ecef_(frame.ecefToEnuRotation().transpose()),
       lever_arm_body_m_(lever_arm_body_m),
-      measured_angular_rate_body_rad_per_s_(measured_angular_rate_body_rad_per_s) {}
+      measured_angular_rate_body_rad_per_s_(measured_angular_rate_body_rad_per_s),
+      lever_arm_is_zero_(lever_arm_body_m.isZero(0.0)) {}
 
 bool DopplerFactor::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
   const Eigen::Map<const Eigen::Vector3d> position_enu(parameters[0]);
@@ -32,13 +33,16 @@ bool DopplerFactor::Evaluate(double const* const* parameters, double* residuals,
   const Eigen::Map<const Eigen::Vector3d> gyro_bias(parameters[3] + 3);
   const double drift_m_per_s = parameters[4][0];
 
-  // Antenna position and velocity: p + R l and v + R (omega x l).
-  const Eigen::Vector3d angular_rate = measured_angular_rate_body_rad_per_s_ - gyro_bias;
-  const Eigen::Vector3d rotation_velocity_body = angular_rate.cross(lever_arm_body_m_);
-  Eigen::Matrix<double, 3, 4> lever_derivative, rotation_velocity_derivative;
-  const Eigen::Vector3d lever_enu = rotateByQuaternion(orientation_xyzw, lever_arm_body_m_, &lever_derivative);
-  const Eigen::Vector3d rotation_velocity_enu =
-      rotateByQuaternion(orientation_xyzw, rotation_velocity_body, &rotation_velocity_derivative);
+  // Antenna position and velocity: p + R l and v + R (omega x l) (p and v without a lever arm).
+  Eigen::Matrix<double, 3, 4> lever_derivative = Eigen::Matrix<double, 3, 4>::Zero();
+  Eigen::Matrix<double, 3, 4> rotation_velocity_derivative = Eigen::Matrix<double, 3, 4>::Zero();
+  Eigen::Vector3d lever_enu = Eigen::Vector3d::Zero(), rotation_velocity_enu = Eigen::Vector3d::Zero();
+  if (!lever_arm_is_zero_) {
+    const Eigen::Vector3d angular_rate = measured_angular_rate_body_rad_per_s_ - gyro_bias;
+    const Eigen::Vector3d rotation_velocity_body = angular_rate.cross(lever_arm_body_m_);
+    lever_enu = rotateByQuaternion(orientation_xyzw, lever_arm_body_m_, &lever_derivative);
+    rotation_velocity_enu = rotateByQuaternion(orientation_xyzw, rotation_velocity_body, &rotation_velocity_derivative);
+  }
   const Eigen::Vector3d receiver_ecef = origin_ecef_m_ + enu_to_ecef_ * (position_enu + lever_enu);
   const Eigen::Vector3d receiver_velocity_ecef = enu_to_ecef_ * (velocity_enu + rotation_velocity_enu);
 
@@ -58,7 +62,12 @@ bool DopplerFactor::Evaluate(double const* const* parameters, double* residuals,
   }
   if (jacobians[2]) Eigen::Map<Eigen::RowVector3d>{jacobians[2]} = velocity_row;
   if (jacobians[3]) {
-    // d (omega x l) / d b_g = d (-[l]x omega) / d b_g = [l]x, rotated by R.
+    // d (omega x l) / d b_g = d (-[l]x omega) / d b_g = [l]x, rotated by R (zero without a lever arm).
+    if (lever_arm_is_zero_) {
+      Eigen::Map<Eigen::Matrix<double, 1, 6>>{jacobians[3]}.setZero();
+      if (jacobians[4]) jacobians[4][0] = -inverse_sigma;
+      return true;
+    }
     const Eigen::Quaterniond rotation(orientation_xyzw[3], orientation_xyzw[0], orientation_xyzw[1], orientation_xyzw[2]);
     Eigen::Map<Eigen::Matrix<double, 1, 6>> bias_row(jacobians[3]);
     bias_row.setZero();

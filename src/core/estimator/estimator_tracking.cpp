@@ -250,6 +250,12 @@ void EstimatorCore::attachMeasurements(const std::vector<gnss::PreparedMeasureme
       signal.doppler_factor = std::make_unique<DopplerFactor>(measurement, *frame_, options_.antenna_lever_arm_body_m,
                                                               angular_rate_body_rad_per_s);
     }
+    if (signal.pseudorange_factor->leverArmIsZero()) {
+      signal.body_origin_pseudorange_factor = std::make_unique<BodyOriginPseudorangeFactor>(signal.pseudorange_factor.get());
+      if (signal.doppler_factor) {
+        signal.body_origin_doppler_factor = std::make_unique<BodyOriginDopplerFactor>(signal.doppler_factor.get());
+      }
+    }
     keyframe->signals.push_back(std::move(signal));
   }
 }

@@ -10,17 +10,19 @@ PseudorangeFactor::PseudorangeFactor(const GnssMeasurement& measurement, const g
     : measurement_(measurement),
       origin_ecef_m_(frame.originEcef()),
       enu_to_ecef_(frame.ecefToEnuRotation().transpose()),
-      lever_arm_body_m_(lever_arm_body_m) {}
+      lever_arm_body_m_(lever_arm_body_m),
+      lever_arm_is_zero_(lever_arm_body_m.isZero(0.0)) {}
 
 bool PseudorangeFactor::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
   const Eigen::Map<const Eigen::Vector3d> position_enu(parameters[0]);
   const double* orientation = parameters[1];
   const double clock_bias_m = parameters[2][0];
 
-  Eigen::Matrix<double, 3, 4> lever_derivative;
+  Eigen::Matrix<double, 3, 4> lever_derivative = Eigen::Matrix<double, 3, 4>::Zero();
   const bool need_orientation = jacobians && jacobians[1];
   const Eigen::Vector3d lever_enu =
-      rotateByQuaternion(orientation, lever_arm_body_m_, need_orientation ? &lever_derivative : nullptr);
+      lever_arm_is_zero_ ? Eigen::Vector3d::Zero()
+                         : rotateByQuaternion(orientation, lever_arm_body_m_, need_orientation ? &lever_derivative : nullptr);
   const Eigen::Vector3d antenna_ecef = origin_ecef_m_ + enu_to_ecef_ * (position_enu + lever_enu);
   Eigen::Vector3d range_gradient;
   const double range = gnss::modelledRangeM(measurement_.satellite_position_ecef_m, antenna_ecef, &range_gradient);

@@ -50,6 +50,15 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const SharedLosses& los
       }
       continue;
     }
+    if (signal.body_origin_pseudorange_factor) {  // zero lever arm: only the blocks the factors depend on
+      factors.push_back({signal.body_origin_pseudorange_factor.get(), pseudorangeLossOf(keyframe, losses),
+                         {b.position_enu_m, &b.clock_bias_m[signal.clock_index]}, losses.pseudorange_prior_minimum_weight});
+      if (signal.body_origin_doppler_factor) {
+        factors.push_back({signal.body_origin_doppler_factor.get(), losses.doppler,
+                           {b.position_enu_m, b.velocity_enu_m_per_s, b.clock_drift_m_per_s}});
+      }
+      continue;
+    }
     factors.push_back({signal.pseudorange_factor.get(), pseudorangeLossOf(keyframe, losses),
                        {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index]},
                        losses.pseudorange_prior_minimum_weight});

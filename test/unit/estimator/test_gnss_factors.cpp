@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "numeric_jacobian.h"
+#include "rfgo/estimator/body_origin_antenna_factors.h"
 #include "rfgo/estimator/clock_factors.h"
 #include "rfgo/estimator/doppler_factor.h"
 #include "rfgo/estimator/pseudorange_factor.h"
@@ -94,6 +95,53 @@ TEST(DopplerFactor, ResidualAndJacobians) {
   for (std::size_t b = 0; b < analytic.size(); ++b) {
     EXPECT_LT((analytic[b] - numeric[b]).cwiseAbs().maxCoeff(), 1e-6) << "block " << b;
   }
+}
+
+TEST(BodyOriginFactors, JacobiansMatchNumericalDifferentiationAndTheFullFactorsAtAnyOrientation) {
+  GnssMeasurement measurement = makeMeasurement();
+  measurement.corrected_pseudorange_m = 22345678.9;
+  measurement.corrected_range_rate_m_per_s = -431.7;
+  const PseudorangeFactor pseudorange(measurement, tstFrame(), Eigen::Vector3d::Zero());
+  const DopplerFactor doppler(measurement, tstFrame(), Eigen::Vector3d::Zero(), Eigen::Vector3d(0.1, -0.3, 0.6));
+  const BodyOriginPseudorangeFactor body_pseudorange(&pseudorange);
+  const BodyOriginDopplerFactor body_doppler(&doppler);
+  const std::vector<double> position = {10.0, -20.0, 3.0}, velocity = {9.0, -4.0, 0.2}, clock = {100.0}, drift = {-55.0};
+
+  std::vector<test::RowMajorMatrix> numeric;
+  auto analytic = test::compareJacobians(body_pseudorange, {position, clock}, &numeric, 1e-2);
+  for (std::size_t b = 0; b < analytic.size(); ++b) {
+    EXPECT_LT((analytic[b] - numeric[b]).cwiseAbs().maxCoeff(), 1e-6) << "pseudorange block " << b;
+  }
+  analytic = test::compareJacobians(body_doppler, {position, velocity, drift}, &numeric, 1e-3);
+  for (std::size_t b = 0; b < analytic.size(); ++b) {
+    EXPECT_LT((analytic[b] - numeric[b]).cwiseAbs().maxCoeff(), 1e-6) << "Doppler block " << b;
+  }
+
+  // The full factors at an arbitrary orientation and gyro bias give the same residuals: nothing is lost by
+  // leaving those blocks out.
+  const Eigen::Quaterniond orientation = Eigen::Quaterniond(0.9, 0.1, -0.2, 0.35).normalized();
+  const double q[4] = {orientation.x(), orientation.y(), orientation.z(), orientation.w()};
+  const double biases[6] = {0.01, -0.02, 0.03, 0.004, -0.005, 0.006};
+  double full = 0.0, reduced = 0.0;
+  const double* full_pseudorange[] = {position.data(), q, clock.data()};
+  const double* reduced_pseudorange[] = {position.data(), clock.data()};
+  ASSERT_TRUE(pseudorange.Evaluate(full_pseudorange, &full, nullptr));
+  ASSERT_TRUE(body_pseudorange.Evaluate(reduced_pseudorange, &reduced, nullptr));
+  EXPECT_EQ(full, reduced);
+  const double* full_doppler[] = {position.data(), q, velocity.data(), biases, drift.data()};
+  const double* reduced_doppler[] = {position.data(), velocity.data(), drift.data()};
+  ASSERT_TRUE(doppler.Evaluate(full_doppler, &full, nullptr));
+  ASSERT_TRUE(body_doppler.Evaluate(reduced_doppler, &reduced, nullptr));
+  EXPECT_EQ(full, reduced);
+  EXPECT_NE(full, 0.0);
+}
+
+TEST(BodyOriginFactors, AFactorWithALeverArmIsRefused) {
+  const PseudorangeFactor pseudorange(makeMeasurement(), tstFrame(), Eigen::Vector3d(0.0, 0.0, 1e-3));
+  const DopplerFactor doppler(makeMeasurement(), tstFrame(), Eigen::Vector3d(0.2, 0.0, 0.0));
+  EXPECT_FALSE(pseudorange.leverArmIsZero());
+  EXPECT_THROW(BodyOriginPseudorangeFactor{&pseudorange}, std::invalid_argument);
+  EXPECT_THROW(BodyOriginDopplerFactor{&doppler}, std::invalid_argument);
 }
 
 TEST(ClockFactors, ResidualsAndJacobians) {

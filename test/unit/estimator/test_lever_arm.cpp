@@ -77,14 +77,15 @@ struct LeverArmRun {
   std::size_t running = 0;
 };
 
-LeverArmRun run(const Eigen::Vector3d& lever_arm_body_m) {
-  test::SyntheticDrive drive;
+ReplayResult replayTightCircle(const Eigen::Vector3d& drive_lever_arm_body_m, const Eigen::Vector3d& lever_arm_body_m,
+                               test::SyntheticDrive* drive_out) {
+  test::SyntheticDrive& drive = *drive_out;
   drive.radius_m = 10.0;
   drive.speed_m_per_s = 5.0;  // 0.5 rad/s
   drive.duration_s = 90.0;
   drive.pseudorange_noise_m = 0.5;
   drive.doppler_noise_hz = 0.1;
-  drive.antenna_lever_arm_body_m = lever_arm_body_m;
+  drive.antenna_lever_arm_body_m = drive_lever_arm_body_m;
   drive.generate();
   EstimatorOptions options;
   options.spp.measurement.apply_ionosphere = false;
@@ -94,7 +95,12 @@ LeverArmRun run(const Eigen::Vector3d& lever_arm_body_m) {
   options.antenna_lever_arm_body_m = lever_arm_body_m;
   gnss::NavigationData navigation;
   navigation.kepler = drive.ephemerides;
-  const ReplayResult result = runReplay(drive.epochs, navigation, drive.imu, options);
+  return runReplay(drive.epochs, navigation, drive.imu, options);
+}
+
+LeverArmRun run(const Eigen::Vector3d& lever_arm_body_m) {
+  test::SyntheticDrive drive;
+  const ReplayResult result = replayTightCircle(lever_arm_body_m, lever_arm_body_m, &drive);
   const geodesy::LocalEnuFrame truth(drive.origin);
   LeverArmRun out;
   double antenna_sum = 0.0, body_sum = 0.0;
@@ -126,6 +132,28 @@ TEST(LeverArm, OneMetreLeverArmOnTightTurnsCostsNoAccuracy) {
   EXPECT_EQ(with.running, without.running);
   EXPECT_LT(std::abs(with.antenna_rmse_2d_m - without.antenna_rmse_2d_m), 0.3);
   EXPECT_LT(std::abs(with.body_rmse_2d_m - without.body_rmse_2d_m), 0.3);
+}
+
+// Without a lever arm the window takes the GNSS factors on only the blocks they depend on
+// (body_origin_antenna_factors.h). The same drive configured with a 1 nm lever arm keeps the full factors
+// (orientation and gyro bias connected, with Jacobians of 1e-9 and less): both graphs are the same problem, so
+// the solutions must agree to well below a millimetre at every epoch.
+TEST(LeverArm, WithoutALeverArmTheReducedGnssFactorsGiveTheSameSolutions) {
+  test::SyntheticDrive reduced_drive, full_drive;
+  const ReplayResult reduced = replayTightCircle(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), &reduced_drive);
+  const ReplayResult full = replayTightCircle(Eigen::Vector3d::Zero(), Eigen::Vector3d(1e-9, 0.0, 0.0), &full_drive);
+  ASSERT_EQ(reduced.solutions.size(), full.solutions.size());
+  std::size_t running = 0;
+  double largest_m = 0.0;
+  for (std::size_t e = 0; e < reduced.solutions.size(); ++e) {
+    ASSERT_EQ(reduced.solutions[e].state, full.solutions[e].state) << "epoch " << e;
+    if (reduced.solutions[e].state != EstimatorState::kRunning) continue;
+    ++running;
+    largest_m = std::max(largest_m, (reduced.solutions[e].position_ecef_m - full.solutions[e].position_ecef_m).norm());
+  }
+  std::printf("reduced vs full GNSS factors: %zu fused epochs, largest position difference %.2e m\n", running, largest_m);
+  EXPECT_GT(running, 80u);
+  EXPECT_LT(largest_m, 1e-4);
 }
 
 }  // namespace
