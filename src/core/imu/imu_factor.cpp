@@ -57,6 +57,20 @@ ResidualTerms computeTerms(const Preintegration& pre, const Eigen::Vector3d& gra
   return terms;
 }
 
+// sqrt_information * jacobian, skipping the 3-row segments of the Jacobian that are zero (most blocks enter
+// one to three of the five residual segments).
+template <int Columns>
+Eigen::Matrix<double, 15, Columns> whiten(const Eigen::Matrix<double, 15, 15>& sqrt_information,
+                                          const Eigen::Matrix<double, 15, Columns>& jacobian) {
+  Eigen::Matrix<double, 15, Columns> whitened = Eigen::Matrix<double, 15, Columns>::Zero();
+  for (int segment = 0; segment < 15; segment += 3) {
+    const auto rows = jacobian.template middleRows<3>(segment);
+    if (rows.isZero(0.0)) continue;
+    whitened += sqrt_information.template middleCols<3>(segment).lazyProduct(rows);
+  }
+  return whitened;
+}
+
 template <int Columns>
 void storeJacobian(double* destination, const Eigen::Matrix<double, 15, Columns>& jacobian) {
   Eigen::Map<Eigen::Matrix<double, 15, Columns, Eigen::RowMajor>> map(destination);
@@ -96,7 +110,7 @@ bool ImuFactor::Evaluate(double const* const* parameters, double* residuals, dou
   if (jacobians[0] != nullptr) {  // p_i
     Jacobian15x3 j = Jacobian15x3::Zero();
     j.block<3, 3>(kResidualPosition, 0) = -ri_t;
-    storeJacobian<3>(jacobians[0], sqrt_information * j);
+    storeJacobian<3>(jacobians[0], whiten(sqrt_information, j));
   }
   if (jacobians[1] != nullptr) {  // q_i (right perturbation), mapped to the ambient q[4]
     Jacobian15x3 j = Jacobian15x3::Zero();
@@ -104,7 +118,7 @@ bool ImuFactor::Evaluate(double const* const* parameters, double* residuals, dou
     j.block<3, 3>(kResidualVelocity, 0) = skew(terms.velocity_term);
     j.block<3, 3>(kResidualPosition, 0) = skew(terms.position_term);
     const Eigen::Quaterniond q_i = Eigen::Map<const Eigen::Quaterniond>(parameters[1]).normalized();
-    const Jacobian15x3 whitened = sqrt_information * j;
+    const Jacobian15x3 whitened = whiten(sqrt_information, j);
     storeJacobian<4>(jacobians[1],
         tangentToAmbientJacobian<15>(whitened, q_i.coeffs().data()));
   }
@@ -112,7 +126,7 @@ bool ImuFactor::Evaluate(double const* const* parameters, double* residuals, dou
     Jacobian15x3 j = Jacobian15x3::Zero();
     j.block<3, 3>(kResidualVelocity, 0) = -ri_t;
     j.block<3, 3>(kResidualPosition, 0) = -ri_t * dt;
-    storeJacobian<3>(jacobians[2], sqrt_information * j);
+    storeJacobian<3>(jacobians[2], whiten(sqrt_information, j));
   }
   if (jacobians[3] != nullptr) {  // b_i = (b_a, b_g)
     Eigen::Matrix<double, 15, 6> j = Eigen::Matrix<double, 15, 6>::Zero();
@@ -125,31 +139,31 @@ bool ImuFactor::Evaluate(double const* const* parameters, double* residuals, dou
     j.block<3, 3>(kResidualPosition, 3) = -jb.block<3, 3>(6, 3);
     j.block<3, 3>(kResidualAccelBias, 0) = -identity;
     j.block<3, 3>(kResidualGyroBias, 3) = -identity;
-    storeJacobian<6>(jacobians[3], sqrt_information * j);
+    storeJacobian<6>(jacobians[3], whiten(sqrt_information, j));
   }
   if (jacobians[4] != nullptr) {  // p_j
     Jacobian15x3 j = Jacobian15x3::Zero();
     j.block<3, 3>(kResidualPosition, 0) = ri_t;
-    storeJacobian<3>(jacobians[4], sqrt_information * j);
+    storeJacobian<3>(jacobians[4], whiten(sqrt_information, j));
   }
   if (jacobians[5] != nullptr) {  // q_j
     Jacobian15x3 j = Jacobian15x3::Zero();
     j.block<3, 3>(kResidualRotation, 0) = jr_inverse;
     const Eigen::Quaterniond q_j = Eigen::Map<const Eigen::Quaterniond>(parameters[5]).normalized();
-    const Jacobian15x3 whitened = sqrt_information * j;
+    const Jacobian15x3 whitened = whiten(sqrt_information, j);
     storeJacobian<4>(jacobians[5],
         tangentToAmbientJacobian<15>(whitened, q_j.coeffs().data()));
   }
   if (jacobians[6] != nullptr) {  // v_j
     Jacobian15x3 j = Jacobian15x3::Zero();
     j.block<3, 3>(kResidualVelocity, 0) = ri_t;
-    storeJacobian<3>(jacobians[6], sqrt_information * j);
+    storeJacobian<3>(jacobians[6], whiten(sqrt_information, j));
   }
   if (jacobians[7] != nullptr) {  // b_j
     Eigen::Matrix<double, 15, 6> j = Eigen::Matrix<double, 15, 6>::Zero();
     j.block<3, 3>(kResidualAccelBias, 0) = identity;
     j.block<3, 3>(kResidualGyroBias, 3) = identity;
-    storeJacobian<6>(jacobians[7], sqrt_information * j);
+    storeJacobian<6>(jacobians[7], whiten(sqrt_information, j));
   }
   return true;
 }
