@@ -6,6 +6,7 @@
 
 #include <array>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace rfgo::estimator::internal {
@@ -57,13 +58,19 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
     if (found == column_of.end()) return false;
     first_column[r] = found->second.first;
   }
-  // J^T J, dense (a few hundred columns), one residual block at a time.
-  Eigen::MatrixXd information = Eigen::MatrixXd::Zero(columns, columns);
+  // J^T J, dense (a few hundred columns), one residual block at a time; only the lower triangle (block
+  // row >= block column), which is what the LDL^T reads. The touched block pairs are listed so that the
+  // sparse matrix is filled from them instead of a scan of the whole dense matrix.
+  using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMajorMatrix information = RowMajorMatrix::Zero(columns, columns);
+  std::vector<std::pair<int, int>> touched;  // (first row, first column) of the blocks written
+  std::vector<int> touched_sizes;            // (rows << 8) | columns of each
+  std::unordered_set<long long> seen;
   std::vector<ceres::ResidualBlockId> residual_blocks;
   problem->GetResidualBlocks(&residual_blocks);
   std::vector<double*> parameters;
   std::vector<Column> parameter_columns;
-  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> jacobians;
+  std::vector<std::vector<double>> jacobians;  // row-major rows x tangent size, per parameter block
   std::vector<double*> jacobian_pointers;
   for (const ceres::ResidualBlockId id : residual_blocks) {
     problem->GetParameterBlocksForResidualBlock(id, &parameters);
@@ -72,21 +79,37 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
     jacobian_pointers.assign(parameters.size(), nullptr);
     parameter_columns.resize(parameters.size());
     for (std::size_t i = 0; i < parameters.size(); ++i) {
-      if (problem->IsParameterBlockConstant(parameters[i])) continue;
       const auto found = column_of.find(parameters[i]);
-      if (found == column_of.end()) return false;  // a block not in the list: the order is incomplete
+      if (found == column_of.end()) {
+        if (problem->IsParameterBlockConstant(parameters[i])) continue;  // held fixed: no column
+        return false;  // a block not in the list: the order is incomplete
+      }
       parameter_columns[i] = found->second;
-      jacobians[i].resize(rows, found->second.size);
+      jacobians[i].resize(static_cast<std::size_t>(rows * found->second.size));
       jacobian_pointers[i] = jacobians[i].data();
     }
     double cost = 0.0;
     if (!problem->EvaluateResidualBlock(id, true, &cost, nullptr, jacobian_pointers.data())) return false;
     for (std::size_t i = 0; i < parameters.size(); ++i) {
       if (!jacobian_pointers[i]) continue;
+      const Column row_block = parameter_columns[i];
       for (std::size_t j = 0; j < parameters.size(); ++j) {
-        if (!jacobian_pointers[j]) continue;
-        information.block(parameter_columns[i].first, parameter_columns[j].first, parameter_columns[i].size,
-                          parameter_columns[j].size) += jacobians[i].transpose() * jacobians[j];
+        if (!jacobian_pointers[j] || parameter_columns[j].first > row_block.first) continue;
+        const Column column_block = parameter_columns[j];
+        const double* left = jacobian_pointers[i];
+        const double* right = jacobian_pointers[j];
+        for (int r = 0; r < rows; ++r) {
+          for (int a = 0; a < row_block.size; ++a) {
+            const double value = left[r * row_block.size + a];
+            if (value == 0.0) continue;
+            double* target = &information(row_block.first + a, column_block.first);
+            for (int c = 0; c < column_block.size; ++c) target[c] += value * right[r * column_block.size + c];
+          }
+        }
+        const long long key = static_cast<long long>(row_block.first) * columns + column_block.first;
+        if (!seen.insert(key).second) continue;
+        touched.emplace_back(row_block.first, column_block.first);
+        touched_sizes.push_back((row_block.size << 8) | column_block.size);
       }
     }
   }
@@ -95,9 +118,15 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
   const Eigen::VectorXd scale = diagonal.cwiseSqrt().cwiseInverse();
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(static_cast<std::size_t>(columns) * 48);
-  for (int j = 0; j < columns; ++j) {
-    for (int i = j; i < columns; ++i) {
-      if (information(i, j) != 0.0) entries.emplace_back(i, j, information(i, j) * scale(i) * scale(j));
+  for (std::size_t t = 0; t < touched.size(); ++t) {
+    const int rows = touched_sizes[t] >> 8, cols = touched_sizes[t] & 0xff;
+    for (int a = 0; a < rows; ++a) {
+      const int i = touched[t].first + a;
+      for (int c = 0; c < cols; ++c) {
+        const int j = touched[t].second + c;
+        if (j > i || information(i, j) == 0.0) continue;  // the upper part of a diagonal block
+        entries.emplace_back(i, j, information(i, j) * scale(i) * scale(j));
+      }
     }
   }
   Eigen::SparseMatrix<double> scaled(columns, columns);
