@@ -59,9 +59,14 @@ void evaluateBarronNormalized(double z, double alpha, double out[3]) {
   const double log_base = std::log1p(z / b);  // log(z/b + 1) >= 0, may be +inf for enormous z
   const double value_exponent = clampExponent(0.5 * alpha * log_base);
   out[0] = (b / alpha) * std::expm1(value_exponent);
-  out[1] = 0.5 * std::exp(clampExponent(0.5 * alpha_minus_two * log_base));
+  const double weight_growth = std::exp(clampExponent(0.5 * alpha_minus_two * log_base));
+  out[1] = 0.5 * weight_growth;
   const double sign = alpha_minus_two > 0.0 ? 1.0 : -1.0;
-  out[2] = 0.25 * sign * std::exp(clampExponent(0.5 * (alpha - 4.0) * log_base));
+  // exp((alpha - 4) L / 2) = exp((alpha - 2) L / 2) / (1 + z / b): one exp fewer. Both exponents are <= 0 for
+  // alpha <= 2 (no clamping); above, the clamped form is kept.
+  out[2] = alpha <= 2.0 && std::isfinite(log_base)
+               ? 0.25 * sign * weight_growth / (1.0 + z / b)
+               : 0.25 * sign * std::exp(clampExponent(0.5 * (alpha - 4.0) * log_base));
 }
 
 void evaluateBarron(double squared_residual, const BarronParameters& parameters, double out[3]) {
