@@ -154,7 +154,7 @@ solver:
   max_solver_time_s: 0.1                    # wall-time budget of one solve, live [s]; > 0
   wall_time_budget_offline: false           # apply max_solver_time_s in offline replays too (false: iteration limit only, deterministic)
   linear_solver: sparse_normal_cholesky     # Ceres linear solver; sparse_normal_cholesky, dense_schur, sparse_schur, dense_qr, dense_normal_cholesky
-  sparse_library: suite_sparse              # sparse Cholesky of the sparse solvers (CHOLMOD or Eigen's); suite_sparse, eigen_sparse
+  sparse_library: eigen_sparse              # sparse Cholesky of the sparse solvers (CHOLMOD, Eigen's or CXSparse); suite_sparse, eigen_sparse, cx_sparse
   function_tolerance: 1e-06                 # stop when the relative cost decrease is below this; > 0
   gradient_tolerance: 1e-10                 # stop when the max-norm of the projected gradient is below this; > 0
   parameter_tolerance: 1e-08                # stop when the relative step is below this; > 0

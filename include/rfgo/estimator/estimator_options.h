@@ -28,11 +28,13 @@ struct SolverOptions {
   /// Apply max_solver_time_s in offline replays too. Default false: offline the solver stops on
   /// max_iterations only, so that a replay's output does not depend on the machine's load.
   bool wall_time_budget_offline = false;
-  /// SPARSE_NORMAL_CHOLESKY (SuiteSparse) by default: see docs/estimator.md for the benchmark
+  /// SPARSE_NORMAL_CHOLESKY by default: see docs/estimator.md for the benchmark
   /// against DENSE_SCHUR at N = 10 and 20.
   ceres::LinearSolverType linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;
-  /// The sparse Cholesky of sparse_normal_cholesky / sparse_schur: SuiteSparse (CHOLMOD) or Eigen's.
-  ceres::SparseLinearAlgebraLibraryType sparse_library = ceres::SUITE_SPARSE;
+  /// The sparse Cholesky of sparse_normal_cholesky / sparse_schur: Eigen's simplicial LDL^T (default),
+  /// SuiteSparse (CHOLMOD) or CXSparse. Eigen's is a few per cent faster on the window's small banded systems
+  /// with the same positions (docs/estimator.md, "Solve time").
+  ceres::SparseLinearAlgebraLibraryType sparse_library = ceres::EIGEN_SPARSE;
   /// Ceres' convergence tolerances (Ceres' defaults): the solve stops when the relative cost decrease is below
   /// function_tolerance, the max-norm of the projected gradient below gradient_tolerance, or the relative step
   /// below parameter_tolerance.

@@ -36,8 +36,8 @@ void visit(Visitor& v, SolverOptions& o) {
          "apply max_solver_time_s in offline replays too (false: iteration limit only, deterministic)");
   v.choice("linear_solver", o.linear_solver, "Ceres linear solver", linearSolverChoices());
   static const schema::Choices<ceres::SparseLinearAlgebraLibraryType> kSparseLibraries{
-      {"suite_sparse", ceres::SUITE_SPARSE}, {"eigen_sparse", ceres::EIGEN_SPARSE}};
-  v.choice("sparse_library", o.sparse_library, "sparse Cholesky of the sparse solvers (CHOLMOD or Eigen's)",
+      {"suite_sparse", ceres::SUITE_SPARSE}, {"eigen_sparse", ceres::EIGEN_SPARSE}, {"cx_sparse", ceres::CX_SPARSE}};
+  v.choice("sparse_library", o.sparse_library, "sparse Cholesky of the sparse solvers (CHOLMOD, Eigen's or CXSparse)",
            kSparseLibraries);
   v.number("function_tolerance", o.function_tolerance, "stop when the relative cost decrease is below this",
            Range::positive());
