@@ -4,6 +4,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <array>
 #include <unordered_map>
 #include <unordered_set>
@@ -34,8 +35,8 @@ bool tangentCovarianceBySparseQr(ceres::Problem* problem, KeyframeBlocks* newest
 /// The same marginal from the normal equations: H = J^T J in the tangent space, accumulated residual block by
 /// residual block (Problem::EvaluateResidualBlock applies the manifolds and the robust losses, as the solver's
 /// last linearization), scaled to unit diagonal (H_s = S H S, S = diag(H)^-1/2), factored by a simplicial LDL^T
-/// in the window's (banded) order, and solved for the 9 unit columns of the newest keyframe:
-/// Cov = S (H_s^-1)_newest S.
+/// in the window's (banded) order with the newest keyframe's [p, d, v] last, whose marginal is the inverse of
+/// the factor's trailing 9 x 9: Cov = S (L22 D2 L22^T)^-1 S.
 bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vector<double*>& blocks,
                                         KeyframeBlocks* newest, double minimum_relative_pivot, TangentCovariance* tangent) {
   struct Column {
@@ -43,21 +44,25 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
   };
   std::unordered_map<const double*, Column> column_of;
   int columns = 0;
-  for (double* block : blocks) {
-    if (problem->IsParameterBlockConstant(block)) continue;  // held fixed: no column
+  // The requested blocks [p, d, v] of the newest keyframe take the last 9 columns (the rest in window order,
+  // banded): their marginal covariance is then the inverse of the trailing 9 x 9 of L D L^T.
+  const std::array<const double*, 3> requested = {newest->position_enu_m, newest->orientation_xyzw,
+                                                  newest->velocity_enu_m_per_s};
+  const auto add_column = [&](double* block) {
+    if (problem->IsParameterBlockConstant(block)) return;  // held fixed: no column
     const int size = problem->ParameterBlockTangentSize(block);
     column_of[block] = {columns, size};
     columns += size;
+  };
+  for (double* block : blocks) {
+    if (std::find(requested.begin(), requested.end(), block) == requested.end()) add_column(block);
   }
-  // Tangent column of the first coordinate of the requested blocks, in the request order [p, d, v].
-  const std::array<const double*, 3> requested = {newest->position_enu_m, newest->orientation_xyzw,
-                                                  newest->velocity_enu_m_per_s};
-  std::array<int, 3> first_column{};
-  for (std::size_t r = 0; r < requested.size(); ++r) {
-    const auto found = column_of.find(requested[r]);
-    if (found == column_of.end()) return false;
-    first_column[r] = found->second.first;
+  const int first_requested_column = columns;
+  for (const double* block : requested) {
+    if (std::find(blocks.begin(), blocks.end(), block) == blocks.end()) return false;
+    add_column(const_cast<double*>(block));
   }
+  if (columns - first_requested_column != 9) return false;  // a requested block is held constant
   // J^T J, dense (a few hundred columns), one residual block at a time; only the lower triangle (block
   // row >= block column), which is what the LDL^T reads. The touched block pairs are listed so that the
   // sparse matrix is filled from them instead of a scan of the whole dense matrix.
@@ -135,16 +140,22 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
   if (factor.info() != Eigen::Success) return false;
   const Eigen::VectorXd pivots = factor.vectorD();
   if (!pivots.allFinite() || pivots.minCoeff() < minimum_relative_pivot) return false;
-  std::array<int, 9> index{};
-  for (int r = 0; r < 3; ++r) {
-    for (int i = 0; i < 3; ++i) index[3 * r + i] = first_column[r] + i;
+  // (H_s^-1) of the trailing 9 columns = (L22 D2 L22^T)^-1 = L22^-T D2^-1 L22^-1 (L22 unit lower triangular).
+  Eigen::Matrix<double, 9, 9> trailing_l = Eigen::Matrix<double, 9, 9>::Identity();
+  const Eigen::SparseMatrix<double>& strictly_lower = factor.matrixL().nestedExpression();
+  for (int column = first_requested_column; column < columns; ++column) {
+    for (Eigen::SparseMatrix<double>::InnerIterator entry(strictly_lower, column); entry; ++entry) {
+      if (entry.row() > column) trailing_l(entry.row() - first_requested_column, column - first_requested_column) = entry.value();
+    }
   }
-  Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(columns, 9);
-  for (int j = 0; j < 9; ++j) unit(index[j], j) = 1.0;
-  const Eigen::MatrixXd solved = factor.solve(unit);
-  if (factor.info() != Eigen::Success) return false;
+  const Eigen::Matrix<double, 9, 9> inverse_l =
+      trailing_l.triangularView<Eigen::UnitLower>().solve(Eigen::Matrix<double, 9, 9>::Identity());
+  const Eigen::Matrix<double, 9, 9> scaled_covariance =
+      inverse_l.transpose() * pivots.tail<9>().cwiseInverse().asDiagonal() * inverse_l;
   for (int i = 0; i < 9; ++i) {
-    for (int j = 0; j < 9; ++j) (*tangent)(i, j) = scale(index[i]) * solved(index[i], j) * scale(index[j]);
+    for (int j = 0; j < 9; ++j) {
+      (*tangent)(i, j) = scale(first_requested_column + i) * scaled_covariance(i, j) * scale(first_requested_column + j);
+    }
   }
   return true;
 }
