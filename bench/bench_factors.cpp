@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rfgo/common/geodesy.h"
+#include "rfgo/estimator/body_origin_antenna_factors.h"
 #include "rfgo/estimator/clock_factors.h"
 #include "rfgo/estimator/doppler_factor.h"
 #include "rfgo/estimator/marginalization.h"
@@ -85,6 +86,23 @@ void BM_DopplerFactor(benchmark::State& state) {
                                         k.clock_drift.data()});
 }
 BENCHMARK(BM_DopplerFactor);
+
+// Without a lever arm (body_origin_antenna_factors.h): the same models on fewer blocks.
+void BM_BodyOriginPseudorangeFactor(benchmark::State& state) {
+  KeyframeBlocks k;
+  const PseudorangeFactor full(measurement(3), frame(), Eigen::Vector3d::Zero());
+  const BodyOriginPseudorangeFactor factor(&full);
+  evaluateWithJacobians(state, factor, {k.position.data(), k.clock_bias.data()});
+}
+BENCHMARK(BM_BodyOriginPseudorangeFactor);
+
+void BM_BodyOriginDopplerFactor(benchmark::State& state) {
+  KeyframeBlocks k;
+  const DopplerFactor full(measurement(3), frame(), Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, 0.3));
+  const BodyOriginDopplerFactor factor(&full);
+  evaluateWithJacobians(state, factor, {k.position.data(), k.velocity.data(), k.clock_drift.data()});
+}
+BENCHMARK(BM_BodyOriginDopplerFactor);
 
 void BM_ClockBiasRandomWalkFactor(benchmark::State& state) {
   KeyframeBlocks i, j;
