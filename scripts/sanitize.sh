@@ -12,9 +12,6 @@ build_dir="${RFGO_ASAN_BUILD_DIR:-$repo/.build-asan}"
 bash "$repo/scripts/install_deps.sh" "$repo/scripts/debian-packages.txt" "$repo/scripts/debian-packages-sanitizers.txt"
 bash "$repo/scripts/asan_build.sh" all tests
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
-# The real-time rostests (node_simulated_drive, node_faults, ublox_live_walk) publish 3x slower than their
-# nominal pace: the instrumented node cannot keep up with it (test_support.h: paceScale).
-export RFGO_TEST_PACE_SCALE="${RFGO_TEST_PACE_SCALE:-3}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 # Leaks inside libraries we do not own (ROS' static singletons, Python in rostest) are not ours.
 export LSAN_OPTIONS="suppressions=$repo/test/sanitizer/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"

@@ -62,8 +62,7 @@ double rfgoNodeCpuSeconds() {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-/// From the fault's end, the window stays open this long in wall time [s] (scaled with the pace).
-double observeAfterWallS() { return 3.0 * test::paceScale(); }
+constexpr double kObserveAfterWallS = 3.0;
 
 TEST(NodeFaults, SurvivesEachFaultWarnsAndRecovers) {
   const fs::path directory = fs::temp_directory_path() / ("rfgo_node_faults_" + std::to_string(::getpid()));
@@ -83,11 +82,10 @@ TEST(NodeFaults, SurvivesEachFaultWarnsAndRecovers) {
   const gnss::LeapSecondTable leap_seconds;
   double data_s = 0.0;  // the data time being published, after start [s]
 
-  const double observe_after_wall_s = observeAfterWallS();
   const auto in_window = [&](std::size_t f) {
     const double now_s = ros::WallTime::now().toSec();
     return seen[f].start_wall_s >= 0.0 && now_s >= seen[f].start_wall_s &&
-           (seen[f].end_wall_s < 0.0 || now_s <= seen[f].end_wall_s + observe_after_wall_s);
+           (seen[f].end_wall_s < 0.0 || now_s <= seen[f].end_wall_s + kObserveAfterWallS);
   };
   std::set<std::string> latest_messages;  // of the newest /diagnostics array
   ros::NodeHandle node;
@@ -184,10 +182,10 @@ TEST(NodeFaults, SurvivesEachFaultWarnsAndRecovers) {
       // 0.1 s of data per pause: about 3x real time, 1x during the flood (a real 2 kHz stream).
       next_pause_s += 0.1;
       ros::spinOnce();
-      ros::WallDuration((flooding ? 0.1 : 0.033) * test::paceScale()).sleep();
+      ros::WallDuration(flooding ? 0.1 : 0.033).sleep();
     }
   }
-  const ros::WallTime drain_deadline = ros::WallTime::now() + ros::WallDuration(5.0 * test::paceScale());
+  const ros::WallTime drain_deadline = ros::WallTime::now() + ros::WallDuration(5.0);
   while (ros::WallTime::now() < drain_deadline) {
     ros::spinOnce();
     ros::WallDuration(0.05).sleep();

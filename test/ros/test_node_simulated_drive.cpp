@@ -84,10 +84,10 @@ TEST(NodeSimulatedDrive, FusesTheDriveAndFollowsTheTruth) {
     if (sample.time_s >= next_pause_s) {
       next_pause_s += 1.0;
       ros::spinOnce();
-      ros::WallDuration(test::paceScale() / 30.0).sleep();
+      ros::WallDuration(1.0 / 30.0).sleep();
     }
   }
-  const ros::WallTime drain_deadline = ros::WallTime::now() + ros::WallDuration(20.0 * test::paceScale());
+  const ros::WallTime drain_deadline = ros::WallTime::now() + ros::WallDuration(20.0);
   while (statuses < observations.epochs.size() && ros::WallTime::now() < drain_deadline) {
     ros::spinOnce();
     ros::WallDuration(0.05).sleep();

@@ -190,7 +190,7 @@ TEST(UbloxLiveWalk, FixesThroughThePseudoTerminalEqualTheOfflineReplay) {
     const bool chunk_first = next_sample >= samples.size() ||
                              (next_chunk < chunks.size() && chunks[next_chunk].gps_seconds <= samples[next_sample].time_s);
     const double due_s = chunk_first ? chunks[next_chunk].gps_seconds : samples[next_sample].time_s;
-    const ros::WallTime due = start_wall + ros::WallDuration((due_s - start_s) * test::paceScale());
+    const ros::WallTime due = start_wall + ros::WallDuration(due_s - start_s);
     if (ros::WallTime::now() < due) (due - ros::WallTime::now()).sleep();
     if (chunk_first) {
       const std::vector<std::uint8_t>& bytes = chunks[next_chunk++].bytes;
@@ -217,7 +217,7 @@ TEST(UbloxLiveWalk, FixesThroughThePseudoTerminalEqualTheOfflineReplay) {
     }
   }
   // Let the last epochs through (the node releases an epoch without IMU after imu_wait_s).
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(10.0 * test::paceScale());
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(10.0);
   while (ros::WallTime::now() < end) {
     {
       std::lock_guard<std::mutex> lock(mutex);

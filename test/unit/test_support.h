@@ -32,21 +32,6 @@ inline std::filesystem::path toolPath(const std::string& tool_name) {
   return std::filesystem::path(RFGO_TOOL_DIR) / tool_name;
 }
 
-/// How much slower than their nominal pace the real-time rostests publish: $RFGO_TEST_PACE_SCALE (>= 1),
-/// else 1. scripts/sanitize.sh sets it, since under ASan the node cannot keep up with 3-30x real time.
-/// Only the publishing pace and the wall-time windows of the tests scale; no assertion changes.
-inline double paceScale() {
-  const char* text = std::getenv("RFGO_TEST_PACE_SCALE");
-  if (!text || !*text) return 1.0;
-  char* end = nullptr;
-  const double scale = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !(scale >= 1.0) || scale > 100.0) {
-    ADD_FAILURE() << "RFGO_TEST_PACE_SCALE must be a number in [1, 100], got '" << text << "'";
-    return 1.0;
-  }
-  return scale;
-}
-
 }  // namespace rfgo::test
 
 /// Skips the current test with a visible message when a shared data file is missing.
