@@ -55,10 +55,11 @@ def with_gaps(t, *series):
 
 
 def styles(methods):
-    # Saturated colours only (tab10), the line style changes after every ten methods.
-    cmap = plt.get_cmap("tab10")
+    # Saturated colours only: tab10, then Dark2's eight, so that up to 18 methods get distinct colours; the
+    # line style also changes after every ten methods (the 16 rows of a benchmark used to repeat colours).
+    colours = [plt.get_cmap("tab10")(i) for i in range(10)] + [plt.get_cmap("Dark2")(i) for i in range(8)]
     dashes = ["-", "--", "-.", ":"]
-    return {m: dict(color=cmap(i % 10), linestyle=dashes[(i // 10) % 4]) for i, m in enumerate(methods)}
+    return {m: dict(color=colours[i % len(colours)], linestyle=dashes[(i // 10) % 4]) for i, m in enumerate(methods)}
 
 
 def save(fig, directory, name):
