@@ -1,6 +1,7 @@
 #include "window_problem.h"
 
 #include <algorithm>
+#include <array>
 
 namespace rfgo::estimator::internal {
 namespace {
@@ -9,6 +10,20 @@ constexpr int kClockCount = gnss::kConstellationCount;
 
 ceres::LossFunction* pseudorangeLossOf(const Keyframe& keyframe, const SharedLosses& losses) {
   return keyframe.standstill_pseudorange_loss ? keyframe.standstill_pseudorange_loss.get() : losses.pseudorange;
+}
+
+// A keyframe's state blocks (all but the clock biases) in window order, with their ambient sizes.
+struct StateBlock {
+  double* data;
+  int size;
+  bool is_orientation;  ///< on the orientation manifold
+};
+std::array<StateBlock, 5> stateBlocks(KeyframeBlocks& b) {
+  return {{{b.position_enu_m, 3, false},
+           {b.orientation_xyzw, 4, true},
+           {b.velocity_enu_m_per_s, 3, false},
+           {b.imu_biases, 6, false},
+           {b.clock_drift_m_per_s, 1, false}}};
 }
 
 bool priorHolds(const MarginalizationPrior* prior, const double* block) {
@@ -148,13 +163,10 @@ ClockActivity computeClockActivity(const Window& window, const MarginalizationPr
 void buildProblem(const Window& window, MarginalizationPrior* prior, const ClockActivity& activity,
                   const SharedLosses& losses, ceres::Problem* problem) {
   for (const auto& keyframe_pointer : window) {
-    Keyframe& keyframe = *keyframe_pointer;
-    problem->AddParameterBlock(keyframe.blocks.position_enu_m, 3);
-    problem->AddParameterBlock(keyframe.blocks.orientation_xyzw, 4,
-                               losses.orientation_manifold);
-    problem->AddParameterBlock(keyframe.blocks.velocity_enu_m_per_s, 3);
-    problem->AddParameterBlock(keyframe.blocks.imu_biases, 6);
-    problem->AddParameterBlock(keyframe.blocks.clock_drift_m_per_s, 1);
+    for (const StateBlock& block : stateBlocks(keyframe_pointer->blocks)) {
+      if (block.is_orientation) problem->AddParameterBlock(block.data, block.size, losses.orientation_manifold);
+      else problem->AddParameterBlock(block.data, block.size);
+    }
   }
   if (prior && !prior->prior().empty()) {
     std::vector<double*> blocks;
@@ -178,11 +190,10 @@ std::vector<double*> parameterBlocksInWindowOrder(const Window& window, const ce
   std::vector<double*> ordered;
   ordered.reserve(static_cast<std::size_t>(problem.NumParameterBlocks()));
   for (const auto& keyframe : window) {
-    KeyframeBlocks& b = keyframe->blocks;
-    for (double* block : {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases, b.clock_drift_m_per_s}) {
-      if (problem.HasParameterBlock(block)) ordered.push_back(block);
+    for (const StateBlock& block : stateBlocks(keyframe->blocks)) {
+      if (problem.HasParameterBlock(block.data)) ordered.push_back(block.data);
     }
-    for (double& clock : b.clock_bias_m) {
+    for (double& clock : keyframe->blocks.clock_bias_m) {
       if (problem.HasParameterBlock(&clock)) ordered.push_back(&clock);
     }
   }
@@ -204,11 +215,9 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
       input.known_blocks.push_back({data, size, manifold});
       if (removed) input.removed.push_back(data);
     };
-    add(keyframe.blocks.position_enu_m, 3, nullptr);
-    add(keyframe.blocks.orientation_xyzw, 4, losses.orientation_manifold);
-    add(keyframe.blocks.velocity_enu_m_per_s, 3, nullptr);
-    add(keyframe.blocks.imu_biases, 6, nullptr);
-    add(keyframe.blocks.clock_drift_m_per_s, 1, nullptr);
+    for (const StateBlock& block : stateBlocks(keyframe.blocks)) {
+      add(block.data, block.size, block.is_orientation ? losses.orientation_manifold : nullptr);
+    }
     for (int s = 0; s < kClockCount; ++s) {
       if (activity.active[index][s]) add(&keyframe.blocks.clock_bias_m[s], 1, nullptr);
     }
