@@ -63,15 +63,12 @@ bool DopplerFactor::Evaluate(double const* const* parameters, double* residuals,
   if (jacobians[2]) Eigen::Map<Eigen::RowVector3d>{jacobians[2]} = velocity_row;
   if (jacobians[3]) {
     // d (omega x l) / d b_g = d (-[l]x omega) / d b_g = [l]x, rotated by R (zero without a lever arm).
-    if (lever_arm_is_zero_) {
-      Eigen::Map<Eigen::Matrix<double, 1, 6>>{jacobians[3]}.setZero();
-      if (jacobians[4]) jacobians[4][0] = -inverse_sigma;
-      return true;
-    }
-    const Eigen::Quaterniond rotation(orientation_xyzw[3], orientation_xyzw[0], orientation_xyzw[1], orientation_xyzw[2]);
     Eigen::Map<Eigen::Matrix<double, 1, 6>> bias_row(jacobians[3]);
     bias_row.setZero();
-    bias_row.tail<3>() = velocity_row * rotation.normalized().toRotationMatrix() * skew(lever_arm_body_m_);
+    if (!lever_arm_is_zero_) {
+      const Eigen::Quaterniond rotation(orientation_xyzw[3], orientation_xyzw[0], orientation_xyzw[1], orientation_xyzw[2]);
+      bias_row.tail<3>() = velocity_row * rotation.normalized().toRotationMatrix() * skew(lever_arm_body_m_);
+    }
   }
   if (jacobians[4]) jacobians[4][0] = -inverse_sigma;
   return true;

@@ -68,8 +68,10 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
   // sparse matrix is filled from them instead of a scan of the whole dense matrix.
   using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   RowMajorMatrix information = RowMajorMatrix::Zero(columns, columns);
-  std::vector<std::pair<int, int>> touched;  // (first row, first column) of the blocks written
-  std::vector<int> touched_sizes;            // (rows << 8) | columns of each
+  struct TouchedBlock {
+    Column rows, columns;
+  };
+  std::vector<TouchedBlock> touched;  // the blocks written, each once
   std::unordered_set<long long> seen;
   std::vector<ceres::ResidualBlockId> residual_blocks;
   problem->GetResidualBlocks(&residual_blocks);
@@ -113,8 +115,7 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
         }
         const long long key = static_cast<long long>(row_block.first) * columns + column_block.first;
         if (!seen.insert(key).second) continue;
-        touched.emplace_back(row_block.first, column_block.first);
-        touched_sizes.push_back((row_block.size << 8) | column_block.size);
+        touched.push_back({row_block, column_block});
       }
     }
   }
@@ -123,12 +124,11 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
   const Eigen::VectorXd scale = diagonal.cwiseSqrt().cwiseInverse();
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(static_cast<std::size_t>(columns) * 48);
-  for (std::size_t t = 0; t < touched.size(); ++t) {
-    const int rows = touched_sizes[t] >> 8, cols = touched_sizes[t] & 0xff;
-    for (int a = 0; a < rows; ++a) {
-      const int i = touched[t].first + a;
-      for (int c = 0; c < cols; ++c) {
-        const int j = touched[t].second + c;
+  for (const TouchedBlock& block : touched) {
+    for (int a = 0; a < block.rows.size; ++a) {
+      const int i = block.rows.first + a;
+      for (int c = 0; c < block.columns.size; ++c) {
+        const int j = block.columns.first + c;
         if (j > i || information(i, j) == 0.0) continue;  // the upper part of a diagonal block
         entries.emplace_back(i, j, information(i, j) * scale(i) * scale(j));
       }
