@@ -27,35 +27,25 @@ void FusionNode::reportInputs(diagnostic_updater::DiagnosticStatusWrapper& statu
   const double now_s = ros::WallTime::now().toSec();
   // The drops decided by the sequencer (solver thread) become input issues of their topic here.
   const SolverStatistics statistics = solver_->statistics();
-  // Duplicates and samples older than the previous one are separate kinds: each is warned about on its own.
-  if (statistics.imu_duplicates > last_imu_duplicate_drops_) {
-    reportIssue(imu_monitor_, "header.stamp",
-                "equal to the previous sample's (duplicate stamp): " +
-                    std::to_string(statistics.imu_duplicates - last_imu_duplicate_drops_) + " dropped",
-                now_s);
-  }
-  if (statistics.imu_out_of_order > last_imu_out_of_order_drops_) {
-    reportIssue(imu_monitor_, "header.stamp",
-                "before the previous sample's (out of order): " +
-                    std::to_string(statistics.imu_out_of_order - last_imu_out_of_order_drops_) + " dropped",
-                now_s);
-  }
-  if (statistics.imu_jump_samples_rejected > last_imu_jump_rejections_) {
-    reportIssue(imu_monitor_, "header.stamp",
-                "isolated time jump (more than sequencer.imu_jump_threshold_s from the stream): " +
-                    std::to_string(statistics.imu_jump_samples_rejected - last_imu_jump_rejections_) + " rejected",
-                now_s);
-  }
-  const std::size_t late = statistics.epochs_late_or_duplicate - statistics.epochs_misstamped;
-  if (late > last_sequencer_epoch_drops_) {
-    reportIssue(gnss_monitor_, "time", "not after the last processed epoch (late or duplicate): " +
-                                           std::to_string(late - last_sequencer_epoch_drops_) + " dropped", now_s);
-  }
-  if (statistics.epochs_misstamped > last_misstamped_epochs_) {
-    reportIssue(gnss_monitor_, "time",
-                "more than sequencer.maximum_epoch_imu_mismatch_s from the IMU time: " +
-                    std::to_string(statistics.epochs_misstamped - last_misstamped_epochs_) + " rejected", now_s);
-  }
+  // Each counter's growth since the last report becomes one issue of its kind ("...: N dropped"); duplicates
+  // and samples older than the previous one are separate kinds, each warned about on its own.
+  const auto report_growth = [&](InputMonitor& monitor, const char* field, const std::string& what,
+                                 std::size_t count, std::size_t* reported, const char* verb) {
+    if (count > *reported) reportIssue(monitor, field, what + ": " + std::to_string(count - *reported) + " " + verb, now_s);
+    *reported = count;
+  };
+  report_growth(imu_monitor_, "header.stamp", "equal to the previous sample's (duplicate stamp)",
+                statistics.imu_duplicates, &last_imu_duplicate_drops_, "dropped");
+  report_growth(imu_monitor_, "header.stamp", "before the previous sample's (out of order)", statistics.imu_out_of_order,
+                &last_imu_out_of_order_drops_, "dropped");
+  report_growth(imu_monitor_, "header.stamp",
+                "isolated time jump (more than sequencer.imu_jump_threshold_s from the stream)",
+                statistics.imu_jump_samples_rejected, &last_imu_jump_rejections_, "rejected");
+  report_growth(gnss_monitor_, "time", "not after the last processed epoch (late or duplicate)",
+                statistics.epochs_late_or_duplicate - statistics.epochs_misstamped, &last_sequencer_epoch_drops_,
+                "dropped");
+  report_growth(gnss_monitor_, "time", "more than sequencer.maximum_epoch_imu_mismatch_s from the IMU time",
+                statistics.epochs_misstamped, &last_misstamped_epochs_, "rejected");
   // A silent input is an issue of its own kind (counted, warned about, shown).
   for (InputMonitor* monitor : {&imu_monitor_, &gnss_monitor_}) {
     if (monitor->stale(now_s)) {
@@ -63,11 +53,6 @@ void FusionNode::reportInputs(diagnostic_updater::DiagnosticStatusWrapper& statu
                   now_s);
     }
   }
-  last_imu_duplicate_drops_ = statistics.imu_duplicates;
-  last_imu_out_of_order_drops_ = statistics.imu_out_of_order;
-  last_imu_jump_rejections_ = statistics.imu_jump_samples_rejected;
-  last_sequencer_epoch_drops_ = late;
-  last_misstamped_epochs_ = statistics.epochs_misstamped;
 
   status.summary(DiagnosticStatus::OK, "inputs nominal");
   imu_monitor_.report(now_s, status);
