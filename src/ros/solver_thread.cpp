@@ -144,10 +144,7 @@ void SolverThread::handle(ImuInput& input) {
     previous_imu_stamp_s_ = -1e300;
     if (on_reset_) on_reset_("IMU time jumped back (a looping bag?): sequencer and estimator reset, outputs restart");
   }
-  const bool forwarded = verdict == estimator::ImuVerdict::kAccepted || verdict == estimator::ImuVerdict::kRejectedJump ||
-                         verdict == estimator::ImuVerdict::kResynchronizedForward ||
-                         verdict == estimator::ImuVerdict::kResynchronizedBackward;
-  if (!forwarded) return;
+  if (!estimator::imuVerdictForwarded(verdict)) return;
   const double spacing_s = input.sample.time_s - previous_imu_stamp_s_;
   if (spacing_s > 0.0 && spacing_s < 0.5) {
     imu_rate_hz_ = imu_rate_hz_ <= 0.0 ? 1.0 / spacing_s : 0.98 * imu_rate_hz_ + 0.02 / spacing_s;

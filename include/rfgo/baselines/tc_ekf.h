@@ -4,10 +4,10 @@
 /// everything but the estimator with the sliding window, so that a comparison isolates the estimator:
 ///   - measurement models: the window's PseudorangeFactor and DopplerFactor (observation_model.h) give the
 ///     whitened residuals and their Jacobians; the measurement preparation (gnss::computeSatellites +
-///     applyReceiverGeometry at the predicted antenna), the variance model, the signal masks, the clock warm
-///     start / jump handling and the gross-error gate follow estimator_tracking.cpp;
-///   - IMU mechanization: the same preintegration (imu::preintegrateBuffer, the window's scheme and noise) and
-///     the same prediction equations as the window's keyframe prediction; the error-state transition and the
+///     applyReceiverGeometry at the predicted antenna), the variance model, the signal masks, and the
+///     measurement gate with its clock warm start, jump handling and gross-error test (measurement_gate.h);
+///   - IMU mechanization: the same IMU buffer (imu_buffer.h), preintegration (imu::preintegrateBuffer, the
+///     window's scheme and noise) and keyframe prediction (keyframe_prediction.h); the error-state transition and the
 ///     noise mapping are the Jacobians of that prediction (central differences through the orientation
 ///     manifold, so the perturbation convention is the window's: right, body frame);
 ///   - initialization: estimator::InitialAlignment with the same fix (plain WLS unless initialization.robust_fix),
@@ -34,11 +34,13 @@
 #include "rfgo/estimator/initial_alignment.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/observation.h"
+#include "rfgo/imu/imu_buffer.h"
 #include "rfgo/imu/orientation_manifold.h"
 #include "rfgo/robust/robust_loss.h"
 
 namespace rfgo::baselines {
 
+struct EkfMeasurement;  // a gated measurement with its factors (tc_ekf_update.cpp)
 
 /// Number of error-state components.
 constexpr int kEkfErrorStateSize = 15 + gnss::kConstellationCount + 1;
@@ -71,12 +73,22 @@ class TightlyCoupledEkf {
   void predictCovariance(const estimator::KeyframeBlocks& state, const imu::Preintegration& preintegration);
   estimator::EpochSolution align(const gnss::ObservationEpoch& epoch, std::vector<gnss::PreparedMeasurement> prepared,
                                  estimator::EpochSolution solution);
-  /// Update (tc_ekf_update.cpp).
+  /// The state and covariance of the first epoch from the alignment.
+  void initializeFrom(const estimator::AlignmentResult& aligned, const gnss::GnssTime& time);
+  /// Predicts to the epoch with the IMU and updates with its measurements (aligned, IMU covering the interval).
+  void predictAndUpdate(const gnss::ObservationEpoch& epoch, const std::vector<imu::ImuSample>& samples,
+                        std::vector<gnss::PreparedMeasurement> prepared, estimator::EpochSolution* solution);
+  /// Restarts the alignment (the EKF's re-initialization).
+  void restartAlignment();
+  /// Update (tc_ekf_update.cpp): the shared measurement gate, then the iterated update.
   void update(std::vector<gnss::PreparedMeasurement> prepared, const Eigen::Vector3d& angular_rate_body_rad_per_s,
               estimator::EpochSolution* solution);
+  /// One Gauss-Newton pass of the information-form update; returns the information matrix at the pass.
+  EkfCovariance updatePass(const std::vector<EkfMeasurement>& used, const estimator::KeyframeBlocks& predicted,
+                           const EkfCovariance& prior_information, std::vector<double>* pseudorange_weights);
+  /// The residual reports of the used measurements at the updated state.
+  void reportResiduals(const std::vector<EkfMeasurement>& used, estimator::EpochSolution* solution) const;
   void fillSolution(estimator::EpochSolution* solution) const;
-  std::vector<imu::ImuSample> samplesBetween(double start_s, double end_s) const;
-  int clockIndex(gnss::Constellation constellation) const;
 
   estimator::EstimatorOptions options_;
   EkfOptions ekf_options_;
@@ -86,7 +98,7 @@ class TightlyCoupledEkf {
   estimator::InitialAlignment alignment_;
   std::optional<geodesy::LocalEnuFrame> frame_;
   Eigen::Vector3d gravity_enu_ = Eigen::Vector3d(0.0, 0.0, -9.80665);
-  std::deque<imu::ImuSample> imu_buffer_;  ///< body frame
+  imu::ImuBuffer imu_buffer_;  ///< body frame
   bool aligned_ = false;
   gnss::GnssTime state_time_;
   estimator::KeyframeBlocks state_;

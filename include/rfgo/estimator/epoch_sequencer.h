@@ -58,8 +58,12 @@ enum class ImuVerdict {
   kResynchronizedForward,   ///< a confirmed forward jump: the stream continues at the new time
   kResynchronizedBackward,  ///< a confirmed backward jump: the sequencer was reset
 };
+/// The number of ImuVerdict values (for per-verdict counters).
+constexpr int kImuVerdictCount = static_cast<int>(ImuVerdict::kResynchronizedBackward) + 1;
 /// "accepted", "out of order", ... for logs and diagnostics.
 const char* imuVerdictName(ImuVerdict verdict);
+/// Whether a sample with this verdict went on to the estimator (now or with the re-synchronized stream).
+bool imuVerdictForwarded(ImuVerdict verdict);
 
 /// How inputs are sequenced into the estimator: YAML section `sequencer:` (EpochSequencerOptions).
 class EpochSequencer {
@@ -74,14 +78,8 @@ class EpochSequencer {
   void addEphemeris(const gnss::GlonassEphemeris& ephemeris);
   void setIonosphere(const gnss::IonosphereCoefficients& coefficients);
 
-  /// One IMU sample with its stamp as received (the offset is applied here).
+  /// One IMU sample with its stamp as received (the offset is applied here); what happened to it.
   ImuVerdict addImu(const imu::ImuSample& sample);
-  /// addImu(); false when the sample was dropped or held.
-  bool addImuSample(const imu::ImuSample& sample) {
-    const ImuVerdict verdict = addImu(sample);
-    return verdict != ImuVerdict::kDroppedOutOfOrder && verdict != ImuVerdict::kDroppedDuplicate &&
-           verdict != ImuVerdict::kHeldAsJump;
-  }
   /// One GNSS epoch; `now_s` is the caller's clock at arrival. Returns false when it is dropped as late
   /// (not newer than the last processed epoch), as a duplicate of a pending one, or as mis-stamped (too far
   /// from the IMU time).

@@ -125,4 +125,7 @@ struct EpochSolution {
   std::vector<SatelliteResidualReport> residuals;
 };
 
+/// Sets the state, status_reason and state_reason ("reason text (detail)") of a solution.
+void describeSolution(EstimatorState state, StatusReason reason, const std::string& detail, EpochSolution* solution);
+
 }  // namespace rfgo::estimator

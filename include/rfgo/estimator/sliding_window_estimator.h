@@ -60,8 +60,6 @@ class SlidingWindowEstimator {
 
   EstimatorState state() const;
   const EstimatorOptions& options() const;
-  /// Changes the robust loss between epochs (for the paper's comparisons and tuning); no rebuild.
-  void setPseudorangeLoss(const robust::RobustKernelOptions& loss);
   std::size_t rejectedImuSamples() const;
 
  private:

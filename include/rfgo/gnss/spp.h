@@ -115,6 +115,14 @@ struct SppSolution {
   int dopplers_used = 0;
 };
 
+/// The receiver clock a constellation's pseudoranges refer to: its own, except QZSS on the GPS clock when
+/// `qzss_shares_gps_clock`. The one rule of the single-point fix, the window, the EKF and the batch graph.
+Constellation receiverClockOf(Constellation constellation, bool qzss_shares_gps_clock);
+/// receiverClockOf() as an index into the per-constellation clock arrays (0 .. kConstellationCount - 1).
+inline int receiverClockIndex(Constellation constellation, bool qzss_shares_gps_clock) {
+  return static_cast<int>(receiverClockOf(constellation, qzss_shares_gps_clock));
+}
+
 /// Solves one epoch. `initial_position_m` may be null (then options.default_initial_position_m).
 SppSolution solveSpp(const ObservationEpoch& epoch, const EphemerisStore& store, const SppOptions& options,
                      const Eigen::Vector3d* initial_position_m = nullptr);

@@ -11,6 +11,7 @@
 /// a solve modifies: while a solve runs, IMU samples wait in the queue (none is dropped unless the queue is
 /// full) and their outputs follow the solve (the measured IMU-output latency includes it).
 
+#include <array>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -113,7 +114,7 @@ class SolverThread {
   double previous_imu_stamp_s_ = -1e300, imu_rate_hz_ = 0.0, imu_usual_rate_hz_ = 0.0;
   double imu_rate_changed_s_ = 0.0;  ///< IMU stamp since which the rate is off its usual value [s]
   std::size_t samples_since_imu_output_ = 0, imu_outputs_ = 0, imu_outputs_thinned_ = 0, resets_ = 0;
-  std::size_t imu_verdict_counts_[7] = {};
+  std::array<std::size_t, estimator::kImuVerdictCount> imu_verdict_counts_{};  ///< addImu() results by verdict
   double budget_tokens_ = 0.0, budget_refill_wall_s_ = 0.0;  ///< IMU-rate output CPU budget (samples)
   double first_epoch_wall_s_ = -1.0;
 

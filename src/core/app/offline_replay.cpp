@@ -66,7 +66,7 @@ void runSequenced(const Source<gnss::ObservationEpoch>& next_epoch, const Source
     } else if (!epoch && imu_time_s > imu_end_s) {
       break;
     } else {
-      sequencer.addImuSample(*sample);
+      sequencer.addImu(*sample);
       refillImu();
       collect(sequencer.release(imu_time_s));
     }

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "rfgo/estimator/keyframe_prediction.h"
 #include "rfgo/gnss/spp.h"
 #include "rfgo/imu/preintegration.h"
 #include "rfgo/imu/imu_factor.h"
@@ -34,60 +35,27 @@ TightlyCoupledEkf::TightlyCoupledEkf(const estimator::EstimatorOptions& options,
       ephemerides_(options.ephemeris),
       pseudorange_loss_(options.pseudorange_loss),
       doppler_loss_(options.doppler_loss),
-      alignment_(ekfInitialization(options.initialization), options.antenna_lever_arm_body_m) {}
-
-int TightlyCoupledEkf::clockIndex(gnss::Constellation constellation) const {
-  if (constellation == gnss::Constellation::kQzss && options_.spp.qzss_shares_gps_clock) {
-    return static_cast<int>(gnss::Constellation::kGps);
-  }
-  return static_cast<int>(constellation);
-}
+      alignment_(ekfInitialization(options.initialization), options.antenna_lever_arm_body_m),
+      imu_buffer_(options.imu_to_body_rotation) {}
 
 void TightlyCoupledEkf::addImuSample(const imu::ImuSample& sensor_sample) {
-  if (!imu_buffer_.empty() && sensor_sample.time_s <= imu_buffer_.back().time_s) return;
-  imu::ImuSample body = sensor_sample;
-  body.specific_force_m_per_s2 = options_.imu_to_body_rotation * sensor_sample.specific_force_m_per_s2;
-  body.angular_rate_rad_per_s = options_.imu_to_body_rotation * sensor_sample.angular_rate_rad_per_s;
-  imu_buffer_.push_back(body);
-  alignment_.addImuSample(body);
-  const double keep_after = aligned_ ? std::min(state_time_.gpsSeconds() - 1.0, body.time_s - kImuBufferSeconds)
-                                     : body.time_s - kImuBufferSeconds;
-  while (imu_buffer_.size() > 2 && imu_buffer_[1].time_s < keep_after) imu_buffer_.pop_front();
-}
-
-std::vector<imu::ImuSample> TightlyCoupledEkf::samplesBetween(double start_s, double end_s) const {
-  std::vector<imu::ImuSample> samples;
-  for (std::size_t i = 0; i < imu_buffer_.size(); ++i) {
-    const bool next_after_start = i + 1 < imu_buffer_.size() && imu_buffer_[i + 1].time_s > start_s;
-    const bool previous_before_end = i > 0 && imu_buffer_[i - 1].time_s < end_s;
-    if ((imu_buffer_[i].time_s >= start_s || next_after_start) && (imu_buffer_[i].time_s <= end_s || previous_before_end)) {
-      samples.push_back(imu_buffer_[i]);
-    }
-  }
-  return samples;
+  const std::optional<imu::ImuSample> body = imu_buffer_.add(sensor_sample);
+  if (!body) return;
+  alignment_.addImuSample(*body);
+  const double keep_after = aligned_ ? std::min(state_time_.gpsSeconds() - 1.0, body->time_s - kImuBufferSeconds)
+                                     : body->time_s - kImuBufferSeconds;
+  imu_buffer_.discardBefore(keep_after);
 }
 
 estimator::KeyframeBlocks TightlyCoupledEkf::propagate(const estimator::KeyframeBlocks& state,
                                                        const imu::Preintegration& preintegration,
                                                        const Eigen::Matrix<double, 9, 1>& noise) const {
-  // The window's keyframe prediction (estimator_core.cpp), with the preintegrated deltas perturbed by `noise`.
-  const imu::Preintegration::Delta delta = preintegration.corrected(imu::ImuBias::fromBlock(state.imu_biases));
-  const Eigen::Quaterniond delta_rotation = delta.rotation * imu::quaternionExp(noise.segment<3>(0));
-  const Eigen::Vector3d delta_velocity = delta.velocity + noise.segment<3>(3);
-  const Eigen::Vector3d delta_position = delta.position + noise.segment<3>(6);
-  const double dt = preintegration.deltaTime();
-  const Eigen::Quaterniond rotation_i = Eigen::Map<const Eigen::Quaterniond>(state.orientation_xyzw).normalized();
-  const Eigen::Map<const Eigen::Vector3d> position_i(state.position_enu_m);
-  const Eigen::Map<const Eigen::Vector3d> velocity_i(state.velocity_enu_m_per_s);
-  estimator::KeyframeBlocks predicted = state;
-  Eigen::Map<Eigen::Quaterniond>(predicted.orientation_xyzw) = (rotation_i * delta_rotation).normalized();
-  Eigen::Map<Eigen::Vector3d>(predicted.velocity_enu_m_per_s) = velocity_i + gravity_enu_ * dt + rotation_i * delta_velocity;
-  Eigen::Map<Eigen::Vector3d>(predicted.position_enu_m) =
-      position_i + velocity_i * dt + 0.5 * gravity_enu_ * dt * dt + rotation_i * delta_position;
-  for (int s = 0; s < gnss::kConstellationCount; ++s) {
-    predicted.clock_bias_m[s] = state.clock_bias_m[s] + state.clock_drift_m_per_s[0] * dt;
-  }
-  return predicted;
+  // The window's keyframe prediction (keyframe_prediction.h), with the preintegrated deltas perturbed by `noise`.
+  imu::Preintegration::Delta delta = preintegration.corrected(imu::ImuBias::fromBlock(state.imu_biases));
+  delta.rotation = delta.rotation * imu::quaternionExp(noise.segment<3>(0));
+  delta.velocity += noise.segment<3>(3);
+  delta.position += noise.segment<3>(6);
+  return estimator::predictKeyframe(state, delta, preintegration.deltaTime(), gravity_enu_);
 }
 
 Eigen::Matrix<double, kEkfErrorStateSize, 1> TightlyCoupledEkf::difference(const estimator::KeyframeBlocks& a,
@@ -169,59 +137,55 @@ estimator::EpochSolution TightlyCoupledEkf::processEpoch(const gnss::Observation
     solution = align(epoch, std::move(prepared), std::move(solution));
   } else {
     const double start_s = state_time_.gpsSeconds(), end_s = epoch.time.gpsSeconds();
-    const std::vector<imu::ImuSample> samples = samplesBetween(start_s, end_s);
-    double largest_gap_s = samples.empty() ? end_s - start_s : 0.0;
-    for (std::size_t i = 1; i < samples.size(); ++i) largest_gap_s = std::max(largest_gap_s, samples[i].time_s - samples[i - 1].time_s);
+    const std::vector<imu::ImuSample> samples = imu_buffer_.between(start_s, end_s);
+    const double largest_gap_s = imu::largestSampleGap(samples, start_s, end_s);
     const double maximum_lag_s = std::min(options_.health.maximum_imu_gap_s, options_.initialization.maximum_imu_lag_s);
     if (!(end_s > start_s)) {
-      solution.status_reason = estimator::StatusReason::kEpochNotAfterPrevious;
-      solution.state_reason = estimator::statusReasonText(solution.status_reason);
-      solution.state = estimator::EstimatorState::kRunning;
+      estimator::describeSolution(estimator::EstimatorState::kRunning, estimator::StatusReason::kEpochNotAfterPrevious,
+                                  "", &solution);
       return solution;
     }
     if (samples.size() < 2 || samples.front().time_s > start_s + options_.health.maximum_imu_gap_s ||
         samples.back().time_s < end_s - maximum_lag_s || largest_gap_s > options_.health.maximum_imu_gap_s) {
-      aligned_ = false;
-      alignment_.reset();
+      restartAlignment();
       solution = align(epoch, std::move(prepared), std::move(solution));
     } else {
-      const auto preintegration = imu::preintegrateBuffer(samples, start_s, end_s, options_.preintegration, options_.imu_noise,
-                                                          imu::ImuBias::fromBlock(state_.imu_biases));
-      predictCovariance(state_, *preintegration);
-      state_ = propagate(state_, *preintegration, Eigen::Matrix<double, 9, 1>::Zero());
-      state_time_ = epoch.time;
-      // The body angular rate at the epoch, for the Doppler factor's lever-arm term.
-      Eigen::Vector3d rate = samples.back().angular_rate_rad_per_s;
-      for (std::size_t i = 1; i < samples.size(); ++i) {
-        if (samples[i].time_s < end_s) continue;
-        const double span = samples[i].time_s - samples[i - 1].time_s;
-        const double weight = span > 0.0 ? (end_s - samples[i - 1].time_s) / span : 1.0;
-        rate = (1.0 - weight) * samples[i - 1].angular_rate_rad_per_s + weight * samples[i].angular_rate_rad_per_s;
-        break;
-      }
-      const Eigen::Vector3d antenna_enu = Eigen::Map<const Eigen::Vector3d>(state_.position_enu_m) +
-                                          Eigen::Map<const Eigen::Quaterniond>(state_.orientation_xyzw) * options_.antenna_lever_arm_body_m;
-      gnss::applyReceiverGeometry(frame_->enuToEcef(antenna_enu), epoch.time, ephemerides_.ionosphere(),
-                                  options_.spp.measurement, &prepared);
-      update(std::move(prepared), rate, &solution);
-      const double speed = Eigen::Map<const Eigen::Vector3d>(state_.velocity_enu_m_per_s).norm();
-      if (!std::isfinite(speed) || speed > options_.health.maximum_speed_m_per_s) {
-        aligned_ = false;
-        alignment_.reset();
-        solution.valid = false;
-        solution.state = estimator::EstimatorState::kReinitializing;
-        solution.status_reason = estimator::StatusReason::kReinitializedStateDiverged;
-        solution.state_reason = estimator::statusReasonText(solution.status_reason);
-      } else {
-        solution.state = estimator::EstimatorState::kRunning;
-        solution.status_reason = estimator::StatusReason::kTracking;
-        solution.state_reason = estimator::statusReasonText(solution.status_reason);
-        fillSolution(&solution);
-      }
+      predictAndUpdate(epoch, samples, std::move(prepared), &solution);
     }
   }
   solution.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return solution;
+}
+
+void TightlyCoupledEkf::restartAlignment() {
+  aligned_ = false;
+  alignment_.reset();
+}
+
+void TightlyCoupledEkf::predictAndUpdate(const gnss::ObservationEpoch& epoch, const std::vector<imu::ImuSample>& samples,
+                                         std::vector<gnss::PreparedMeasurement> prepared, estimator::EpochSolution* solution) {
+  const double start_s = state_time_.gpsSeconds(), end_s = epoch.time.gpsSeconds();
+  const auto preintegration = imu::preintegrateBuffer(samples, start_s, end_s, options_.preintegration, options_.imu_noise,
+                                                      imu::ImuBias::fromBlock(state_.imu_biases));
+  predictCovariance(state_, *preintegration);
+  state_ = propagate(state_, *preintegration, Eigen::Matrix<double, 9, 1>::Zero());
+  state_time_ = epoch.time;
+  const Eigen::Vector3d antenna_enu = Eigen::Map<const Eigen::Vector3d>(state_.position_enu_m) +
+                                      Eigen::Map<const Eigen::Quaterniond>(state_.orientation_xyzw) * options_.antenna_lever_arm_body_m;
+  gnss::applyReceiverGeometry(frame_->enuToEcef(antenna_enu), epoch.time, ephemerides_.ionosphere(),
+                              options_.spp.measurement, &prepared);
+  // The body angular rate at the epoch, for the Doppler factor's lever-arm term.
+  update(std::move(prepared), imu::angularRateAt(samples, end_s), solution);
+  const double speed = Eigen::Map<const Eigen::Vector3d>(state_.velocity_enu_m_per_s).norm();
+  if (!std::isfinite(speed) || speed > options_.health.maximum_speed_m_per_s) {
+    restartAlignment();
+    solution->valid = false;
+    estimator::describeSolution(estimator::EstimatorState::kReinitializing,
+                                estimator::StatusReason::kReinitializedStateDiverged, "", solution);
+    return;
+  }
+  estimator::describeSolution(estimator::EstimatorState::kRunning, estimator::StatusReason::kTracking, "", solution);
+  fillSolution(solution);
 }
 
 estimator::EpochSolution TightlyCoupledEkf::align(const gnss::ObservationEpoch& epoch,
@@ -244,9 +208,7 @@ estimator::EpochSolution TightlyCoupledEkf::align(const gnss::ObservationEpoch& 
   const std::optional<estimator::AlignmentResult> aligned = alignment_.tryAlign(fix, &frame_, &reason, &detail);
   solution.satellites_used = fix.satellites_used;
   if (!aligned) {
-    solution.state = estimator::EstimatorState::kAligning;
-    solution.status_reason = reason;
-    solution.state_reason = estimator::statusReasonText(reason) + (detail.empty() ? "" : ": " + detail);
+    estimator::describeSolution(estimator::EstimatorState::kAligning, reason, detail, &solution);
     if (fix.valid) {
       if (!frame_) frame_.emplace(fix.position_ecef_m);
       solution.valid = true;
@@ -260,28 +222,30 @@ estimator::EpochSolution TightlyCoupledEkf::align(const gnss::ObservationEpoch& 
     }
     return solution;
   }
-  state_ = aligned->blocks;
-  state_time_ = epoch.time;
+  initializeFrom(*aligned, epoch.time);
+  estimator::describeSolution(estimator::EstimatorState::kRunning, estimator::StatusReason::kAligned, "", &solution);
+  fillSolution(&solution);
+  return solution;
+}
+
+void TightlyCoupledEkf::initializeFrom(const estimator::AlignmentResult& aligned, const gnss::GnssTime& time) {
+  state_ = aligned.blocks;
+  state_time_ = time;
   const estimator::InitializationOptions& init = options_.initialization;
   covariance_ = EkfCovariance::Zero();
   for (int i = 0; i < 3; ++i) {
-    covariance_(kPosition + i, kPosition + i) = std::pow(aligned->position_std_m(i), 2);
-    covariance_(kAttitude + i, kAttitude + i) = std::pow(aligned->attitude_std_rad(i), 2);
-    covariance_(kVelocity + i, kVelocity + i) = std::pow(aligned->velocity_std_m_per_s(i), 2);
+    covariance_(kPosition + i, kPosition + i) = std::pow(aligned.position_std_m(i), 2);
+    covariance_(kAttitude + i, kAttitude + i) = std::pow(aligned.attitude_std_rad(i), 2);
+    covariance_(kVelocity + i, kVelocity + i) = std::pow(aligned.velocity_std_m_per_s(i), 2);
     covariance_(kAccelBias + i, kAccelBias + i) = std::pow(init.accelerometer_bias_std_m_per_s2, 2);
     covariance_(kGyroBias + i, kGyroBias + i) = std::pow(init.gyro_bias_std_rad_per_s, 2);
   }
   for (int s = 0; s < gnss::kConstellationCount; ++s) covariance_(kClock + s, kClock + s) = std::pow(init.clock_bias_std_m, 2);
   covariance_(kDrift, kDrift) = std::pow(init.clock_drift_std_m_per_s, 2);
-  clock_seen_ = aligned->clock_estimated;
+  clock_seen_ = aligned.clock_estimated;
   gravity_enu_ = imu::gravityVectorEnu(options_.gravity_m_per_s2 > 0.0 ? options_.gravity_m_per_s2
                                                                         : imu::defaultGravityMagnitude(frame_->originGeodetic()));
   aligned_ = true;
-  solution.state = estimator::EstimatorState::kRunning;
-  solution.status_reason = estimator::StatusReason::kAligned;
-  solution.state_reason = estimator::statusReasonText(reason);
-  fillSolution(&solution);
-  return solution;
 }
 
 void TightlyCoupledEkf::fillSolution(estimator::EpochSolution* solution) const {

@@ -25,6 +25,11 @@ const char* imuVerdictName(ImuVerdict verdict) {
   return "?";
 }
 
+bool imuVerdictForwarded(ImuVerdict verdict) {
+  return verdict == ImuVerdict::kAccepted || verdict == ImuVerdict::kRejectedJump ||
+         verdict == ImuVerdict::kResynchronizedForward || verdict == ImuVerdict::kResynchronizedBackward;
+}
+
 EpochSequencer::EpochSequencer(const EstimatorOptions& estimator_options)
     : estimator_options_(estimator_options),
       options_(estimator_options.sequencer),

@@ -15,10 +15,6 @@ namespace {
 
 constexpr double kImuBufferSeconds = 30.0;  // IMU history kept for preintegration and re-alignment
 
-Eigen::Map<const Eigen::Quaterniond> orientationOf(const KeyframeBlocks& blocks) {
-  return Eigen::Map<const Eigen::Quaterniond>(blocks.orientation_xyzw);
-}
-
 }  // namespace
 
 EstimatorCore::EstimatorCore(const EstimatorOptions& options)
@@ -26,7 +22,8 @@ EstimatorCore::EstimatorCore(const EstimatorOptions& options)
       ephemerides_(options.ephemeris),
       pseudorange_loss_(options.pseudorange_loss),
       doppler_loss_(options.doppler_loss),
-      alignment_(options.initialization, options.antenna_lever_arm_body_m) {
+      alignment_(options.initialization, options.antenna_lever_arm_body_m),
+      imu_buffer_(options.imu_to_body_rotation) {
   if (options_.time_offset_estimation.enabled) {
     time_offset_prior_ = std::make_unique<TimeOffsetPriorFactor>(options_.time_offset_estimation.prior_std_s);
   }
@@ -60,39 +57,14 @@ void EstimatorCore::updateAdaptiveShape() {
   pseudorange_loss_.setAlpha(estimate.alpha);
 }
 
-int EstimatorCore::clockIndex(gnss::Constellation constellation) const {
-  if (constellation == gnss::Constellation::kQzss && options_.spp.qzss_shares_gps_clock) {
-    return static_cast<int>(gnss::Constellation::kGps);
-  }
-  return static_cast<int>(constellation);
-}
-
 void EstimatorCore::addImuSample(const imu::ImuSample& sensor_sample) {
-  if (!imu_buffer_.empty() && sensor_sample.time_s <= imu_buffer_.back().time_s) {
-    ++rejected_imu_samples_;
-    return;
-  }
-  imu::ImuSample body = sensor_sample;
-  body.specific_force_m_per_s2 = options_.imu_to_body_rotation * sensor_sample.specific_force_m_per_s2;
-  body.angular_rate_rad_per_s = options_.imu_to_body_rotation * sensor_sample.angular_rate_rad_per_s;
-  imu_buffer_.push_back(body);
-  alignment_.addImuSample(body);
-  const double keep_after = window_.empty() ? body.time_s - kImuBufferSeconds
+  const std::optional<imu::ImuSample> body = imu_buffer_.add(sensor_sample);
+  if (!body) return;
+  alignment_.addImuSample(*body);
+  const double keep_after = window_.empty() ? body->time_s - kImuBufferSeconds
                                             : std::min(window_.back()->time.gpsSeconds() - 1.0,
-                                                       body.time_s - kImuBufferSeconds);
-  while (imu_buffer_.size() > 2 && imu_buffer_[1].time_s < keep_after) imu_buffer_.pop_front();
-}
-
-std::vector<imu::ImuSample> EstimatorCore::samplesBetween(double start_s, double end_s) const {
-  std::vector<imu::ImuSample> samples;
-  for (std::size_t i = 0; i < imu_buffer_.size(); ++i) {
-    const bool next_after_start = i + 1 < imu_buffer_.size() && imu_buffer_[i + 1].time_s > start_s;
-    const bool previous_before_end = i > 0 && imu_buffer_[i - 1].time_s < end_s;
-    if ((imu_buffer_[i].time_s >= start_s || next_after_start) && (imu_buffer_[i].time_s <= end_s || previous_before_end)) {
-      samples.push_back(imu_buffer_[i]);
-    }
-  }
-  return samples;
+                                                       body->time_s - kImuBufferSeconds);
+  imu_buffer_.discardBefore(keep_after);
 }
 
 EpochSolution EstimatorCore::processEpoch(const gnss::ObservationEpoch& epoch) {
@@ -208,7 +180,8 @@ void EstimatorCore::addInitialPrior(const AlignmentResult& alignment) {
   // The receiver clock's reference: the first constellation (in enum order) with a clock in the fix.
   reference_clock_ = -1;
   for (int s = 0; s < gnss::kConstellationCount; ++s) {
-    const bool estimated = alignment.clock_estimated[s] && clockIndex(static_cast<gnss::Constellation>(s)) == s;
+    const bool estimated = alignment.clock_estimated[s] &&
+                           gnss::receiverClockIndex(static_cast<gnss::Constellation>(s), options_.spp.qzss_shares_gps_clock) == s;
     if (!estimated) continue;
     if (reference_clock_ < 0 && options_.clock.model == ClockModel::kSharedClockWithInterSystemBias) reference_clock_ = s;
     add(&first.blocks.clock_bias_m[s], 1, nullptr, Eigen::VectorXd::Constant(1, init.clock_bias_std_m));
@@ -217,27 +190,6 @@ void EstimatorCore::addInitialPrior(const AlignmentResult& alignment) {
   prior.jacobian = Eigen::Map<Eigen::VectorXd>(inverse_sigmas.data(), size).asDiagonal();
   prior.residual = Eigen::VectorXd::Zero(size);
   prior_ = std::make_unique<MarginalizationPrior>(std::move(prior));
-}
-
-void EstimatorCore::predict(const Keyframe& previous, const imu::Preintegration& preintegration,
-                            KeyframeBlocks* predicted) const {
-  const imu::ImuBias bias = imu::ImuBias::fromBlock(previous.blocks.imu_biases);
-  const imu::Preintegration::Delta delta = preintegration.corrected(bias);
-  const double dt = preintegration.deltaTime();
-  const Eigen::Quaterniond rotation_i = orientationOf(previous.blocks).normalized();
-  const Eigen::Map<const Eigen::Vector3d> position_i(previous.blocks.position_enu_m);
-  const Eigen::Map<const Eigen::Vector3d> velocity_i(previous.blocks.velocity_enu_m_per_s);
-  *predicted = previous.blocks;
-  const Eigen::Quaterniond rotation_j = (rotation_i * delta.rotation).normalized();
-  const Eigen::Vector3d velocity_j = velocity_i + gravity_enu_ * dt + rotation_i * delta.velocity;
-  const Eigen::Vector3d position_j =
-      position_i + velocity_i * dt + 0.5 * gravity_enu_ * dt * dt + rotation_i * delta.position;
-  Eigen::Map<Eigen::Vector3d>(predicted->position_enu_m) = position_j;
-  Eigen::Map<Eigen::Vector3d>(predicted->velocity_enu_m_per_s) = velocity_j;
-  Eigen::Map<Eigen::Quaterniond>(predicted->orientation_xyzw) = rotation_j;
-  for (int s = 0; s < gnss::kConstellationCount; ++s) {
-    predicted->clock_bias_m[s] = previous.blocks.clock_bias_m[s] + previous.blocks.clock_drift_m_per_s[0] * dt;
-  }
 }
 
 }  // namespace rfgo::estimator::internal

@@ -11,6 +11,7 @@
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/measurement_model.h"
 #include "rfgo/gnss/observation.h"
+#include "rfgo/imu/imu_buffer.h"
 #include "rfgo/imu/orientation_manifold.h"
 #include "rfgo/robust/alpha_estimator.h"
 #include "rfgo/robust/robust_loss.h"
@@ -30,30 +31,53 @@ class EstimatorCore {
   EpochSolution predictAt(const gnss::GnssTime& time, double outage_after_s) const;
   EstimatorState state() const { return status_.state(); }
   const EstimatorOptions& options() const { return options_; }
-  void setPseudorangeLoss(const robust::RobustKernelOptions& loss) { pseudorange_loss_.setOptions(loss); }
-  std::size_t rejectedImuSamples() const { return rejected_imu_samples_; }
+  std::size_t rejectedImuSamples() const { return imu_buffer_.rejectedSamples(); }
 
  private:
   EpochSolution align(const gnss::ObservationEpoch& epoch, std::vector<gnss::PreparedMeasurement> prepared,
                       EpochSolution solution);
   EpochSolution track(const gnss::ObservationEpoch& epoch, std::vector<gnss::PreparedMeasurement> prepared,
                       EpochSolution solution);
-  /// Predicts keyframe j from the last keyframe with the preintegration.
-  void predict(const Keyframe& previous, const imu::Preintegration& preintegration, KeyframeBlocks* predicted) const;
-  /// Turns the usable prepared measurements into factors of `keyframe` (clock warm start, jump detection,
-  /// gross-error gate); fills the usage of every signal into `reports`.
+  // The steps of track() (estimator_tracking.cpp).
+  /// Whether `samples` cover the interval to the epoch without a gap the estimator may not bridge; the
+  /// largest gap in `largest_gap_s` [s].
+  bool imuCoversInterval(const std::vector<imu::ImuSample>& samples, double start_s, double end_s,
+                         double* largest_gap_s) const;
+  /// The next keyframe predicted from `previous` with the IMU, with its IMU, clock and standstill links.
+  std::unique_ptr<Keyframe> predictedKeyframe(const Keyframe& previous, const gnss::GnssTime& time,
+                                              const std::vector<imu::ImuSample>& samples) const;
+  /// The epoch's GNSS factors on `keyframe`; returns the number of signals (or the LC fix) used.
+  int attachGnss(const gnss::ObservationEpoch& epoch, const std::vector<imu::ImuSample>& samples,
+                 std::vector<gnss::PreparedMeasurement> prepared, Keyframe* keyframe, EpochSolution* solution) const;
+  /// Solves the window, and again after the heading fix when the vehicle first moves.
+  void solveAndFixHeading(EpochSolution* solution);
+  /// Divergence, speed and outage checks of the solved window; re-initializes and returns true when one fails.
+  bool reinitializeIfUnhealthy(const EpochSolution& solution, double epoch_s);
+  /// The newest keyframe's state and covariance into `solution`, after the marginalization.
+  void reportTrackedEpoch(EpochSolution* solution);
+  /// Turns the prepared measurements that pass the gate (measurement_gate.h) into factors of `keyframe`;
+  /// fills the usage of every signal into `reports`.
   /// `angular_rate_body_rad_per_s`: the gyro reading at the epoch, for the antenna velocity of the lever arm.
   void attachMeasurements(const std::vector<gnss::PreparedMeasurement>& prepared,
                           const Eigen::Vector3d& angular_rate_body_rad_per_s, Keyframe* keyframe,
                           std::vector<SatelliteResidualReport>* reports) const;
-  /// The body angular rate at `time_s`, interpolated between the samples around it [rad/s].
-  static Eigen::Vector3d angularRateAt(const std::vector<imu::ImuSample>& samples, double time_s);
   void addInitialPrior(const AlignmentResult& alignment);
   /// While aligning: report the single-point fix itself (flagged gnss_only).
   void fillGnssOnlySolution(const gnss::SppSolution& fix, EpochSolution* solution);
   void solveWindow(EpochSolution* solution);
+  // The steps of solveWindow() (estimator_solve.cpp).
+  ceres::Solver::Options solverOptions() const;
+  /// Builds and solves the window problem once; the covariance after the last pass.
+  void solvePass(const ceres::Solver::Options& solver_options, bool last_pass, ceres::Solver::Summary* summary,
+                 EpochSolution* solution);
+  /// Re-integrates the preintegrations whose bias moved far from their linearization point.
+  void repropagateMovedPreintegrations();
+  /// Why the solve is not to be trusted (solve_failure_), from its termination.
+  void recordTermination(const ceres::Solver::Summary& summary, EpochSolution* solution);
+  /// The residual reports of the newest keyframe's signals at the solution.
+  void reportNewestResiduals(EpochSolution* solution) const;
   /// The losses, manifold and time-offset block every factor list uses (window_problem.h).
-  SharedLosses sharedLosses(double pseudorange_prior_minimum_weight);
+  WindowFactorContext factorContext(double pseudorange_prior_minimum_weight);
   /// With the online time offset: the time-shifted pseudorange and Doppler factors of every used signal of
   /// `keyframe`, at the gyro rate and the acceleration of the samples at `time_s` (estimator_time_offset.cpp).
   void attachTimeShiftedFactors(const std::vector<imu::ImuSample>& samples, double time_s, Keyframe* keyframe) const;
@@ -65,8 +89,6 @@ class EstimatorCore {
   void updateAdaptiveShape();
   void reinitialize(StatusReason reason, const std::string& detail);
   void fillSolution(const Keyframe& keyframe, EpochSolution* solution) const;
-  int clockIndex(gnss::Constellation constellation) const;
-  std::vector<imu::ImuSample> samplesBetween(double start_s, double end_s) const;
 
   EstimatorOptions options_;
   gnss::EphemerisStore ephemerides_;
@@ -81,8 +103,7 @@ class EstimatorCore {
   EstimatorStateMachine status_;
   Window window_;
   std::unique_ptr<MarginalizationPrior> prior_;
-  std::deque<imu::ImuSample> imu_buffer_;   ///< body frame
-  std::size_t rejected_imu_samples_ = 0;
+  imu::ImuBuffer imu_buffer_;   ///< body frame
   /// Turns every keyframe of the window (and the prior's orientation linearization points) about the
   /// vertical so that the newest body x axis follows the estimated velocity heading (one-time heading fix
   /// of a vehicle aligned at rest; the information of the stop is kept).

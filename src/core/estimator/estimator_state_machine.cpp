@@ -127,11 +127,11 @@ void EstimatorStateMachine::reinitialize(StatusReason reason, std::string detail
   enter(EstimatorState::kReinitializing, reason, std::move(detail));
 }
 
+}  // namespace internal
+
 void describeSolution(EstimatorState state, StatusReason reason, const std::string& detail, EpochSolution* solution) {
   solution->state = state;
   solution->status_reason = reason;
-  solution->state_reason = statusText(reason, detail);
+  solution->state_reason = internal::statusText(reason, detail);
 }
-
-}  // namespace internal
 }  // namespace rfgo::estimator

@@ -63,7 +63,5 @@ class EstimatorStateMachine {
   bool heading_unknown_ = false;
 };
 
-/// Sets the status of a solution that is not a transition (a skipped epoch, a prediction).
-void describeSolution(EstimatorState state, StatusReason reason, const std::string& detail, EpochSolution* solution);
 
 }  // namespace rfgo::estimator::internal

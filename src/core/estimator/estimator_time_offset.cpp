@@ -5,14 +5,14 @@
 
 namespace rfgo::estimator::internal {
 
-SharedLosses EstimatorCore::sharedLosses(double pseudorange_prior_minimum_weight) {
-  SharedLosses losses{&pseudorange_loss_, &doppler_loss_, &orientation_manifold_, pseudorange_prior_minimum_weight};
+WindowFactorContext EstimatorCore::factorContext(double pseudorange_prior_minimum_weight) {
+  WindowFactorContext context{&pseudorange_loss_, &doppler_loss_, &orientation_manifold_, pseudorange_prior_minimum_weight};
   if (options_.time_offset_estimation.enabled) {
-    losses.time_offset_s = time_offset_correction_s_;
-    losses.time_offset_bound_s = options_.time_offset_estimation.maximum_abs_s;
-    losses.time_offset_prior = time_offset_prior_in_window_ ? time_offset_prior_.get() : nullptr;
+    context.time_offset_s = time_offset_correction_s_;
+    context.time_offset_bound_s = options_.time_offset_estimation.maximum_abs_s;
+    context.time_offset_prior = time_offset_prior_in_window_ ? time_offset_prior_.get() : nullptr;
   }
-  return losses;
+  return context;
 }
 
 void EstimatorCore::attachTimeShiftedFactors(const std::vector<imu::ImuSample>& samples, double time_s,

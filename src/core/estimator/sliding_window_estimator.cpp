@@ -37,7 +37,6 @@ EpochSolution SlidingWindowEstimator::predict(const gnss::GnssTime& time, double
 }
 EstimatorState SlidingWindowEstimator::state() const { return core_->state(); }
 const EstimatorOptions& SlidingWindowEstimator::options() const { return core_->options(); }
-void SlidingWindowEstimator::setPseudorangeLoss(const robust::RobustKernelOptions& loss) { core_->setPseudorangeLoss(loss); }
 std::size_t SlidingWindowEstimator::rejectedImuSamples() const { return core_->rejectedImuSamples(); }
 
 }  // namespace rfgo::estimator

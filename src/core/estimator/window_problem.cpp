@@ -8,8 +8,8 @@ namespace {
 
 constexpr int kClockCount = gnss::kConstellationCount;
 
-ceres::LossFunction* pseudorangeLossOf(const Keyframe& keyframe, const SharedLosses& losses) {
-  return keyframe.standstill_pseudorange_loss ? keyframe.standstill_pseudorange_loss.get() : losses.pseudorange;
+ceres::LossFunction* pseudorangeLossOf(const Keyframe& keyframe, const WindowFactorContext& context) {
+  return keyframe.standstill_pseudorange_loss ? keyframe.standstill_pseudorange_loss.get() : context.pseudorange;
 }
 
 // A keyframe's state blocks (all but the clock biases) in window order, with their ambient sizes.
@@ -44,41 +44,41 @@ struct WindowFactor {
 };
 
 // The factors on one keyframe alone: pseudorange and Doppler per used signal, the zero-velocity factor.
-std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const SharedLosses& losses) {
+std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorContext& context) {
   std::vector<WindowFactor> factors;
   KeyframeBlocks& b = keyframe.blocks;
   if (keyframe.position_velocity_factor) {
-    factors.push_back({keyframe.position_velocity_factor.get(), losses.pseudorange,
-                       {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s}, losses.pseudorange_prior_minimum_weight});
+    factors.push_back({keyframe.position_velocity_factor.get(), context.pseudorange,
+                       {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s}, context.pseudorange_prior_minimum_weight});
   }
   for (UsedSignal& signal : keyframe.signals) {
     if (keyframe.loosely_coupled) break;  // LC: the signals are reported, not fused
-    if (losses.time_offset_s && signal.shifted_pseudorange_factor) {
-      factors.push_back({signal.shifted_pseudorange_factor.get(), pseudorangeLossOf(keyframe, losses),
+    if (context.time_offset_s && signal.shifted_pseudorange_factor) {
+      factors.push_back({signal.shifted_pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                          {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index], b.velocity_enu_m_per_s,
-                          losses.time_offset_s},
-                         losses.pseudorange_prior_minimum_weight});
+                          context.time_offset_s},
+                         context.pseudorange_prior_minimum_weight});
       if (signal.shifted_doppler_factor) {
-        factors.push_back({signal.shifted_doppler_factor.get(), losses.doppler,
+        factors.push_back({signal.shifted_doppler_factor.get(), context.doppler,
                            {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases,
-                            b.clock_drift_m_per_s, losses.time_offset_s}});
+                            b.clock_drift_m_per_s, context.time_offset_s}});
       }
       continue;
     }
     if (signal.body_origin_pseudorange_factor) {  // zero lever arm: only the blocks the factors depend on
-      factors.push_back({signal.body_origin_pseudorange_factor.get(), pseudorangeLossOf(keyframe, losses),
-                         {b.position_enu_m, &b.clock_bias_m[signal.clock_index]}, losses.pseudorange_prior_minimum_weight});
+      factors.push_back({signal.body_origin_pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
+                         {b.position_enu_m, &b.clock_bias_m[signal.clock_index]}, context.pseudorange_prior_minimum_weight});
       if (signal.body_origin_doppler_factor) {
-        factors.push_back({signal.body_origin_doppler_factor.get(), losses.doppler,
+        factors.push_back({signal.body_origin_doppler_factor.get(), context.doppler,
                            {b.position_enu_m, b.velocity_enu_m_per_s, b.clock_drift_m_per_s}});
       }
       continue;
     }
-    factors.push_back({signal.pseudorange_factor.get(), pseudorangeLossOf(keyframe, losses),
+    factors.push_back({signal.pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                        {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index]},
-                       losses.pseudorange_prior_minimum_weight});
+                       context.pseudorange_prior_minimum_weight});
     if (signal.doppler_factor) {
-      factors.push_back({signal.doppler_factor.get(), losses.doppler,
+      factors.push_back({signal.doppler_factor.get(), context.doppler,
                          {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases,
                           b.clock_drift_m_per_s}});
     }
@@ -161,10 +161,10 @@ ClockActivity computeClockActivity(const Window& window, const MarginalizationPr
 }
 
 void buildProblem(const Window& window, MarginalizationPrior* prior, const ClockActivity& activity,
-                  const SharedLosses& losses, ceres::Problem* problem) {
+                  const WindowFactorContext& context, ceres::Problem* problem) {
   for (const auto& keyframe_pointer : window) {
     for (const StateBlock& block : stateBlocks(keyframe_pointer->blocks)) {
-      if (block.is_orientation) problem->AddParameterBlock(block.data, block.size, losses.orientation_manifold);
+      if (block.is_orientation) problem->AddParameterBlock(block.data, block.size, context.orientation_manifold);
       else problem->AddParameterBlock(block.data, block.size);
     }
   }
@@ -174,14 +174,14 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
     problem->AddResidualBlock(prior, nullptr, blocks);
   }
   for (std::size_t k = 0; k < window.size(); ++k) {
-    addToProblem(ownFactors(*window[k], losses), problem);
+    addToProblem(ownFactors(*window[k], context), problem);
     if (k > 0) addToProblem(linkFactors(*window[k], *window[k - 1], activity, k), problem);
   }
-  if (losses.time_offset_s) {
-    if (losses.time_offset_prior) problem->AddResidualBlock(losses.time_offset_prior, nullptr, losses.time_offset_s);
-    if (problem->HasParameterBlock(losses.time_offset_s)) {
-      problem->SetParameterLowerBound(losses.time_offset_s, 0, -losses.time_offset_bound_s);
-      problem->SetParameterUpperBound(losses.time_offset_s, 0, losses.time_offset_bound_s);
+  if (context.time_offset_s) {
+    if (context.time_offset_prior) problem->AddResidualBlock(context.time_offset_prior, nullptr, context.time_offset_s);
+    if (problem->HasParameterBlock(context.time_offset_s)) {
+      problem->SetParameterLowerBound(context.time_offset_s, 0, -context.time_offset_bound_s);
+      problem->SetParameterUpperBound(context.time_offset_s, 0, context.time_offset_bound_s);
     }
   }
 }
@@ -206,7 +206,7 @@ std::vector<double*> parameterBlocksInWindowOrder(const Window& window, const ce
 }
 
 MarginalizationInput collectOldestKeyframe(const Window& window, const MarginalizationPrior* prior,
-                                           const ClockActivity& activity, const SharedLosses& losses) {
+                                           const ClockActivity& activity, const WindowFactorContext& context) {
   MarginalizationInput input;
   Keyframe& oldest = *window[0];
   Keyframe& next = *window[1];
@@ -216,7 +216,7 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
       if (removed) input.removed.push_back(data);
     };
     for (const StateBlock& block : stateBlocks(keyframe.blocks)) {
-      add(block.data, block.size, block.is_orientation ? losses.orientation_manifold : nullptr);
+      add(block.data, block.size, block.is_orientation ? context.orientation_manifold : nullptr);
     }
     for (int s = 0; s < kClockCount; ++s) {
       if (activity.active[index][s]) add(&keyframe.blocks.clock_bias_m[s], 1, nullptr);
@@ -224,9 +224,9 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
   };
   add_keyframe_blocks(oldest, 0, true);
   add_keyframe_blocks(next, 1, false);
-  if (losses.time_offset_s) {
-    input.known_blocks.push_back({losses.time_offset_s, 1, nullptr});  // kept: it stays in the window
-    if (losses.time_offset_prior) input.factors.push_back({losses.time_offset_prior, nullptr, {losses.time_offset_s}});
+  if (context.time_offset_s) {
+    input.known_blocks.push_back({context.time_offset_s, 1, nullptr});  // kept: it stays in the window
+    if (context.time_offset_prior) input.factors.push_back({context.time_offset_prior, nullptr, {context.time_offset_s}});
   }
 
   if (prior && !prior->prior().empty()) {
@@ -235,8 +235,8 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
     input.factors.push_back(factor);
   }
   // Pseudorange factors are linearized with their robust weight at the final estimate and left out below
-  // losses.pseudorange_prior_minimum_weight (outliers).
-  addToMarginalization(ownFactors(oldest, losses), &input);
+  // context.pseudorange_prior_minimum_weight (outliers).
+  addToMarginalization(ownFactors(oldest, context), &input);
   addToMarginalization(linkFactors(next, oldest, activity, 1), &input);
   return input;
 }

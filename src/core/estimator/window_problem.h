@@ -29,8 +29,9 @@ struct ClockActivity {
 /// receiver clock, which the other constellations' inter-system bias links refer to.
 ClockActivity computeClockActivity(const Window& window, const MarginalizationPrior* prior, int reference_clock);
 
-/// The losses and manifold shared by all factors (owned by the estimator).
-struct SharedLosses {
+/// What every factor list of the window shares, owned by the estimator: the robust losses, the orientation
+/// manifold, the marginalization's robust-weight floor and the online time-offset block with its bound and prior.
+struct WindowFactorContext {
   robust::RobustLoss* pseudorange = nullptr;
   robust::RobustLoss* doppler = nullptr;
   imu::OrientationManifold* orientation_manifold = nullptr;
@@ -46,7 +47,7 @@ struct SharedLosses {
 
 /// Adds every factor of the window (and the prior) to `problem`.
 void buildProblem(const Window& window, MarginalizationPrior* prior, const ClockActivity& activity,
-                  const SharedLosses& losses, ceres::Problem* problem);
+                  const WindowFactorContext& context, ceres::Problem* problem);
 
 /// Every parameter block of `problem`, keyframe by keyframe from the oldest (position, orientation, velocity,
 /// IMU biases, clock drift, the clock biases in the problem), then the blocks of no keyframe (the time offset).
@@ -59,6 +60,6 @@ struct MarginalizationInput {
   std::vector<double*> removed;
 };
 MarginalizationInput collectOldestKeyframe(const Window& window, const MarginalizationPrior* prior,
-                                           const ClockActivity& activity, const SharedLosses& losses);
+                                           const ClockActivity& activity, const WindowFactorContext& context);
 
 }  // namespace rfgo::estimator::internal

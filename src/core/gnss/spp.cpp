@@ -21,8 +21,7 @@ constexpr double kMaskActivationUpdateM = 1000.0;
 
 /// Clock slot of a constellation.
 Constellation clockConstellation(Constellation constellation, const SppOptions& options) {
-  if (constellation == Constellation::kQzss && options.qzss_shares_gps_clock) return Constellation::kGps;
-  return constellation;
+  return receiverClockOf(constellation, options.qzss_shares_gps_clock);
 }
 
 struct Estimate {
@@ -238,6 +237,11 @@ double upperRegularizedGamma(double a, double x) {
 }
 
 }  // namespace
+
+Constellation receiverClockOf(Constellation constellation, bool qzss_shares_gps_clock) {
+  if (constellation == Constellation::kQzss && qzss_shares_gps_clock) return Constellation::kGps;
+  return constellation;
+}
 
 double chiSquareUpperQuantile(int dof, double probability) {
   const double a = 0.5 * dof;

@@ -52,6 +52,28 @@ eval::MethodMetrics score(const std::vector<estimator::EpochSolution>& solutions
   return eval::computeMetrics("x", eval::matchToReference(app::toTrajectory(kept, "x"), drive().truth, match));
 }
 
+// Every EKF output says what happened: the aligning epoch carries the "aligned" reason (it used to carry the
+// empty text of the alignment's kNone), tracked epochs the tracking reason.
+TEST(TightlyCoupledEkf, EveryEpochCarriesItsReason) {
+  const Drive& d = drive();
+  const BaselineRun run = runEkf(d.epochs, d.navigation, d.imu, d.options, EkfOptions{});
+  std::size_t aligned = 0, tracked = 0;
+  for (const auto& s : run.solutions) {
+    EXPECT_FALSE(s.state_reason.empty()) << "epoch " << s.time.gpsSeconds();
+    if (s.status_reason == estimator::StatusReason::kAligned) {
+      ++aligned;
+      EXPECT_EQ(s.state, estimator::EstimatorState::kRunning);
+      EXPECT_EQ(s.state_reason, estimator::statusReasonText(estimator::StatusReason::kAligned));
+      EXPECT_TRUE(s.valid && !s.gnss_only);
+    } else if (s.status_reason == estimator::StatusReason::kTracking) {
+      ++tracked;
+      EXPECT_EQ(s.state_reason, estimator::statusReasonText(estimator::StatusReason::kTracking));
+    }
+  }
+  EXPECT_EQ(aligned, 1u);  // one alignment on a clean drive
+  EXPECT_GT(tracked, d.epochs.size() - 16);
+}
+
 TEST(TightlyCoupledEkf, FollowsTheShortDrive) {
   const Drive& d = drive();
   ASSERT_GT(d.epochs.size(), 60u);

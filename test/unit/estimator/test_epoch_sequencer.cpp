@@ -48,7 +48,7 @@ std::vector<EpochSolution> runInTimeOrder(EpochSequencer* sequencer, const std::
       sequencer->addEpoch(epochs[e], epochs[e].time.gpsSeconds());
       append(sequencer->release(epochs[e++].time.gpsSeconds()));
     }
-    sequencer->addImuSample(sample);
+    sequencer->addImu(sample);
     append(sequencer->release(t));
   }
   for (; e < epochs.size(); ++e) sequencer->addEpoch(epochs[e], epochs[e].time.gpsSeconds());
@@ -81,15 +81,15 @@ TEST_F(EpochSequencerTest, AnEpochWaitsUntilTheImuHasPassedItByTheLead) {
   const gnss::ObservationEpoch& epoch = drive_.epochs[3];
   const double epoch_s = epoch.time.gpsSeconds();
   std::size_t i = 0;
-  for (; drive_.imu[i].time_s < epoch_s - 1.0; ++i) sequencer.addImuSample(drive_.imu[i]);
+  for (; drive_.imu[i].time_s < epoch_s - 1.0; ++i) sequencer.addImu(drive_.imu[i]);
   ASSERT_TRUE(sequencer.addEpoch(epoch, 0.0));
   // IMU up to (not including) epoch + lead: the epoch waits.
   for (; drive_.imu[i].time_s < epoch_s + sequencer.options().imu_lead_s; ++i) {
-    sequencer.addImuSample(drive_.imu[i]);
+    sequencer.addImu(drive_.imu[i]);
     EXPECT_TRUE(sequencer.release(0.1).empty()) << "released with the IMU at " << drive_.imu[i].time_s - epoch_s;
   }
   EXPECT_EQ(sequencer.pendingEpochs(), 1u);
-  sequencer.addImuSample(drive_.imu[i]);  // the first sample at or past epoch + lead
+  sequencer.addImu(drive_.imu[i]);  // the first sample at or past epoch + lead
   const std::vector<EpochSolution> released = sequencer.release(0.1);
   ASSERT_EQ(released.size(), 1u);
   EXPECT_EQ(released[0].time, epoch.time);
@@ -120,7 +120,7 @@ TEST_F(EpochSequencerTest, EpochsArePutInOrderAndLateOnesDropped) {
   std::vector<EpochSolution> outputs;
   for (const imu::ImuSample& sample : drive_.imu) {
     if (sample.time_s > drive_.epochs[2].time.gpsSeconds() + 0.2) break;
-    sequencer.addImuSample(sample);
+    sequencer.addImu(sample);
     for (const EpochSolution& solution : sequencer.release(0.0)) outputs.push_back(solution);
   }
   ASSERT_EQ(outputs.size(), 3u);
@@ -200,7 +200,7 @@ TEST_F(EpochSequencerTest, LiveOutageIsFilledBeforeTheNextEpochArrives) {
       sequencer.addEpoch(first_ten[e], sample.time_s);
       ++e;
     }
-    sequencer.addImuSample(sample);
+    sequencer.addImu(sample);
     for (const EpochSolution& solution : sequencer.release(sample.time_s)) outputs.push_back(solution);
   }
   ASSERT_EQ(outputs.size(), 13u);  // epochs 0..9 and the grid points 10, 11, 12
@@ -225,7 +225,7 @@ TEST_F(EpochSequencerTest, ALateEpochIsNotPreemptedByAGapOutput) {
     while (e < drive_.epochs.size() && drive_.epochs[e].time.gpsSeconds() + delay_s <= sample.time_s) {
       sequencer.addEpoch(drive_.epochs[e++], 1.0);
     }
-    sequencer.addImuSample(sample);
+    sequencer.addImu(sample);
     for (const EpochSolution& solution : sequencer.release(1.0 + 1e-3 * (sample.time_s - drive_.imu.front().time_s))) {
       outputs.push_back(solution);
     }
@@ -245,7 +245,7 @@ TEST_F(EpochSequencerTest, OutputDependsOnTheDataNotOnTheArrivalInterleaving) {
   for (const gnss::ObservationEpoch& epoch : drive_.epochs) epochs_first.addEpoch(epoch, 0.0);
   std::vector<EpochSolution> outputs;
   for (const imu::ImuSample& sample : drive_.imu) {
-    epochs_first.addImuSample(sample);
+    epochs_first.addImu(sample);
     for (const EpochSolution& solution : epochs_first.release(0.0)) outputs.push_back(solution);
   }
   for (const EpochSolution& solution : epochs_first.flush()) outputs.push_back(solution);
@@ -257,7 +257,7 @@ TEST_F(EpochSequencerTest, FlushReleasesEveryPendingEpoch) {
   sequencer.addNavigation(navigationOf(drive_));
   const double last_s = drive_.epochs[8].time.gpsSeconds();
   for (const imu::ImuSample& sample : drive_.imu) {
-    if (sample.time_s < last_s - 2.0) sequencer.addImuSample(sample);  // the IMU ends 2 s early
+    if (sample.time_s < last_s - 2.0) sequencer.addImu(sample);  // the IMU ends 2 s early
   }
   for (std::size_t e = 0; e <= 8; ++e) sequencer.addEpoch(drive_.epochs[e], 0.0);
   const std::size_t released_early = sequencer.release(0.0).size();
