@@ -17,11 +17,14 @@ struct InputIssue {
   std::size_t line = 0; ///< 1-based line number; 0 when not line-oriented (e.g. a topic)
   std::string field;    ///< the field or record that was wrong, e.g. "EPOCH/time", "C1C"
   std::string message;  ///< what was wrong
+  std::size_t column = 0;  ///< 1-based column within the line; 0 when not known (most readers give the line only)
 
-  /// "source:line: field: message" (line omitted when 0).
+  /// "source:line: field: message" or "source:line:column: field: message" (line omitted when 0, column
+  /// when 0 or without a line).
   std::string toString() const {
     std::string text = source;
     if (line > 0) text += ":" + std::to_string(line);
+    if (line > 0 && column > 0) text += ":" + std::to_string(column);
     text += ": ";
     if (!field.empty()) text += field + ": ";
     return text + message;

@@ -28,8 +28,27 @@ namespace rfgo::yaml {
 
 /// 1-based line of a node, 0 when it has none (an absent node).
 std::size_t lineOf(const YAML::Node& node);
+/// 1-based column of a node, 0 when it has none (an absent node).
+std::size_t columnOf(const YAML::Node& node);
 
-/// Parses YAML text; a syntax error is an InputError with the line.
+/// The InputIssue for a yaml-cpp exception: `source`, the line and column of its mark (0 when it has none),
+/// `field`, and `message` followed by yaml-cpp's own words.
+InputIssue issueFromYamlException(const YAML::Exception& error, const std::string& source, const std::string& field,
+                                  const std::string& message);
+
+/// Runs `read` and turns every yaml-cpp exception that escapes it (YAML::BadConversion, InvalidNode,
+/// BadSubscript, ...) into an InputError naming `source` and `field` at the exception's line and column.
+/// Each reader runs behind it, so that a shape of input the reader did not foresee is still an input error.
+template <typename Read>
+decltype(auto) guarded(const std::string& source, const std::string& field, Read&& read) {
+  try {
+    return read();
+  } catch (const YAML::Exception& error) {
+    throw InputError(issueFromYamlException(error, source, field, "cannot be read: "));
+  }
+}
+
+/// Parses YAML text; a syntax error is an InputError with the line and column.
 YAML::Node parseText(const std::string& text, const std::string& source);
 /// Reads and parses a file; `what` names it in the error when it cannot be opened ("IMU noise file").
 YAML::Node loadFile(const std::string& path, const std::string& what);
@@ -90,6 +109,7 @@ class Section {
   /// Converts a node that belongs to `key`; a wrong type is an error at the node's line.
   template <typename T>
   T as(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsDefined()) failHere(key, "missing key");
     if (!node.IsScalar() && !std::is_same_v<T, YAML::Node>) fail(node, key, typeDescription<T>());
     try {
       return node.as<T>();
@@ -102,7 +122,8 @@ class Section {
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& message) const;
   /// Throws InputError for `key`, at the line of its value when given, else at the section's line.
   [[noreturn]] void failHere(const std::string& key, const std::string& message) const;
-  /// Rejects every key that was never asked for (typos, keys of another version).
+  /// Rejects every key that was never asked for (typos, keys of another version) and every key that is no
+  /// plain scalar (a YAML complex key "? [a, b]" or "? {a: 1}"), the latter at the key's line and column.
   void finish() const;
 
   /// "path.key" (just the path for an empty key).

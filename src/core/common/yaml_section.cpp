@@ -3,20 +3,51 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 namespace rfgo::yaml {
 
+namespace {
+
+/// 1-based line and column of a yaml-cpp mark; {0, 0} for a null mark (yaml-cpp's -1).
+std::pair<std::size_t, std::size_t> lineAndColumn(const YAML::Mark& mark) {
+  if (mark.line < 0) return {0, 0};
+  return {static_cast<std::size_t>(mark.line + 1), mark.column >= 0 ? static_cast<std::size_t>(mark.column + 1) : 0};
+}
+
+/// What a node is, in the words of an error message ("a sequence").
+std::string kindOf(const YAML::Node& node) {
+  if (node.IsSequence()) return "a sequence";
+  if (node.IsMap()) return "a map";
+  if (node.IsNull()) return "null";
+  return "a scalar";
+}
+
+}  // namespace
+
 std::size_t lineOf(const YAML::Node& node) {
   if (!node.IsDefined()) return 0;
-  const int line = node.Mark().line;
-  return line >= 0 ? static_cast<std::size_t>(line + 1) : 0;
+  return lineAndColumn(node.Mark()).first;
+}
+
+std::size_t columnOf(const YAML::Node& node) {
+  if (!node.IsDefined()) return 0;
+  return lineAndColumn(node.Mark()).second;
+}
+
+InputIssue issueFromYamlException(const YAML::Exception& error, const std::string& source, const std::string& field,
+                                  const std::string& message) {
+  InputIssue issue{source, 0, field, message + error.msg};
+  std::tie(issue.line, issue.column) = lineAndColumn(error.mark);
+  return issue;
 }
 
 YAML::Node parseText(const std::string& text, const std::string& source) {
   try {
     return YAML::Load(text);
-  } catch (const YAML::ParserException& error) {
-    throw InputError({source, static_cast<std::size_t>(error.mark.line + 1), "", error.msg});
+  } catch (const YAML::Exception& error) {  // a ParserException, or any other yaml-cpp exception
+    throw InputError(issueFromYamlException(error, source, "", ""));
   }
 }
 
@@ -90,8 +121,14 @@ void Section::failHere(const std::string& key, const std::string& message) const
 void Section::finish() const {
   if (!present_) return;
   for (const auto& entry : node_) {
-    const std::string key = entry.first.as<std::string>();
-    if (!seen_.count(key)) fail(entry.first, key, "unknown key");
+    const YAML::Node& key_node = entry.first;
+    if (key_node.IsSequence() || key_node.IsMap()) {  // a complex key ("? - a"): no name to look up
+      InputIssue issue{source_, lineOf(key_node), path_, "a key must be a plain scalar, got " + kindOf(key_node)};
+      issue.column = columnOf(key_node);
+      throw InputError(issue);
+    }
+    const std::string key = key_node.IsNull() ? "null" : key_node.Scalar();  // "~:" and "null:" are null keys
+    if (!seen_.count(key)) fail(key_node, key, "unknown key");
   }
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 
@@ -114,6 +115,77 @@ TEST(OptionsSchema, ErrorsNameFileLineAndDottedKey) {
   expectError("inner:\n  inner_m: 1\n  outer_m: 2\n", 3, "inner.outer_m", "unknown key");
   expectError("inner: 5\n", 1, "inner", "map");
   expectError("\n\ncolour: red\n", 3, "colour", "unknown key");
+}
+
+/// The issue of the InputError that `body` throws (an empty issue, and a failure, when it throws none).
+InputIssue issueOf(const std::function<void()>& body) {
+  try {
+    body();
+  } catch (const InputError& error) {
+    return error.issue();
+  }
+  ADD_FAILURE() << "no InputError";
+  return {};
+}
+
+TEST(YamlSection, ComplexKeysAreInputErrorsAtTheirLineAndColumn) {
+  // Found by fuzzing: a sequence or a map used as a key ("? - turn: ...") made finish() let yaml-cpp's
+  // BadConversion escape, which the tools printed without file or key.
+  const InputIssue sequence_key = issueOf([] { read("gain: 0.5\n? - turn: {angle_deg: 90}\n: 3\n"); });
+  EXPECT_EQ(sequence_key.source, "toy.yaml");
+  EXPECT_EQ(sequence_key.line, 2u);
+  EXPECT_EQ(sequence_key.column, 3u);
+  EXPECT_EQ(sequence_key.field, "");
+  EXPECT_EQ(sequence_key.toString(), "toy.yaml:2:3: a key must be a plain scalar, got a sequence");
+  const InputIssue map_key = issueOf([] { read("inner:\n  inner_m: 1\n  ? {a: 1}\n  : 2\n"); });
+  EXPECT_EQ(map_key.toString(), "toy.yaml:3:5: inner: a key must be a plain scalar, got a map");
+  const InputIssue flow_key = issueOf([] { read("count: 2\ninner: {[a, b]: 1}\n"); });
+  EXPECT_EQ(flow_key.toString(), "toy.yaml:2:9: inner: a key must be a plain scalar, got a sequence");
+  // A null key is a scalar: an unknown key like any other.
+  EXPECT_EQ(issueOf([] { read("gain: 0.5\n~: 1\n"); }).toString(), "toy.yaml:2: null: unknown key");
+}
+
+TEST(YamlSection, NonScalarValuesWhereAScalarIsExpectedAreTypeErrors) {
+  EXPECT_EQ(issueOf([] { read("gain: [0.5]\n"); }).toString(), "toy.yaml:1: gain: not a number");
+  EXPECT_EQ(issueOf([] { read("count: {a: 1}\n"); }).toString(), "toy.yaml:1: count: not an integer");
+  EXPECT_EQ(issueOf([] { read("enabled:\n  - true\n"); }).toString(), "toy.yaml:2: enabled: not a boolean (true or false)");
+  EXPECT_EQ(issueOf([] { read("mode: [fast]\n"); }).toString(), "toy.yaml:1: mode: not a text value");
+  EXPECT_EQ(issueOf([] { read("inner:\n  inner_m: {b: 2}\n"); }).toString(), "toy.yaml:2: inner.inner_m: not a number");
+}
+
+TEST(YamlSection, GuardedTurnsEveryYamlCppExceptionIntoAnInputError) {
+  const YAML::Node root = YAML::Load("x: [1, 2]\ny: 3\n");
+  // YAML::BadConversion, at the node's line and column.
+  const InputIssue conversion = issueOf([&] { yaml::guarded("f.yaml", "x", [&] { return root["x"].as<int>(); }); });
+  EXPECT_EQ(conversion.toString(), "f.yaml:1:4: x: cannot be read: bad conversion");
+  // YAML::BadSubscript: a key looked up in a scalar.
+  const InputIssue subscript = issueOf([&] {
+    yaml::guarded("f.yaml", "y", [&] {
+      YAML::Node scalar = root["y"];
+      return scalar["z"].as<int>();
+    });
+  });
+  EXPECT_EQ(subscript.line, 2u);
+  EXPECT_EQ(subscript.column, 4u);
+  EXPECT_EQ(subscript.field, "y");
+  EXPECT_NE(subscript.message.find("operator[] call on a scalar"), std::string::npos) << subscript.toString();
+  // YAML::InvalidNode has no mark: the file and the field only.
+  const InputIssue invalid = issueOf([&] { yaml::guarded("f.yaml", "absent", [&] { return root["absent"].as<int>(); }); });
+  EXPECT_EQ(invalid.line, 0u);
+  EXPECT_EQ(invalid.toString().rfind("f.yaml: absent: cannot be read: invalid node", 0), 0u) << invalid.toString();
+  // What does not throw is passed through.
+  EXPECT_EQ(yaml::guarded("f.yaml", "y", [&] { return root["y"].as<int>(); }), 3);
+}
+
+TEST(YamlSection, SyntaxErrorsNameTheLineAndColumn) {
+  const InputIssue syntax = issueOf([] { yaml::parseText("gain: 0.5\ncount: a: b\n", "toy.yaml"); });
+  EXPECT_EQ(syntax.source, "toy.yaml");
+  EXPECT_EQ(syntax.line, 2u);
+  EXPECT_GT(syntax.column, 0u);
+  EXPECT_EQ(syntax.toString().rfind("toy.yaml:2:" + std::to_string(syntax.column) + ": ", 0), 0u) << syntax.toString();
+  const InputIssue alias = issueOf([] { yaml::parseText("gain: *missing\n", "toy.yaml"); });
+  EXPECT_EQ(alias.line, 1u);
+  EXPECT_NE(alias.message.find("anchor"), std::string::npos) << alias.toString();
 }
 
 }  // namespace
