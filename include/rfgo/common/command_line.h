@@ -51,12 +51,15 @@ void overrideOption(Options& options, const std::string& dotted_key, const std::
     root = YAML::Node(map);
   }
   try {
-    YamlOptionsReader reader(yaml::Section(root, flag, ""), std::filesystem::path("."));
-    visit(reader, options);
-    reader.finish();
-  } catch (const InputError& error) {  // the "line" of a flag's value is meaningless
+    yaml::guarded(flag, dotted_key, [&] {
+      YamlOptionsReader reader(yaml::Section(root, flag, ""), std::filesystem::path("."));
+      visit(reader, options);
+      reader.finish();
+    });
+  } catch (const InputError& error) {  // the "line" and "column" of a flag's value are meaningless
     InputIssue issue = error.issue();
     issue.line = 0;
+    issue.column = 0;
     if (issue.message.rfind("not ", 0) == 0) issue.message = "'" + text + "' is " + issue.message;  // "not a number"
     throw InputError(issue);
   }

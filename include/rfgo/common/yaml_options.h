@@ -69,8 +69,11 @@ class YamlOptionsReader {
   template <typename Body>
   void section(const std::string& key, const std::string& /*comment*/, Body body) {
     YamlOptionsReader child(section_.child(key), base_directory_);
-    body(child);
-    child.finish();
+    // A yaml-cpp exception escaping the body (an input shape no reader call foresaw) names this section.
+    yaml::guarded(section_.source(), section_.qualified(key), [&] {
+      body(child);
+      child.finish();
+    });
   }
   void check(bool ok, const std::string& key, const std::string& message) {
     if (!ok) section_.failHere(key, message);

@@ -8,24 +8,31 @@
 
 namespace rfgo::estimator {
 
+namespace {
+
+/// The options of a parsed document; every yaml-cpp exception is an InputError naming `source`.
+EstimatorOptions readEstimatorOptions(const YAML::Node& root, const std::string& source,
+                                      const std::filesystem::path& base_directory) {
+  return yaml::guarded(source, "", [&] {
+    EstimatorOptions options;
+    schema::YamlOptionsReader reader(yaml::Section(root, source, ""), base_directory);
+    visit(reader, options);
+    reader.finish();
+    return options;
+  });
+}
+
+}  // namespace
+
 EstimatorOptions parseEstimatorOptions(const std::string& yaml_text, const std::string& source_name,
                                        const std::string& base_directory) {
-  const YAML::Node root = yaml::parseText(yaml_text, source_name);
-  EstimatorOptions options;
-  schema::YamlOptionsReader reader(yaml::Section(root, source_name, ""), base_directory);
-  visit(reader, options);
-  reader.finish();
-  return options;
+  return readEstimatorOptions(yaml::parseText(yaml_text, source_name), source_name, base_directory);
 }
 
 EstimatorOptions loadEstimatorOptions(const std::string& path) {
   const YAML::Node root = yaml::loadFile(path, "configuration file");
-  EstimatorOptions options;
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  schema::YamlOptionsReader reader(yaml::Section(root, path, ""), base.empty() ? "." : base);
-  visit(reader, options);
-  reader.finish();
-  return options;
+  return readEstimatorOptions(root, path, base.empty() ? "." : base);
 }
 
 std::string estimatorOptionsToYaml(const EstimatorOptions& options, bool with_comments) {

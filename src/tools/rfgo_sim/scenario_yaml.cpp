@@ -141,9 +141,8 @@ YAML::Node requiredList(yaml::Section& section, const std::string& key) {
   return list;
 }
 
-}  // namespace
-
-sim::Scenario loadScenarioYaml(const std::string& path) {
+/// The scenario of the file `path` (see loadScenarioYaml).
+sim::Scenario readScenario(const std::string& path) {
   yaml::Section root(yaml::loadFile(path, "scenario file"), path, "");
   sim::Scenario scenario;
   scenario.name = std::filesystem::path(path).stem().string();
@@ -238,6 +237,13 @@ sim::Scenario loadScenarioYaml(const std::string& path) {
   optional(root, "ground_truth_rate_hz", &scenario.ground_truth_rate_hz, kRateHz);
   root.finish();
   return scenario;
+}
+
+}  // namespace
+
+sim::Scenario loadScenarioYaml(const std::string& path) {
+  // Every yaml-cpp exception that the reading does not turn into a named error is still one about `path`.
+  return yaml::guarded(path, "", [&] { return readScenario(path); });
 }
 
 }  // namespace rfgo::sim_tool

@@ -106,6 +106,7 @@ TEST_F(ToolBadInput, ReplayImuFilesOptionsAndFlags) {
   }
   writeText(d / "alpha.yaml", "robust:\n  pseudorange:\n    alpha: 100\n");
   writeText(d / "mask.yaml", "gnss:\n  elevation_mask_deg: 95\n");
+  writeText(d / "complex_key.yaml", "robust:\n  ? - pseudorange\n  : {alpha: 1}\n");
   const std::string replay = "rfgo_replay --quiet --obs " + obs.string() + " --nav " + nav.string() + " --end 408665 -o " +
                              (d / "out").string();
   const std::string good = replay + " --imu " + (d / "good.csv").string();
@@ -121,6 +122,8 @@ TEST_F(ToolBadInput, ReplayImuFilesOptionsAndFlags) {
        {"alpha.yaml:3: robust.pseudorange.alpha: must be <= 2 or -.inf, got 100"}},
       {"mask 95 in YAML", good + " --config " + (d / "mask.yaml").string(), 1,
        {"mask.yaml:2: gnss.elevation_mask_deg: must be [0, 90], got 95"}},
+      {"complex key in YAML", good + " --config " + (d / "complex_key.yaml").string(), 1,
+       {"complex_key.yaml:2:5: robust: a key must be a plain scalar, got a sequence"}},
       {"--window -5", good + " --window -5", 2, {"--window: window_size: must be [2, 500], got -5"}},
       {"--window 5.5", good + " --window 5.5", 2, {"--window: window_size: '5.5' is not an integer"}},
       {"--alpha 100", good + " --alpha 100", 2, {"--alpha: robust.pseudorange.alpha: must be <= 2 or -.inf, got 100"}},
@@ -136,6 +139,27 @@ TEST_F(ToolBadInput, ReplayImuFilesOptionsAndFlags) {
   EXPECT_EQ(clean.exit_status, 0) << clean.error_output;
   EXPECT_EQ(clean.error_output.find("warning"), std::string::npos) << clean.error_output;
   EXPECT_NE(clean.error_output.find("3000 IMU samples read (0 rows skipped)"), std::string::npos) << clean.error_output;
+}
+
+TEST_F(ToolBadInput, ConfigComplexKeysAndNonScalarValues) {
+  const fs::path& d = directory_;
+  writeText(d / "complex_key.yaml", "robust:\n  ? - pseudorange\n  : {alpha: 1}\n");
+  writeText(d / "root_complex_key.yaml", "window_size: 20\n? {window_size: 10}\n: 1\n");
+  writeText(d / "list_value.yaml", "solver:\n  linear_solver: [dense_schur]\n");
+  writeText(d / "noise.yaml", "gyro_noise_density: 1e-3\ngyro_random_walk: 1e-5\naccel_noise_density: 1e-2\n"
+                             "accel_random_walk: 1e-4\n? [rate_hz]\n: 100\n");
+  writeText(d / "with_noise.yaml", "imu:\n  noise_file: noise.yaml\n");
+  const std::string config = "rfgo_config --config " + d.string() + "/";
+  runTable({
+      {"complex key in a section", config + "complex_key.yaml", 1,
+       {"rfgo_config: " + (d / "complex_key.yaml").string() + ":2:5: robust: a key must be a plain scalar, got a sequence"}},
+      {"complex key at the top", config + "root_complex_key.yaml", 1,
+       {"root_complex_key.yaml:2:3: a key must be a plain scalar, got a map"}},
+      {"list where one value is expected", config + "list_value.yaml", 1,
+       {"list_value.yaml:2: solver.linear_solver: not a text value"}},
+      {"complex key in the IMU noise file", config + "with_noise.yaml", 1,
+       {"noise.yaml:5:3: a key must be a plain scalar, got a sequence"}},
+  });
 }
 
 TEST_F(ToolBadInput, SppMaskFlagsAndTruncatedEpoch) {
@@ -175,6 +199,12 @@ TEST_F(ToolBadInput, SimScenarioKeysAndValues) {
   writeText(d / "mask.yaml", std::regex_replace(scenario, std::regex("elevation_mask_deg: 5"), "elevation_mask_deg: 95"));
   writeText(d / "seed.yaml", std::regex_replace(scenario, std::regex("seed: 1\n"), "seed: -3\n"));
   writeText(d / "noise_dir.yaml", std::regex_replace(scenario, std::regex("noise_yaml: imu_noise_mems.yaml"), "noise_yaml: ."));
+  // The fuzz finding: a sequence as a key in a mapping (here the first route segment, and the top level).
+  ASSERT_NE(scenario.find("    - stop: 30 "), std::string::npos);
+  writeText(d / "segment_complex_key.yaml",
+            std::regex_replace(scenario, std::regex("    - stop: 30 [^\n]*\n"), "    - stop: 30\n      ? - turn: {angle_deg: 90}\n      : 3\n"));
+  writeText(d / "complex_key.yaml", std::regex_replace(scenario, std::regex("seed: 1\n"), "seed: 1\n? - turn: {angle_deg: 90}\n: 3\n"));
+  writeText(d / "list_name.yaml", std::regex_replace(scenario, std::regex("name: open_sky\n"), "name: [open_sky]\n"));
   const std::string sim = "rfgo_sim --output-dir " + (d / "out").string() + " --scenario ";
   runTable({
       {"5000 km/h", sim + (d / "speed.yaml").string(), 1,
@@ -183,6 +213,11 @@ TEST_F(ToolBadInput, SimScenarioKeysAndValues) {
       {"mask 95", sim + (d / "mask.yaml").string(), 1, {"mask.yaml:", "gnss.errors.elevation_mask_deg: must be [0, 90], got 95"}},
       {"negative seed", sim + (d / "seed.yaml").string(), 1, {"seed.yaml:4: seed: must be [0, 4294967295], got -3"}},
       {"noise file is a directory", sim + (d / "noise_dir.yaml").string(), 1, {"imu.noise_yaml: not a readable file"}},
+      {"complex key in a segment", sim + (d / "segment_complex_key.yaml").string(), 1,
+       {"segment_complex_key.yaml:17:9: route.segments[0]: a key must be a plain scalar, got a sequence"}},
+      {"complex key at the top", sim + (d / "complex_key.yaml").string(), 1,
+       {"complex_key.yaml:5:3: a key must be a plain scalar, got a sequence"}},
+      {"list as the name", sim + (d / "list_name.yaml").string(), 1, {"list_name.yaml:3: name: not a text value"}},
       {"--seed 1x", sim + (d / "speed.yaml").string() + " --seed 1x", 2, {"--seed: '1x' is not an integer"}},
   });
 }

@@ -324,6 +324,40 @@ TEST(ConfigLoader, BadValuesNameTheLineAndTheKey) {
   EXPECT_THROW(loadEstimatorOptions("/nonexistent/rfgo.yaml"), InputError);
 }
 
+TEST(ConfigLoader, ComplexKeysAreInputErrorsWithLineColumnAndSection) {
+  // A sequence or map as a key (found by fuzzing: yaml-cpp's "bad conversion" escaped, without file or key).
+  const auto expectComplexKey = [](const std::string& yaml, std::size_t line, std::size_t column, const std::string& field,
+                                   const std::string& kind) {
+    try {
+      parseEstimatorOptions(yaml, "test.yaml");
+      ADD_FAILURE() << "no error for:\n" << yaml;
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.issue().source, "test.yaml");
+      EXPECT_EQ(error.issue().line, line) << error.what();
+      EXPECT_EQ(error.issue().column, column) << error.what();
+      EXPECT_EQ(error.issue().field, field) << error.what();
+      EXPECT_EQ(error.issue().message, "a key must be a plain scalar, got " + kind) << error.what();
+    }
+  };
+  expectComplexKey("robust:\n  ? - pseudorange\n  : {alpha: 1}\n", 2, 5, "robust", "a sequence");
+  expectComplexKey("window_size: 20\n? {window_size: 10}\n: 1\n", 2, 3, "", "a map");
+  expectComplexKey("gnss:\n  variance: {[cn0_std_m]: 1}\n", 2, 14, "gnss.variance", "a sequence");
+  expectComplexKey("gnss:\n  signal_priority: {G: [1C], ? [R]: [1C]}\n", 2, 32, "gnss.signal_priority", "a sequence");
+  EXPECT_EQ(std::string(InputError({"test.yaml", 2, "robust", "a key must be a plain scalar, got a sequence", 5}).what()),
+            "test.yaml:2:5: robust: a key must be a plain scalar, got a sequence");
+}
+
+TEST(ConfigLoader, NonScalarValuesWhereOneValueIsExpectedAreTypeErrors) {
+  expectError("window_size: [20]\n", 1, "window_size", "not an integer");
+  expectError("use_doppler: {a: 1}\n", 1, "use_doppler", "not a boolean");
+  expectError("solver:\n  linear_solver: [dense_schur]\n", 2, "solver.linear_solver", "not a text value");
+  expectError("robust:\n  pseudorange: {alpha: {a: 1}}\n", 2, "robust.pseudorange.alpha", "not a number");
+  expectError("gnss:\n  constellations: [[GPS]]\n", 2, "gnss.constellations", "not a text value");
+  expectError("gnss:\n  fallback_gps_klobuchar: {alpha: [1, 2, [3], 4]}\n", 2, "gnss.fallback_gps_klobuchar.alpha",
+              "not a number");
+  expectError("imu:\n  noise_file: {path: noise.yaml}\n", 2, "imu.noise_file", "not a text value");
+}
+
 TEST(ConfigLoader, NoiseFileIsStrictAndRelativeToTheConfiguration) {
   const fs::path directory = fs::temp_directory_path() / ("rfgo_config_test_" + std::to_string(::getpid()));
   fs::create_directories(directory / "sub");
@@ -349,6 +383,8 @@ TEST(ConfigLoader, NoiseFileIsStrictAndRelativeToTheConfiguration) {
   expectNoiseError(densities + "accel_random_walk: 5e-4\nacc_n: 1\n", 5, "acc_n");  // unknown key
   expectNoiseError(densities, 1, "accel_random_walk");                              // missing key
   expectNoiseError(densities + "accel_random_walk: 0\n", 4, "accel_random_walk");    // out of range
+  expectNoiseError(densities + "accel_random_walk: 5e-4\n? [acc_n]\n: 1\n", 5, "");   // complex key
+  expectNoiseError(densities + "accel_random_walk: [5e-4]\n", 4, "accel_random_walk"); // not one value
   fs::remove_all(directory);
 }
 

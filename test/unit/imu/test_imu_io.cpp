@@ -92,6 +92,27 @@ TEST(ImuNoiseYaml, MissingKeyIsNamed) {
   std::filesystem::remove(path);
 }
 
+TEST(ImuNoiseYaml, ComplexKeyAndNonScalarValueAreNamed) {
+  const auto path = temporaryFile("noise.yaml");
+  const std::string densities = "gyro_noise_density: 0.01\ngyro_random_walk: 1e-4\naccel_noise_density: 0.1\n";
+  const auto issueFor = [&](const std::string& content) {
+    std::ofstream(path) << content;
+    try {
+      loadImuNoiseYaml(path.string());
+    } catch (const InputError& error) {
+      return error.issue();
+    }
+    ADD_FAILURE() << "no error for:\n" << content;
+    return InputIssue{};
+  };
+  // A sequence as a key (yaml-cpp's "bad conversion" escaped before).
+  const InputIssue complex_key = issueFor(densities + "accel_random_walk: 1e-4\n? - rate_hz\n: 100\n");
+  EXPECT_EQ(complex_key.toString(), path.string() + ":5:3: a key must be a plain scalar, got a sequence");
+  const InputIssue sequence_value = issueFor(densities + "accel_random_walk: [1e-4, 2e-4]\n");
+  EXPECT_EQ(sequence_value.toString(), path.string() + ":4: accel_random_walk: not a number");
+  std::filesystem::remove(path);
+}
+
 TEST(ImuCsv, ReadsTheRealWalkLog) {
   RFGO_REQUIRE_SHARED_DATA(path, "walk_20250828_boulder/imu.csv");
   InputReport report;
