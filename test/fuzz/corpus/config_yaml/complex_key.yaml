@@ -1,0 +1,4 @@
+window_size: 20
+robust:
+  ? - pseudorange
+  : {alpha: 1}
