@@ -14,6 +14,7 @@ from sensor_msgs.msg import Imu
 counts = {"imu": 0, "odometry_imu": 0, "odometry": 0, "status": 0, "running": 0}
 first_last = {}
 latencies = []
+solves = []  # solve + covariance of the processed epochs [s]
 diagnostics = {}
 
 
@@ -41,6 +42,7 @@ def on_status(message):
     counts["running"] += message.state == FusionStatus.STATE_RUNNING
     if message.latency_s == message.latency_s:  # not NaN
         latencies.append(message.latency_s)
+        solves.append(message.solve_time_s + message.covariance_time_s)
 
 
 def on_diagnostics(message):
@@ -76,6 +78,12 @@ def main():
     print("epoch-to-odometry latency over %d epochs: median %.1f ms, p99 %.1f ms, max %.1f ms" %
           (len(latencies), 1e3 * quantile(latencies, 0.5), 1e3 * quantile(latencies, 0.99),
            1e3 * max(latencies) if latencies else float("nan")))
+    print("solve + covariance over the same epochs: median %.1f ms, p99 %.1f ms; latency p99 / solve p99 = %.2f" %
+          (1e3 * quantile(solves, 0.5), 1e3 * quantile(solves, 0.99),
+           quantile(latencies, 0.99) / max(quantile(solves, 0.99), 1e-9)))
+    waits = [latency - solve for latency, solve in zip(latencies, solves)]
+    print("latency less the solve (waiting for the IMU to pass the epoch, queueing): median %.1f ms, p99 %.1f ms" %
+          (1e3 * quantile(waits, 0.5), 1e3 * quantile(waits, 0.99)))
     for key in ["/imu accepted", "/imu issues", "IMU dropped: queue full", "IMU dropped: out of order",
                 "IMU dropped: duplicate stamp", "IMU dropped: isolated time jump", "IMU rejected by the estimator",
                 "IMU queue high water", "IMU rate [Hz]", "odometry/imu outputs", "odometry/imu thinned (CPU budget)",

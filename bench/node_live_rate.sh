@@ -8,8 +8,9 @@ set -euo pipefail
 export PATH=/usr/bin:$PATH
 here=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-150}
-set +u; source "$here/.build/devel/setup.bash"; set -u
-tools="$here/.build/devel/lib/rfgo"
+build="${RFGO_BUILD_DIR:-$here/.build}"
+set +u; source "$build/devel/setup.bash"; set -u
+tools="$build/devel/lib/rfgo"
 work=$(mktemp -d /tmp/rfgo_live_rate.XXXXXX)
 trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
 sed -e 's/^  rate_hz: 100$/  rate_hz: 400/' -e 's/^  rate_hz: 1$/  rate_hz: 10/' \

@@ -1,5 +1,7 @@
 #include "rfgo/ros/message_conversion.h"
 
+#include "rfgo/estimator/imu_prediction.h"
+
 #include "rfgo/gnss/ephemeris_validation.h"
 
 #include <cmath>
@@ -404,8 +406,7 @@ rfgo::FusionStatus toFusionStatusMessage(const estimator::EpochSolution& solutio
   message.covariance_valid = solution.covariance_valid;
   message.imu_time_offset_s = solution.imu_time_offset_s;
   message.imu_time_offset_estimated = solution.imu_time_offset_estimated;
-  message.imu_only = solution.status_reason == estimator::StatusReason::kPredicted ||
-                     solution.status_reason == estimator::StatusReason::kPredictedThroughOutage;
+  message.imu_only = solution.valid && estimator::isPrediction(solution);
   message.latency_s = std::numeric_limits<double>::quiet_NaN();
   for (const estimator::SatelliteResidualReport& report : solution.residuals) {
     rfgo::SatelliteResidual residual;

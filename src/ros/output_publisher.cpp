@@ -6,16 +6,12 @@
 #include <cmath>
 
 #include "rfgo/FusionStatus.h"
+#include "rfgo/estimator/imu_prediction.h"
 #include "rfgo/ros/message_conversion.h"
 
 namespace rfgo::ros_adapter {
 
 namespace {
-
-bool isImuOnly(const estimator::EpochSolution& solution) {
-  return solution.status_reason == estimator::StatusReason::kPredicted ||
-         solution.status_reason == estimator::StatusReason::kPredictedThroughOutage;
-}
 
 Eigen::Isometry3d toIsometry(const geometry_msgs::Vector3& translation, const geometry_msgs::Quaternion& rotation) {
   Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
@@ -53,7 +49,18 @@ OutputPublisher::OutputPublisher(ros::NodeHandle& node, const NodeParameters& pa
   path_.header.frame_id = parameters_.world_frame;
 }
 
+std::optional<geodesy::Geodetic> OutputPublisher::datum() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return datum_.datum();
+}
+
+std::string OutputPublisher::tfMode() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return tf_mode_;
+}
+
 void OutputPublisher::reset() {
+  std::lock_guard<std::mutex> lock(mutex_);
   datum_.reset();
   path_.poses.clear();
   path_publisher_.publish(path_);
@@ -61,7 +68,7 @@ void OutputPublisher::reset() {
 }
 
 nav_msgs::Odometry OutputPublisher::toOdometry(const estimator::EpochSolution& solution, const std::string& child_frame) {
-  const MapState state = datum_.toMap(solution);
+  const app::MapState state = datum_.toMap(solution);
   nav_msgs::Odometry odometry;
   odometry.header.stamp = toRosTime(solution.time, leap_seconds_);
   odometry.header.frame_id = parameters_.world_frame;
@@ -77,14 +84,15 @@ nav_msgs::Odometry OutputPublisher::toOdometry(const estimator::EpochSolution& s
   odometry.twist.twist.linear.x = velocity_body.x();
   odometry.twist.twist.linear.y = velocity_body.y();
   odometry.twist.twist.linear.z = velocity_body.z();
-  const std::array<double, 36> pose_covariance = poseCovariance(state);
-  const std::array<double, 36> twist_covariance = twistCovariance(state);
+  const std::array<double, 36> pose_covariance = app::poseCovariance(state);
+  const std::array<double, 36> twist_covariance = app::twistCovariance(state);
   std::copy(pose_covariance.begin(), pose_covariance.end(), odometry.pose.covariance.begin());
   std::copy(twist_covariance.begin(), twist_covariance.end(), odometry.twist.covariance.begin());
   return odometry;
 }
 
 void OutputPublisher::publishEpoch(const estimator::EpochSolution& solution, const NodeStatusFigures& figures) {
+  std::lock_guard<std::mutex> lock(mutex_);
   rfgo::FusionStatus status = toFusionStatusMessage(solution, leap_seconds_, parameters_.world_frame);
   status.latency_s = figures.latency_s;
   status.imu_samples_dropped = figures.imu_samples_dropped;
@@ -95,13 +103,13 @@ void OutputPublisher::publishEpoch(const estimator::EpochSolution& solution, con
   sensor_msgs::NavSatFix fix;
   fix.header.stamp = toRosTime(solution.time, leap_seconds_);
   fix.header.frame_id = parameters_.base_link_frame;
-  const bool fused_fix = solution.state == estimator::EstimatorState::kRunning && !solution.gnss_only && !isImuOnly(solution);
+  const bool fused_fix = solution.state == estimator::EstimatorState::kRunning && !solution.gnss_only && !estimator::isPrediction(solution);
   fix.status.status = fused_fix ? sensor_msgs::NavSatStatus::STATUS_FIX : sensor_msgs::NavSatStatus::STATUS_NO_FIX;
   fix.status.service = sensor_msgs::NavSatStatus::SERVICE_GPS;
   fix.latitude = geodesy::radToDeg(solution.position_geodetic.latitude_rad);
   fix.longitude = geodesy::radToDeg(solution.position_geodetic.longitude_rad);
   fix.altitude = solution.position_geodetic.height_m;
-  const FixCovariance covariance = fixCovariance(solution);
+  const app::FixCovariance covariance = app::fixCovariance(solution);
   std::copy(covariance.covariance.begin(), covariance.covariance.end(), fix.position_covariance.begin());
   fix.position_covariance_type = covariance.type;
   fix_publisher_.publish(fix);
@@ -115,6 +123,7 @@ void OutputPublisher::publishEpoch(const estimator::EpochSolution& solution, con
 
 void OutputPublisher::publishImuRate(const estimator::EpochSolution& prediction) {
   if (!prediction.valid || prediction.gnss_only) return;
+  std::lock_guard<std::mutex> lock(mutex_);
   const nav_msgs::Odometry odometry = toOdometry(prediction, parameters_.base_link_frame);
   imu_odometry_publisher_.publish(odometry);
   if (options_.tf_at_imu_rate) publishTf(odometry);

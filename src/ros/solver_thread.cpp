@@ -14,14 +14,6 @@ double wallNow() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-/// Outputs of predict() (the sequencer's gap outputs), as opposed to processed epochs.
-bool isPrediction(const estimator::EpochSolution& solution) {
-  using estimator::StatusReason;
-  return solution.status_reason == StatusReason::kPredicted || solution.status_reason == StatusReason::kPredictedThroughOutage ||
-         solution.status_reason == StatusReason::kNoStateToPropagate ||
-         solution.status_reason == StatusReason::kNoImuForPrediction;
-}
-
 }  // namespace
 
 SolverThread::SolverThread(const estimator::EstimatorOptions& options, EpochCallback on_epoch,
@@ -30,6 +22,8 @@ SolverThread::SolverThread(const estimator::EstimatorOptions& options, EpochCall
       on_epoch_(std::move(on_epoch)),
       on_imu_rate_(std::move(on_imu_rate)),
       on_reset_(std::move(on_reset)),
+      predictor_(options),
+      imu_output_budget_(options.node.imu_output_budget_samples_per_s),
       sequencer_(options),
       thread_([this] { run(); }) {}
 
@@ -58,8 +52,27 @@ bool SolverThread::push(Input input, std::size_t* queued, std::size_t capacity, 
 }
 
 bool SolverThread::pushImu(const imu::ImuSample& sample, double arrival_wall_s) {
-  return push(ImuInput{sample, arrival_wall_s}, &queued_imu_, static_cast<std::size_t>(options_.node.imu_queue_size),
-              &statistics_.imu_queue_drops);
+  const bool queued = push(ImuInput{sample, arrival_wall_s}, &queued_imu_,
+                           static_cast<std::size_t>(options_.node.imu_queue_size), &statistics_.imu_queue_drops);
+  publishImuRate(sample, arrival_wall_s);
+  return queued;
+}
+
+void SolverThread::publishImuRate(const imu::ImuSample& sample, double arrival_wall_s) {
+  const std::optional<estimator::EpochSolution> prediction = predictor_.addSample(sample);
+  std::lock_guard<std::mutex> lock(imu_output_mutex_);
+  ++samples_since_imu_output_;
+  if (!prediction || !prediction->valid || !on_imu_rate_) return;
+  if (samples_since_imu_output_ < static_cast<std::size_t>(options_.node.imu_output_decimation)) return;
+  // One output integrates one IMU interval: the bucket bounds the outputs (and their CPU) per second.
+  if (!imu_output_budget_.spend(wallNow(), 1.0)) {
+    ++imu_outputs_thinned_;
+    return;
+  }
+  samples_since_imu_output_ = 0;
+  on_imu_rate_(*prediction);
+  ++imu_outputs_;
+  imu_latency_.add(wallNow() - arrival_wall_s);
 }
 
 bool SolverThread::pushEpoch(const gnss::ObservationEpoch& epoch, double arrival_wall_s) {
@@ -140,28 +153,16 @@ void SolverThread::handle(ImuInput& input) {
   if (verdict == estimator::ImuVerdict::kResynchronizedBackward) {
     ++resets_;
     arrivals_.clear();
-    have_solution_ = have_keyframe_time_ = false;
-    previous_imu_stamp_s_ = -1e300;
+    have_solution_ = keyframe_changed_ = false;
+    imu_rate_.reset();
+    predictor_.reset();
     if (on_reset_) on_reset_("IMU time jumped back (a looping bag?): sequencer and estimator reset, outputs restart");
+  } else if (verdict == estimator::ImuVerdict::kResynchronizedForward) {
+    predictor_.reset();  // the predictor held the new stream back as a jump: it starts over on it
   }
   if (!estimator::imuVerdictForwarded(verdict)) return;
-  const double spacing_s = input.sample.time_s - previous_imu_stamp_s_;
-  if (spacing_s > 0.0 && spacing_s < 0.5) {
-    imu_rate_hz_ = imu_rate_hz_ <= 0.0 ? 1.0 / spacing_s : 0.98 * imu_rate_hz_ + 0.02 / spacing_s;
-    // The usual rate follows with a 60 s time constant (stamp time) while the rate is within a factor 2 of
-    // it: a flood or a thinning stands out; a rate changed for 60 s becomes the usual one.
-    const bool usual = imu_usual_rate_hz_ > 0.0 && imu_rate_hz_ < 2.0 * imu_usual_rate_hz_ &&
-                       imu_rate_hz_ > 0.5 * imu_usual_rate_hz_;
-    if (imu_usual_rate_hz_ <= 0.0 || (!usual && input.sample.time_s - imu_rate_changed_s_ > 60.0)) {
-      imu_usual_rate_hz_ = imu_rate_hz_;
-    } else if (usual) {
-      imu_usual_rate_hz_ += (imu_rate_hz_ - imu_usual_rate_hz_) * std::min(1.0, spacing_s / 60.0);
-    }
-    if (usual || imu_usual_rate_hz_ == imu_rate_hz_) imu_rate_changed_s_ = input.sample.time_s;
-  }
-  previous_imu_stamp_s_ = input.sample.time_s;
-  releaseReady();  // an epoch this sample completes is solved first: the IMU-rate output starts from it
-  publishImuRate(input.arrival_wall_s);
+  imu_rate_.addSampleTime(input.sample.time_s);
+  releaseReady();  // an epoch this sample completes is solved at once
 }
 
 void SolverThread::handle(EpochInput& input) {
@@ -175,14 +176,11 @@ void SolverThread::handle(EpochInput& input) {
 void SolverThread::releaseReady() {
   for (const estimator::EpochSolution& solution : sequencer_.release(wallNow())) {
     double latency_s = std::numeric_limits<double>::quiet_NaN();
-    if (!isPrediction(solution)) {
+    if (!estimator::isPrediction(solution)) {
       last_solution_ = solution;
       last_solution_.residuals.clear();
       have_solution_ = true;
-      if (solution.valid && !solution.gnss_only) {
-        keyframe_time_ = solution.time;
-        have_keyframe_time_ = true;
-      }
+      keyframe_changed_ = true;
       while (!arrivals_.empty() && arrivals_.front().first < solution.time) arrivals_.pop_front();
       if (!arrivals_.empty() && arrivals_.front().first == solution.time) {
         latency_s = wallNow() - arrivals_.front().second;  // the solve done; publishing takes microseconds
@@ -192,44 +190,27 @@ void SolverThread::releaseReady() {
     }
     on_epoch_(solution, latency_s);
   }
+  handOverSnapshot();
 }
 
-void SolverThread::publishImuRate(double arrival_wall_s) {
-  ++samples_since_imu_output_;
-  if (!on_imu_rate_ || !have_keyframe_time_) return;
-  const double time_s = sequencer_.newestForwardedImuTime();
-  const double span_s = time_s - keyframe_time_.gpsSeconds();
-  if (!(span_s > 0.0) || span_s > options_.health.maximum_outage_s) return;  // beyond the bridging limit: none
-  if (samples_since_imu_output_ < static_cast<std::size_t>(options_.node.imu_output_decimation)) return;
-  // predict() integrates span * rate samples: a token bucket on the wall clock keeps the samples integrated
-  // per second within the budget (long GNSS outages, accelerated playback); the outputs are thinned.
-  const double budget = options_.node.imu_output_budget_samples_per_s;
-  const double now_s = wallNow();
-  budget_tokens_ = std::min(budget, budget_tokens_ + (now_s - budget_refill_wall_s_) * budget);
-  budget_refill_wall_s_ = now_s;
-  const double cost = span_s * std::max(imu_rate_hz_, 1.0);
-  if (budget_tokens_ < cost) {
-    ++imu_outputs_thinned_;
-    return;
+void SolverThread::handOverSnapshot() {
+  if (!keyframe_changed_) return;
+  keyframe_changed_ = false;
+  const std::optional<estimator::PredictionSnapshot> snapshot = sequencer_.estimator().predictionSnapshot();
+  if (snapshot) {
+    predictor_.setSnapshot(*snapshot, sequencer_.nominalInterval());
+  } else {
+    predictor_.clearSnapshot();  // not tracking (aligning, re-initializing): no IMU-rate output
   }
-  budget_tokens_ -= cost;
-  samples_since_imu_output_ = 0;
-  const double interval_s = sequencer_.nominalInterval();
-  const double outage_after_s = std::max(3.0 * interval_s, 0.5);
-  const estimator::EpochSolution prediction =
-      sequencer_.estimator().predict(gnss::GnssTime::fromGpsSeconds(time_s), outage_after_s);
-  if (!prediction.valid) return;
-  on_imu_rate_(prediction);
-  ++imu_outputs_;
-  imu_latency_.add(wallNow() - arrival_wall_s);
 }
 
 void SolverThread::resetNow(const std::string& why) {
   sequencer_.reset();
   ++resets_;
   arrivals_.clear();
-  have_solution_ = have_keyframe_time_ = false;
-  previous_imu_stamp_s_ = -1e300;
+  have_solution_ = keyframe_changed_ = false;
+  imu_rate_.reset();
+  predictor_.reset();
   if (on_reset_) on_reset_(why);
 }
 
@@ -251,13 +232,14 @@ void SolverThread::updateStatistics() {
   s.imu_jumps_forward = sequencer_.imuJumpsForward();
   s.imu_jumps_backward = sequencer_.imuJumpsBackward();
   s.imu_rejected_by_estimator = sequencer_.estimator().rejectedImuSamples();
-  s.imu_outputs = imu_outputs_;
-  s.imu_outputs_thinned = imu_outputs_thinned_;
   s.resets = resets_;
-  s.imu_rate_hz = imu_rate_hz_;
-  s.imu_usual_rate_hz = imu_usual_rate_hz_;
+  s.imu_rate_hz = imu_rate_.rateHz();
+  s.imu_usual_rate_hz = imu_rate_.usualRateHz();
   s.first_epoch_wall_s = first_epoch_wall_s_;
   s.epoch_latency = epoch_latency_.summary();
+  std::lock_guard<std::mutex> imu_lock(imu_output_mutex_);
+  s.imu_outputs = imu_outputs_;
+  s.imu_outputs_thinned = imu_outputs_thinned_;
   s.imu_output_latency = imu_latency_.summary();
 }
 

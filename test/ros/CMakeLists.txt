@@ -17,7 +17,6 @@ function(rfgo_add_ros_gtest test_name source)
 endfunction()
 rfgo_add_ros_gtest(test_ros_message_conversion test_message_conversion.cpp)  # message <-> core conversions
 rfgo_add_ros_gtest(test_ros_dataset_bag test_dataset_bag.cpp)                # dataset -> rosbag, read back
-rfgo_add_ros_gtest(test_ros_pose_conversion test_pose_conversion.cpp)        # map frame, datum, message covariances
 
 # rfgo_node on a simulated drive: the test node publishes the dataset, checks odometry and fix.
 add_rostest_gtest(test_ros_node_simulated_drive node_simulated_drive.test test_node_simulated_drive.cpp)

@@ -20,6 +20,7 @@
 
 #include "rfgo/estimator/epoch_solution.h"
 #include "rfgo/estimator/estimator_options.h"
+#include "rfgo/estimator/imu_prediction.h"
 #include "rfgo/estimator/initial_alignment.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/observation.h"
@@ -52,11 +53,14 @@ class SlidingWindowEstimator {
   /// Processes one GNSS epoch.
   EpochSolution processEpoch(const gnss::ObservationEpoch& epoch);
 
-  /// The state at `time` propagated with the IMU from the newest keyframe, without adding a keyframe:
-  /// for output between GNSS epochs (high-rate odometry) and through GNSS outages. The solution is
-  /// marked DEGRADED with an "IMU-only" reason when `time` is more than `outage_after_s` past the newest
-  /// keyframe; it is invalid before alignment or without IMU data up to `time`.
-  EpochSolution predict(const gnss::GnssTime& time, double outage_after_s = 1.5) const;
+  /// The state at `time` propagated with the IMU from the newest keyframe, without adding a keyframe, with
+  /// its covariance propagated from the keyframe's: for output between GNSS epochs and through GNSS outages
+  /// (imu_prediction.h). DEGRADED ("through an outage") when `epoch_missing` (the epoch at `time` is known to
+  /// be missing) or when `time` is more than max(1.5 `nominal_interval_s`, 0.5 s) past the newest keyframe;
+  /// invalid before alignment or without IMU data up to `time`.
+  EpochSolution predict(const gnss::GnssTime& time, double nominal_interval_s, bool epoch_missing = false) const;
+  /// The newest keyframe as an IMU-rate predictor needs it (imu_rate_predictor.h); empty while not tracking.
+  std::optional<PredictionSnapshot> predictionSnapshot() const;
 
   EstimatorState state() const;
   const EstimatorOptions& options() const;

@@ -100,6 +100,10 @@ class Preintegration {
   /// further samples are rejected. Throws std::invalid_argument if end_time_s is not after the start or
   /// lies before already integrated samples, std::logic_error if there was no sample at all.
   void finish(double end_time_s);
+  /// Streaming without a keyframe end (an IMU-rate predictor): integrates the newest sample now instead of
+  /// holding it for finish()'s interpolation, so that the deltas reach the newest sample's time. The result
+  /// equals finish(newest sample time) while further samples can still be added.
+  void integrateNewest();
   bool finished() const { return finished_; }
 
   /// Re-integrates the stored samples at a new linearisation bias (and resets the bias Jacobians).

@@ -1,12 +1,13 @@
 #pragma once
 /// @file output_publisher.h
-/// rfgo_node's outputs, all published from the solver thread:
+/// rfgo_node's outputs, from the solver thread (epoch rate) and from the IMU callback's thread (odometry/imu;
+/// one mutex serializes them, both share the datum and the TF stamps):
 ///   odometry (nav_msgs/Odometry, epoch rate: processed epochs and IMU-only outputs across GNSS gaps),
-///   odometry/imu (nav_msgs/Odometry, IMU rate or node.imu_output_decimation, from predict()),
+///   odometry/imu (nav_msgs/Odometry, IMU rate or node.imu_output_decimation, estimator/imu_rate_predictor.h),
 ///   path (nav_msgs/Path, bounded), fix (sensor_msgs/NavSatFix), fusion_status (rfgo/FusionStatus), TF.
 /// Poses are in world_frame (map_frame: ENU at the datum); twists in base_link_frame. Covariances are the
 /// estimator's marginal covariance when it is valid, else the position standard deviations with a large
-/// variance (pose_conversion.h: kUnknownVariance) for what is not known.
+/// variance (app/map_frame_output.h: kUnknownVariance) for what is not known.
 /// NavSatFix.status is STATUS_FIX only for a fused epoch in RUNNING; NO_FIX while waiting, aligning
 /// (single-point position), re-initializing, and for IMU-only outputs (GNSS gaps, DEGRADED).
 
@@ -16,13 +17,14 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <mutex>
 #include <string>
 
 #include "rfgo/estimator/epoch_solution.h"
 #include "rfgo/estimator/estimator_options.h"
 #include "rfgo/gnss/gnss_time.h"
 #include "rfgo/ros/node_parameters.h"
-#include "rfgo/ros/pose_conversion.h"
+#include "rfgo/app/map_frame_output.h"
 
 namespace rfgo::ros_adapter {
 
@@ -39,14 +41,14 @@ class OutputPublisher {
 
   /// An epoch-rate output (processed epoch or IMU-only gap output).
   void publishEpoch(const estimator::EpochSolution& solution, const NodeStatusFigures& figures);
-  /// An IMU-rate output from predict().
+  /// An IMU-rate output (estimator::ImuRatePredictor).
   void publishImuRate(const estimator::EpochSolution& prediction);
   /// Starts the path over and forgets an adopted datum (after a reset).
   void reset();
   /// The datum in use (for diagnostics); empty before the first solution when not configured.
-  std::optional<geodesy::Geodetic> datum() const { return datum_.datum(); }
+  std::optional<geodesy::Geodetic> datum() const;
   /// What the last TF published: "map -> base_link", "map -> odom", ...
-  std::string tfMode() const { return tf_mode_; }
+  std::string tfMode() const;
 
  private:
   nav_msgs::Odometry toOdometry(const estimator::EpochSolution& solution, const std::string& child_frame);
@@ -57,7 +59,8 @@ class OutputPublisher {
   const estimator::NodeOptions options_;
   const tf2_ros::Buffer& tf_buffer_;
   gnss::LeapSecondTable leap_seconds_;
-  MapDatum datum_;
+  mutable std::mutex mutex_;   ///< every member below
+  app::MapDatum datum_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Publisher odometry_publisher_, imu_odometry_publisher_, path_publisher_, fix_publisher_, status_publisher_;
   nav_msgs::Path path_;

@@ -2,14 +2,14 @@
 /// @file solver_thread.h
 /// rfgo_node's solver thread around the one core scheduler (estimator::EpochSequencer, the same as the
 /// offline replay's). The ROS callbacks only convert, validate and push into bounded queues here; this
-/// thread feeds the sequencer in arrival order, runs the solves, computes the IMU-rate outputs with the
-/// estimator's predict() from the newest optimized state, and hands every output to the callbacks (on this
-/// thread). Every drop is counted (statistics()); the latency from an epoch's arrival at the node to its
-/// output is measured.
+/// thread feeds the sequencer in arrival order, runs the solves and hands the epoch-rate outputs to their
+/// callback (on this thread). Every drop is counted (statistics()); the latency from an epoch's arrival at
+/// the node to its output is measured.
 ///
-/// The IMU-rate output is computed here, not in the IMU callback, because predict() reads the window that
-/// a solve modifies: while a solve runs, IMU samples wait in the queue (none is dropped unless the queue is
-/// full) and their outputs follow the solve (the measured IMU-output latency includes it).
+/// The IMU-rate output does not wait for a solve: pushImu() also gives the sample to the core's
+/// estimator::ImuRatePredictor, which propagates a snapshot of the newest solved keyframe (handed over by
+/// this thread after each solve) and calls the IMU-rate callback on the pushing thread. Its CPU is bounded
+/// by a token bucket (node.imu_output_budget_samples_per_s) and it is decimated by node.imu_output_decimation.
 
 #include <array>
 #include <condition_variable>
@@ -22,7 +22,10 @@
 #include <variant>
 #include <vector>
 
+#include "rfgo/common/token_bucket.h"
 #include "rfgo/estimator/epoch_sequencer.h"
+#include "rfgo/estimator/imu_rate_predictor.h"
+#include "rfgo/imu/imu_rate_monitor.h"
 #include "rfgo/ros/latency_statistics.h"
 
 namespace rfgo::ros_adapter {
@@ -54,6 +57,7 @@ class SolverThread {
  public:
   /// An epoch-rate output (processed epoch or IMU-only gap output); latency_s is NaN for gap outputs.
   using EpochCallback = std::function<void(const estimator::EpochSolution&, double latency_s)>;
+  /// An IMU-rate output; called on the thread that pushed the IMU sample.
   using ImuRateCallback = std::function<void(const estimator::EpochSolution&)>;
   /// The sequencer was reset (service call or time jumped back); `why` for the log.
   using ResetCallback = std::function<void(const std::string& why)>;
@@ -64,7 +68,8 @@ class SolverThread {
   SolverThread(const SolverThread&) = delete;
   SolverThread& operator=(const SolverThread&) = delete;
 
-  /// Queue one input (any thread); false when its queue is full: dropped and counted.
+  /// Queue one input (any thread); false when its queue is full: dropped and counted. An IMU sample also
+  /// gives its IMU-rate output (when there is one) before pushImu() returns.
   bool pushImu(const imu::ImuSample& sample, double arrival_wall_s);
   bool pushEpoch(const gnss::ObservationEpoch& epoch, double arrival_wall_s);
   bool pushEphemeris(const gnss::KeplerEphemeris& ephemeris);
@@ -85,7 +90,10 @@ class SolverThread {
   void handle(ImuInput& input);
   void handle(EpochInput& input);
   void releaseReady();
-  void publishImuRate(double arrival_wall_s);
+  /// After epochs were processed: the newest keyframe to the IMU-rate predictor.
+  void handOverSnapshot();
+  /// The IMU-rate output of one sample (pushing thread).
+  void publishImuRate(const imu::ImuSample& sample, double arrival_wall_s);
   void resetNow(const std::string& why);
   void updateStatistics();
 
@@ -103,19 +111,23 @@ class SolverThread {
   std::vector<std::string> reset_requests_;
   SolverStatistics statistics_;  ///< drop counts written by the pushers, the rest copied from the thread
 
+  // The IMU-rate path (pushing thread and solver thread; the predictor locks itself).
+  estimator::ImuRatePredictor predictor_;
+  mutable std::mutex imu_output_mutex_;     ///< guards the members below up to the solver-thread ones
+  TokenBucket imu_output_budget_;           ///< IMU samples integrated per second
+  LatencyWindow imu_latency_;
+  std::size_t samples_since_imu_output_ = 0, imu_outputs_ = 0, imu_outputs_thinned_ = 0;
+
   // Solver thread only.
   estimator::EpochSequencer sequencer_;
   std::deque<std::pair<gnss::GnssTime, double>> arrivals_;  ///< accepted epochs: time, arrival wall time
-  LatencyWindow epoch_latency_, imu_latency_;
+  LatencyWindow epoch_latency_;
   estimator::EpochSolution last_solution_;
   bool have_solution_ = false;
-  bool have_keyframe_time_ = false;
-  gnss::GnssTime keyframe_time_;            ///< newest processed (fused) epoch: predict() starts there
-  double previous_imu_stamp_s_ = -1e300, imu_rate_hz_ = 0.0, imu_usual_rate_hz_ = 0.0;
-  double imu_rate_changed_s_ = 0.0;  ///< IMU stamp since which the rate is off its usual value [s]
-  std::size_t samples_since_imu_output_ = 0, imu_outputs_ = 0, imu_outputs_thinned_ = 0, resets_ = 0;
+  bool keyframe_changed_ = false;           ///< a processed epoch moved the window since the last hand-over
+  imu::ImuRateMonitor imu_rate_;
+  std::size_t resets_ = 0;
   std::array<std::size_t, estimator::kImuVerdictCount> imu_verdict_counts_{};  ///< addImu() results by verdict
-  double budget_tokens_ = 0.0, budget_refill_wall_s_ = 0.0;  ///< IMU-rate output CPU budget (samples)
   double first_epoch_wall_s_ = -1.0;
 
   std::thread thread_;  ///< last: started after everything above

@@ -1,5 +1,7 @@
 #include "rfgo/app/benchmark_report.h"
 
+#include "rfgo/estimator/imu_prediction.h"
+
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -102,7 +104,7 @@ void writeSatellitesCsv(std::ostream& stream, const std::vector<MethodEvaluation
   char line[256];
   for (const MethodEvaluation& e : evaluations) {
     for (const estimator::EpochSolution& s : e.run.solutions) {
-      if (s.status_reason == estimator::StatusReason::kPredicted || s.status_reason == estimator::StatusReason::kPredictedThroughOutage) continue;
+      if (estimator::isPrediction(s)) continue;
       std::snprintf(line, sizeof(line), "%s,%.3f,%d,%d,%d,%.4f\n", e.run.method.name.c_str(), s.time.gpsTimeOfWeek(),
                     s.satellites_received, s.satellites_used, s.satellites_downweighted, s.robust_alpha);
       stream << line;

@@ -12,6 +12,7 @@
 
 #include "rfgo/estimator/clock_factors.h"
 #include "rfgo/estimator/doppler_factor.h"
+#include "rfgo/estimator/imu_prediction.h"
 #include "rfgo/estimator/keyframe.h"
 #include "rfgo/estimator/marginalization.h"
 #include "rfgo/estimator/measurement_gate.h"
@@ -273,22 +274,10 @@ estimator::EpochSolution nodeSolution(const Node& node, const BatchContext& batc
   const estimator::EstimatorOptions& options = batch.options;
   estimator::EpochSolution solution;
   solution.time = node.time;
-  solution.valid = true;
   solution.state = estimator::EstimatorState::kRunning;
   solution.status_reason = estimator::StatusReason::kTracking;
   solution.state_reason = "batch";
-  solution.position_enu_m = Eigen::Map<const Eigen::Vector3d>(node.blocks.position_enu_m);
-  solution.velocity_enu_m_per_s = Eigen::Map<const Eigen::Vector3d>(node.blocks.velocity_enu_m_per_s);
-  solution.orientation_body_to_enu = Eigen::Map<const Eigen::Quaterniond>(node.blocks.orientation_xyzw).normalized();
-  solution.accelerometer_bias_m_per_s2 = Eigen::Map<const Eigen::Vector3d>(node.blocks.imu_biases);
-  solution.gyro_bias_rad_per_s = Eigen::Map<const Eigen::Vector3d>(node.blocks.imu_biases + 3);
-  for (int s = 0; s < gnss::kConstellationCount; ++s) {
-    solution.receiver_clock_bias_m[s] = node.observes[s] ? node.blocks.clock_bias_m[s] : std::numeric_limits<double>::quiet_NaN();
-  }
-  solution.receiver_clock_drift_m_per_s = node.blocks.clock_drift_m_per_s[0];
-  solution.position_ecef_m = batch.frame->enuToEcef(solution.position_enu_m + solution.orientation_body_to_enu * options.antenna_lever_arm_body_m);
-  solution.position_geodetic = geodesy::ecefToGeodetic(solution.position_ecef_m);
-  solution.enu_origin = batch.frame->originGeodetic();
+  estimator::fillStateOfKeyframe(node.blocks, *batch.frame, options.antenna_lever_arm_body_m, node.observes, &solution);
   solution.satellites_received = node.satellites_received;
   solution.satellites_used = static_cast<int>(node.pseudoranges.size());
   for (std::size_t i = 0; i < node.pseudoranges.size(); ++i) {

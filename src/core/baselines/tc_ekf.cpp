@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "rfgo/estimator/imu_prediction.h"
 #include "rfgo/estimator/keyframe_prediction.h"
 #include "rfgo/gnss/spp.h"
 #include "rfgo/imu/preintegration.h"
@@ -249,21 +250,8 @@ void TightlyCoupledEkf::initializeFrom(const estimator::AlignmentResult& aligned
 }
 
 void TightlyCoupledEkf::fillSolution(estimator::EpochSolution* solution) const {
-  solution->valid = true;
   solution->gnss_only = false;
-  solution->position_enu_m = Eigen::Map<const Eigen::Vector3d>(state_.position_enu_m);
-  solution->velocity_enu_m_per_s = Eigen::Map<const Eigen::Vector3d>(state_.velocity_enu_m_per_s);
-  solution->orientation_body_to_enu = Eigen::Map<const Eigen::Quaterniond>(state_.orientation_xyzw).normalized();
-  solution->accelerometer_bias_m_per_s2 = Eigen::Map<const Eigen::Vector3d>(state_.imu_biases);
-  solution->gyro_bias_rad_per_s = Eigen::Map<const Eigen::Vector3d>(state_.imu_biases + 3);
-  for (int s = 0; s < gnss::kConstellationCount; ++s) {
-    solution->receiver_clock_bias_m[s] = clock_seen_[s] ? state_.clock_bias_m[s] : std::numeric_limits<double>::quiet_NaN();
-  }
-  solution->receiver_clock_drift_m_per_s = state_.clock_drift_m_per_s[0];
-  const Eigen::Vector3d antenna_enu = solution->position_enu_m + solution->orientation_body_to_enu * options_.antenna_lever_arm_body_m;
-  solution->position_ecef_m = frame_->enuToEcef(antenna_enu);
-  solution->position_geodetic = geodesy::ecefToGeodetic(solution->position_ecef_m);
-  solution->enu_origin = frame_->originGeodetic();
+  estimator::fillStateOfKeyframe(state_, *frame_, options_.antenna_lever_arm_body_m, clock_seen_, solution);
   for (int i = 0; i < 3; ++i) solution->position_std_enu_m(i) = std::sqrt(covariance_(kPosition + i, kPosition + i));
   // [p, v, orientation error as an ENU rotation vector] = T * error state (δθ_enu = R δθ_body).
   Eigen::Matrix<double, 9, kEkfErrorStateSize> selection = Eigen::Matrix<double, 9, kEkfErrorStateSize>::Zero();

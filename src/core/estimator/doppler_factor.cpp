@@ -4,15 +4,12 @@
 
 #include "rfgo/estimator/receiver_geometry.h"
 #include "rfgo/gnss/observation_model.h"
+#include "rfgo/imu/so3.h"
 
 namespace rfgo::estimator {
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
+using imu::skew;
 
 }  // namespace
 

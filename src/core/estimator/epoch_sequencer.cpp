@@ -242,7 +242,7 @@ void EpochSequencer::process(std::vector<EpochSolution>* outputs) {
 }
 
 void EpochSequencer::predictAt(const gnss::GnssTime& time, std::vector<EpochSolution>* outputs) {
-  outputs->push_back(estimator_->predict(time, 0.5 * nominalInterval()));
+  outputs->push_back(estimator_->predict(time, nominalInterval(), true));  // a gap: the epoch at `time` is missing
   ++predictions_;
   last_output_time_ = time;
 }

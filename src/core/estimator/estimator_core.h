@@ -6,6 +6,7 @@
 
 #include "rfgo/estimator/epoch_solution.h"
 #include "rfgo/estimator/estimator_options.h"
+#include "rfgo/estimator/imu_prediction.h"
 #include "rfgo/estimator/initial_alignment.h"
 #include "rfgo/estimator/marginalization.h"
 #include "rfgo/gnss/ephemeris_store.h"
@@ -28,7 +29,10 @@ class EstimatorCore {
   const gnss::EphemerisStore& ephemeridesView() const { return ephemerides_; }
   void addImuSample(const imu::ImuSample& sensor_sample);
   EpochSolution processEpoch(const gnss::ObservationEpoch& epoch);
-  EpochSolution predictAt(const gnss::GnssTime& time, double outage_after_s) const;
+  /// The state at `time` propagated from the newest keyframe (imu_prediction.h: one propagator, one outage rule).
+  EpochSolution predictAt(const gnss::GnssTime& time, double nominal_interval_s, bool epoch_missing) const;
+  /// The newest keyframe for a predictor; empty while not tracking.
+  std::optional<PredictionSnapshot> predictionSnapshot() const;
   EstimatorState state() const { return status_.state(); }
   const EstimatorOptions& options() const { return options_; }
   std::size_t rejectedImuSamples() const { return imu_buffer_.rejectedSamples(); }

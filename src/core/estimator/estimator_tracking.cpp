@@ -164,35 +164,44 @@ void EstimatorCore::reportTrackedEpoch(EpochSolution* solution) {
   }
 }
 
-EpochSolution EstimatorCore::predictAt(const gnss::GnssTime& time, double outage_after_s) const {
+EpochSolution EstimatorCore::predictAt(const gnss::GnssTime& time, double nominal_interval_s, bool epoch_missing) const {
   EpochSolution solution;
   solution.time = time;
-  if (window_.empty() || !status_.tracking()) {
+  const std::optional<PredictionSnapshot> snapshot = predictionSnapshot();
+  if (!snapshot) {
     describeSolution(status_.state(), StatusReason::kNoStateToPropagate, status_.describe(), &solution);
     return solution;
   }
-  const Keyframe& newest = *window_.back();
-  const double start_s = newest.time.gpsSeconds(), end_s = time.gpsSeconds();
+  const double start_s = snapshot->time.gpsSeconds(), end_s = time.gpsSeconds();
   const std::vector<imu::ImuSample> samples = imu_buffer_.between(start_s, end_s);
   if (!(end_s > start_s) || samples.size() < 2 || samples.back().time_s < end_s - options_.health.maximum_imu_gap_s) {
     describeSolution(status_.state(), StatusReason::kNoImuForPrediction, "", &solution);
     return solution;
   }
   const auto preintegration = imu::preintegrateBuffer(samples, start_s, end_s, options_.preintegration, options_.imu_noise,
-                                                      imu::ImuBias::fromBlock(newest.blocks.imu_biases));
-  Keyframe predicted;
-  predicted.time = time;
-  predicted.blocks = predictKeyframe(newest.blocks, *preintegration, gravity_enu_);
-  fillSolution(predicted, &solution);
-  solution.window_keyframes = static_cast<int>(window_.size());
-  solution.window_span_s = end_s - window_.front()->time.gpsSeconds();
-  if (end_s - start_s > outage_after_s) {
-    describeSolution(EstimatorState::kDegraded, StatusReason::kPredictedThroughOutage,
-                     "for " + std::to_string(end_s - start_s) + " s", &solution);
-  } else {
-    describeSolution(status_.state(), StatusReason::kPredicted, "", &solution);
-  }
-  return solution;
+                                                      imu::ImuBias::fromBlock(snapshot->blocks.imu_biases));
+  return predictFromSnapshot(*snapshot, *preintegration, time, nominal_interval_s, epoch_missing);
+}
+
+std::optional<PredictionSnapshot> EstimatorCore::predictionSnapshot() const {
+  if (window_.empty() || !status_.tracking()) return std::nullopt;
+  const Keyframe& newest = *window_.back();
+  PredictionSnapshot snapshot;
+  snapshot.time = newest.time;
+  snapshot.blocks = newest.blocks;
+  snapshot.enu_origin = frame_->originGeodetic();
+  snapshot.gravity_enu = gravity_enu_;
+  snapshot.antenna_lever_arm_body_m = options_.antenna_lever_arm_body_m;
+  snapshot.clock_estimated = computeClockActivity(window_, prior_.get(), reference_clock_).active.back();
+  snapshot.covariance_valid = newest_covariance_valid_;
+  snapshot.covariance = newest_covariance_;
+  snapshot.state = status_.state();
+  snapshot.window_keyframes = static_cast<int>(window_.size());
+  snapshot.window_start = window_.front()->time;
+  snapshot.imu_time_offset_estimated = options_.time_offset_estimation.enabled;
+  snapshot.imu_time_offset_s =
+      options_.imu_time_offset_s + (options_.time_offset_estimation.enabled ? time_offset_correction_s_[0] : 0.0);
+  return snapshot;
 }
 
 void EstimatorCore::attachMeasurements(const std::vector<gnss::PreparedMeasurement>& prepared,
@@ -297,23 +306,8 @@ void EstimatorCore::reinitialize(StatusReason reason, const std::string& detail)
 }
 
 void EstimatorCore::fillSolution(const Keyframe& keyframe, EpochSolution* solution) const {
-  solution->valid = true;
-  solution->position_enu_m = Eigen::Map<const Eigen::Vector3d>(keyframe.blocks.position_enu_m);
-  solution->velocity_enu_m_per_s = Eigen::Map<const Eigen::Vector3d>(keyframe.blocks.velocity_enu_m_per_s);
-  solution->orientation_body_to_enu = Eigen::Map<const Eigen::Quaterniond>(keyframe.blocks.orientation_xyzw).normalized();
-  solution->accelerometer_bias_m_per_s2 = Eigen::Map<const Eigen::Vector3d>(keyframe.blocks.imu_biases);
-  solution->gyro_bias_rad_per_s = Eigen::Map<const Eigen::Vector3d>(keyframe.blocks.imu_biases + 3);
   const ClockActivity activity = computeClockActivity(window_, prior_.get(), reference_clock_);
-  for (int s = 0; s < gnss::kConstellationCount; ++s) {
-    solution->receiver_clock_bias_m[s] =
-        activity.active.back()[s] ? keyframe.blocks.clock_bias_m[s] : std::numeric_limits<double>::quiet_NaN();
-  }
-  solution->receiver_clock_drift_m_per_s = keyframe.blocks.clock_drift_m_per_s[0];
-  const Eigen::Vector3d antenna_enu =
-      solution->position_enu_m + solution->orientation_body_to_enu * options_.antenna_lever_arm_body_m;
-  solution->position_ecef_m = frame_->enuToEcef(antenna_enu);
-  solution->position_geodetic = geodesy::ecefToGeodetic(solution->position_ecef_m);
-  solution->enu_origin = frame_->originGeodetic();
+  fillStateOfKeyframe(keyframe.blocks, *frame_, options_.antenna_lever_arm_body_m, activity.active.back(), solution);
   solution->window_keyframes = static_cast<int>(window_.size());
   solution->window_span_s = window_.back()->time - window_.front()->time;
   solution->imu_time_offset_estimated = options_.time_offset_estimation.enabled;

@@ -32,9 +32,11 @@ void SlidingWindowEstimator::setIonosphere(const gnss::IonosphereCoefficients& c
 }
 void SlidingWindowEstimator::addImuSample(const imu::ImuSample& sensor_sample) { core_->addImuSample(sensor_sample); }
 EpochSolution SlidingWindowEstimator::processEpoch(const gnss::ObservationEpoch& epoch) { return core_->processEpoch(epoch); }
-EpochSolution SlidingWindowEstimator::predict(const gnss::GnssTime& time, double outage_after_s) const {
-  return core_->predictAt(time, outage_after_s);
+EpochSolution SlidingWindowEstimator::predict(const gnss::GnssTime& time, double nominal_interval_s,
+                                              bool epoch_missing) const {
+  return core_->predictAt(time, nominal_interval_s, epoch_missing);
 }
+std::optional<PredictionSnapshot> SlidingWindowEstimator::predictionSnapshot() const { return core_->predictionSnapshot(); }
 EstimatorState SlidingWindowEstimator::state() const { return core_->state(); }
 const EstimatorOptions& SlidingWindowEstimator::options() const { return core_->options(); }
 std::size_t SlidingWindowEstimator::rejectedImuSamples() const { return core_->rejectedImuSamples(); }

@@ -163,6 +163,14 @@ void Preintegration::propagate(const IntervalJacobians& jacobians, double dt) {
   bias_jacobian_.block<3, 6>(0, 0) = a * j_r + g.block<3, 6>(0, 0);
 }
 
+void Preintegration::integrateNewest() {
+  if (finished_ || !have_pending_) return;
+  integrateTo(pending_);
+  last_raw_ = pending_;
+  have_last_raw_ = true;
+  have_pending_ = false;
+}
+
 void Preintegration::finish(double end_time_s) {
   if (finished_) throw std::logic_error("Preintegration::finish called twice");
   if (!(end_time_s > start_time_s_)) {

@@ -1,13 +1,13 @@
-// The map-frame state and the message covariances of rfgo_node (pose_conversion.h): the datum moves the
+// The map-frame state and the message covariances of rfgo_node (map_frame_output.h): the datum moves the
 // position but not the point, the covariance blocks land where Odometry/NavSatFix expect them, and the
 // body-frame velocity covariance matches a finite-difference Jacobian of v_body = R^T v.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
-#include "rfgo/ros/pose_conversion.h"
+#include "rfgo/app/map_frame_output.h"
 
-namespace rfgo::ros_adapter {
+namespace rfgo::app {
 namespace {
 
 estimator::EpochSolution solutionAt(const geodesy::Geodetic& origin, const Eigen::Vector3d& position_enu) {
@@ -25,7 +25,7 @@ estimator::EpochSolution solutionAt(const geodesy::Geodetic& origin, const Eigen
 
 const geodesy::Geodetic kOrigin{geodesy::degToRad(22.3), geodesy::degToRad(114.17), 10.0};
 
-TEST(PoseConversion, WithoutDatumTheMapFrameIsTheEstimatorsFrame) {
+TEST(MapFrameOutput, WithoutDatumTheMapFrameIsTheEstimatorsFrame) {
   MapDatum datum;
   const estimator::EpochSolution solution = solutionAt(kOrigin, {100.0, -50.0, 2.0});
   const MapState state = datum.toMap(solution);
@@ -35,7 +35,7 @@ TEST(PoseConversion, WithoutDatumTheMapFrameIsTheEstimatorsFrame) {
   EXPECT_DOUBLE_EQ(datum.datum()->latitude_rad, kOrigin.latitude_rad);
 }
 
-TEST(PoseConversion, AConfiguredDatumExpressesTheSamePointInItsFrame) {
+TEST(MapFrameOutput, AConfiguredDatumExpressesTheSamePointInItsFrame) {
   MapDatum datum;
   const geodesy::Geodetic elsewhere{geodesy::degToRad(22.31), geodesy::degToRad(114.16), 0.0};
   datum.setDatum(elsewhere);
@@ -51,7 +51,7 @@ TEST(PoseConversion, AConfiguredDatumExpressesTheSamePointInItsFrame) {
   EXPECT_TRUE(datum.configured()) << "a configured datum survives a reset";
 }
 
-TEST(PoseConversion, CovarianceBlocksGoWhereTheMessagesExpectThem) {
+TEST(MapFrameOutput, CovarianceBlocksGoWhereTheMessagesExpectThem) {
   estimator::EpochSolution solution = solutionAt(kOrigin, {0.0, 0.0, 0.0});
   solution.covariance_valid = true;
   Eigen::Matrix<double, 9, 9> covariance = Eigen::Matrix<double, 9, 9>::Zero();
@@ -83,7 +83,7 @@ TEST(PoseConversion, CovarianceBlocksGoWhereTheMessagesExpectThem) {
   EXPECT_EQ(fixCovariance(solution).type, 0);  // UNKNOWN
 }
 
-TEST(PoseConversion, BodyVelocityCovarianceMatchesAFiniteDifferenceJacobian) {
+TEST(MapFrameOutput, BodyVelocityCovarianceMatchesAFiniteDifferenceJacobian) {
   estimator::EpochSolution solution = solutionAt(kOrigin, {0.0, 0.0, 0.0});
   solution.covariance_valid = true;
   Eigen::Matrix<double, 9, 9> covariance = Eigen::Matrix<double, 9, 9>::Identity() * 1e-6;
@@ -121,4 +121,4 @@ TEST(PoseConversion, BodyVelocityCovarianceMatchesAFiniteDifferenceJacobian) {
 }
 
 }  // namespace
-}  // namespace rfgo::ros_adapter
+}  // namespace rfgo::app

@@ -1,16 +1,14 @@
-#include "rfgo/ros/pose_conversion.h"
+#include "rfgo/app/map_frame_output.h"
 
 #include <cmath>
 
-namespace rfgo::ros_adapter {
+#include "rfgo/imu/so3.h"
+
+namespace rfgo::app {
 
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
+using imu::skew;
 
 template <int N>
 std::array<double, N * N> rowMajor(const Eigen::Matrix<double, N, N>& m) {
@@ -124,4 +122,4 @@ FixCovariance fixCovariance(const estimator::EpochSolution& solution) {
   return fix;
 }
 
-}  // namespace rfgo::ros_adapter
+}  // namespace rfgo::app

@@ -1,5 +1,5 @@
 #pragma once
-/// @file pose_conversion.h
+/// @file map_frame_output.h
 /// The estimator's state expressed in rfgo_node's map frame (ENU at the datum) and its covariance in the
 /// conventions of nav_msgs/Odometry and sensor_msgs/NavSatFix. ROS-free adapter code (Eigen only): the
 /// covariance itself is the estimator's (EpochSolution::covariance_position_velocity_orientation).
@@ -13,7 +13,7 @@
 #include "rfgo/common/geodesy.h"
 #include "rfgo/estimator/epoch_solution.h"
 
-namespace rfgo::ros_adapter {
+namespace rfgo::app {
 
 /// Variance put on a quantity rfgo does not estimate or has no covariance for (a large, honest "unknown").
 constexpr double kUnknownVariance = 1e6;
@@ -64,4 +64,4 @@ struct FixCovariance {
 };
 FixCovariance fixCovariance(const estimator::EpochSolution& solution);
 
-}  // namespace rfgo::ros_adapter
+}  // namespace rfgo::app
