@@ -27,7 +27,7 @@ target_compile_definitions(test_ros_node_simulated_drive PRIVATE RFGO_SOURCE_DIR
   RFGO_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}")
 add_dependencies(test_ros_node_simulated_drive rfgo_node rfgo_sim)
 
-# rfgo_node fed the simulated drive with each fault of issue 11 injected: warns, diagnoses, recovers.
+# rfgo_node fed the simulated drive with each fault of fault_schedule.h injected: warns, diagnoses, recovers.
 add_rostest_gtest(test_ros_node_faults node_faults.test test_node_faults.cpp)
 target_link_libraries(test_ros_node_faults rfgo_ros ${catkin_LIBRARIES})
 target_include_directories(test_ros_node_faults PRIVATE ${catkin_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/../unit)

@@ -1,6 +1,6 @@
 // A simulated dataset written as a rosbag: every IMU sample and epoch arrives, in time order, and the
 // messages convert back to the same observations and ephemerides; the navigation data come before the first
-// epoch and are repeated every 30 s of bag time on latched connections (issue 11: ephemerides sent once get lost).
+// epoch and are repeated every 30 s of bag time on latched connections (ephemerides sent once get lost).
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>

@@ -1,5 +1,5 @@
-// rostest: rfgo_node fed the simulated open-sky drive with faults injected one after the other (issue 11
-// item 7). For every fault it records what the node logged (/rosout WARN/ERROR from rfgo_node), the worst
+// rostest: rfgo_node fed the simulated open-sky drive with faults injected one after the other. For
+// every fault it records what the node logged (/rosout WARN/ERROR from rfgo_node), the worst
 // /diagnostics level and message in the fault's window, and the time from the fault's end to the first good
 // fix again (STATUS_FIX within 5 m of the truth); it checks that the node keeps running, warns naming the
 // topic, reports WARN/ERROR and recovers, and prints the fault table (docs/node.md).

@@ -1,4 +1,4 @@
-// Live path (issue 10): the walk's rover.ubx is streamed through a pseudo-terminal at recorded speed (by its
+// Live path: the walk's rover.ubx is streamed through a pseudo-terminal at recorded speed (by its
 // RXM-RAWX time tags, the IMU samples of imu.csv interleaved on the same clock) into rfgo_ublox_node, whose
 // epochs and ephemerides feed rfgo_node. The fixes rfgo_node publishes must equal the offline replay of the
 // same file (app::runReplay with ubx_path, i.e. `rfgo_replay --ubx`) within 0.05 m.

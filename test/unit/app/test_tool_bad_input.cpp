@@ -1,4 +1,4 @@
-// The bad-input table of the command-line tools (issue 13, item 3), run as a new user would: every case
+// The bad-input table of the command-line tools, run as a new user would: every case
 // gives its exit status and a message naming the file:line or the flag and the field. Errors exit non-zero;
 // where going on is right (one bad IMU row, one truncated observation epoch, one NaN row of an estimate),
 // the tool warns with a count and uses everything else.

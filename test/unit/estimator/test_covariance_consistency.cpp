@@ -1,4 +1,4 @@
-// Issue 11, item 2: the newest keyframe's marginal covariance from the window's information, checked for
+// The newest keyframe's marginal covariance from the window's information, checked for
 // consistency on the simulator: the normalized estimation error squared (NEES) of the 2D position, whose
 // expected value is 2 (two degrees of freedom), on open_sky (asserted within [0.5, 2] x 2) and urban_canyon
 // (reported: the robust loss down-weights the NLOS pseudoranges, and the covariance takes the weights at the

@@ -1,4 +1,4 @@
-// Issue 11, item 6: a bad satellite only ever excludes itself. The simulated open-sky drive with faults in the
+// A bad satellite only ever excludes itself. The simulated open-sky drive with faults in the
 // broadcast ephemerides: a NaN mean anomaly arriving while running, a valid-looking but wrong orbit arriving
 // while running, garbage ephemerides (sqrt(A) = 1e5, NaN M0) at start-up; and a solve that does not converge
 // is reported DEGRADED, never RUNNING.

@@ -109,7 +109,7 @@ TEST(RealData, BoulderWalkWithTheRealImu) {
   EXPECT_LT(metrics.horizontal.rmse_m, 0.74) << "the fusion must beat SPP on the same satellites and epochs (0.84 m; bound kept at the 0.74 m of before)";
 }
 
-// Issue 11, item 4: the online IMU-GNSS time offset on the walk, whose IMU time tags come from a logger without
+// The online IMU-GNSS time offset on the walk, whose IMU time tags come from a logger without
 // a time pulse. Reported (there is no truth for the offset); the estimate must stay inside its bound and the
 // walk must stay as accurate as without the estimation.
 // Started from no offset at all (not from the config's hand-fitted value), with every satellite of rover.ubx.
