@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rfgo/gnss/gnss_constants.h"
+#include "rfgo/ros/epoch_header.h"
 
 namespace rfgo::ros_adapter {
 namespace {
@@ -107,13 +108,12 @@ bool fromGnssCommMeasurement(const rfgo::GnssCommMeasurement& message, const std
     reject(report, topic, "meas", "no observation in the epoch");
     return false;
   }
-  if (!std::isfinite(message.meas.front().time.tow) || message.meas.front().time.tow < 0.0 ||
-      message.meas.front().time.tow >= 604800.0) {
-    reject(report, topic, "meas[0].time.tow", "not in [0, 604800)");
-    return false;
-  }
-  *epoch = gnss::ObservationEpoch();
-  epoch->time = fromGnssCommTime(message.meas.front().time);
+  EpochHeader header;  // gnss_comm epochs are in GPST, the time of the first observation
+  header.week = static_cast<int>(message.meas.front().time.week);
+  header.time_of_week_s = message.meas.front().time.tow;
+  header.time_of_week_field = "meas[0].time.tow";
+  header.quote_time_of_week = false;
+  if (!validateEpochHeader(header, topic, epoch, report)) return false;
   for (std::size_t i = 0; i < message.meas.size(); ++i) {
     const rfgo::GnssCommObservation& observation = message.meas[i];
     const std::string field = "meas[" + std::to_string(i) + "]";

@@ -1,6 +1,7 @@
 #include "rfgo/ros/message_conversion.h"
 
 #include "rfgo/gnss/ephemeris_validation.h"
+#include "rfgo/ros/epoch_header.h"
 
 #include <cmath>
 #include <limits>
@@ -46,21 +47,11 @@ gnss::GnssTime fromRosTime(const ros::Time& time, const gnss::LeapSecondTable& l
 
 bool toObservationEpoch(const rfgo::GnssEpoch& message, const std::string& topic, gnss::ObservationEpoch* epoch,
                         InputReport* report) {
-  if (message.time_system > rfgo::GnssEpoch::TIME_SYSTEM_UTC) {
-    report->add({topic, 0, "time_system", "unknown time system " + std::to_string(message.time_system)});
-    ++report->skipped_records;
+  const int leap_seconds = message.leap_seconds >= 0 ? message.leap_seconds : gnss::kCurrentGpsMinusUtcSeconds;
+  if (!validateEpochHeader({message.time_system, message.week, message.time_of_week_s, leap_seconds}, topic, epoch,
+                           report)) {
     return false;
   }
-  if (!std::isfinite(message.time_of_week_s) || message.time_of_week_s < 0.0 || message.time_of_week_s >= 604800.0) {
-    report->add({topic, 0, "time_of_week_s", "not in [0, 604800): " + std::to_string(message.time_of_week_s)});
-    ++report->skipped_records;
-    return false;
-  }
-  const auto system = static_cast<gnss::TimeSystem>(message.time_system);
-  const int leap = message.leap_seconds >= 0 ? message.leap_seconds : gnss::kCurrentGpsMinusUtcSeconds;
-  *epoch = gnss::ObservationEpoch();
-  epoch->time = gnss::GnssTime::fromSystemWeekSeconds(system, message.week, message.time_of_week_s, leap);
-  epoch->receiver_time_system = system;
   epoch->epoch_flag = message.epoch_flag;
   epoch->receiver_clock_offset_s = message.receiver_clock_offset_s;
   std::map<gnss::SatelliteId, std::size_t> index_of;

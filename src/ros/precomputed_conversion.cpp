@@ -5,6 +5,7 @@
 #include <map>
 
 #include "rfgo/GnssEpoch.h"
+#include "rfgo/ros/epoch_header.h"
 #include "rfgo/ros/message_conversion.h"
 
 namespace rfgo::ros_adapter {
@@ -20,21 +21,9 @@ Eigen::Vector3d toVector(const boost::array<double, 3>& values) { return {values
 
 bool toPrecomputedObservationEpoch(const rfgo::PrecomputedEpoch& message, const std::string& topic,
                                    gnss::ObservationEpoch* epoch, InputReport* report) {
-  if (message.time_system > rfgo::GnssEpoch::TIME_SYSTEM_UTC) {
-    report->add({topic, 0, "time_system", "unknown time system " + std::to_string(message.time_system)});
-    ++report->skipped_records;
+  if (!validateEpochHeader({message.time_system, message.week, message.time_of_week_s}, topic, epoch, report)) {
     return false;
   }
-  if (!std::isfinite(message.time_of_week_s) || message.time_of_week_s < 0.0 || message.time_of_week_s >= 604800.0) {
-    report->add({topic, 0, "time_of_week_s", "not in [0, 604800): " + std::to_string(message.time_of_week_s)});
-    ++report->skipped_records;
-    return false;
-  }
-  const auto system = static_cast<gnss::TimeSystem>(message.time_system);
-  *epoch = gnss::ObservationEpoch();
-  epoch->time = gnss::GnssTime::fromSystemWeekSeconds(system, message.week, message.time_of_week_s,
-                                                      gnss::kCurrentGpsMinusUtcSeconds);
-  epoch->receiver_time_system = system;
   std::map<gnss::SatelliteId, std::size_t> index_of;
   for (std::size_t i = 0; i < message.satellites.size(); ++i) {
     const rfgo::PrecomputedSatellite& given = message.satellites[i];

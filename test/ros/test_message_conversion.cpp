@@ -9,6 +9,7 @@
 #include "rfgo/gnss/satellite_orbit.h"
 #include "rfgo/ros/gnss_comm_conversion.h"
 #include "rfgo/ros/message_conversion.h"
+#include "rfgo/ros/precomputed_conversion.h"
 #include "test_support.h"
 
 namespace rfgo::ros_adapter {
@@ -103,6 +104,69 @@ TEST(MessageConversion, BadObservationsAreLeftOutAndNamed) {
   message.time_of_week_s = 700000.0;
   EXPECT_FALSE(toObservationEpoch(message, "/gnss/epoch", &epoch, &report));
   EXPECT_EQ(report.issues.back().field, "time_of_week_s");
+}
+
+TEST(MessageConversion, EpochTimeFieldsAreCheckedAlikeInTheThreeEpochMessages) {
+  // A BeiDou-time epoch: BDT week 695 is GPS week 695 + 1356, and BDT is GPST - 14 s.
+  rfgo::GnssEpoch raw;
+  raw.time_system = rfgo::GnssEpoch::TIME_SYSTEM_BEIDOU;
+  raw.week = 695;
+  raw.time_of_week_s = 86400.5;
+  rfgo::PrecomputedEpoch precomputed;
+  precomputed.time_system = raw.time_system;
+  precomputed.week = raw.week;
+  precomputed.time_of_week_s = raw.time_of_week_s;
+  const gnss::GnssTime expected = gnss::GnssTime::fromGpsWeekSeconds(695 + 1356, 86400.5 + 14.0);
+  gnss::ObservationEpoch epoch;
+  InputReport report;
+  ASSERT_TRUE(toObservationEpoch(raw, "/gnss/epoch", &epoch, &report));
+  EXPECT_NEAR(epoch.time - expected, 0.0, 1e-9);
+  EXPECT_EQ(epoch.receiver_time_system, gnss::TimeSystem::kBeidou);
+  ASSERT_TRUE(toPrecomputedObservationEpoch(precomputed, "/gnss/precomputed_epoch", &epoch, &report));
+  EXPECT_NEAR(epoch.time - expected, 0.0, 1e-9);
+  EXPECT_EQ(epoch.receiver_time_system, gnss::TimeSystem::kBeidou);
+  EXPECT_TRUE(report.issues.empty());
+
+  // Rejected epochs are reported with the same texts by both rfgo messages, and leave the epoch alone.
+  raw.time_system = precomputed.time_system = 9;
+  EXPECT_FALSE(toObservationEpoch(raw, "/gnss/epoch", &epoch, &report));
+  EXPECT_FALSE(toPrecomputedObservationEpoch(precomputed, "/gnss/precomputed_epoch", &epoch, &report));
+  raw.time_system = precomputed.time_system = rfgo::GnssEpoch::TIME_SYSTEM_GPS;
+  raw.time_of_week_s = precomputed.time_of_week_s = 700000.0;
+  EXPECT_FALSE(toObservationEpoch(raw, "/gnss/epoch", &epoch, &report));
+  EXPECT_FALSE(toPrecomputedObservationEpoch(precomputed, "/gnss/precomputed_epoch", &epoch, &report));
+  raw.time_of_week_s = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(toObservationEpoch(raw, "/gnss/epoch", &epoch, &report));
+  EXPECT_NEAR(epoch.time - expected, 0.0, 1e-9);
+  ASSERT_EQ(report.issues.size(), 5u);
+  EXPECT_EQ(report.skipped_records, 5u);
+  for (int i : {0, 1}) {
+    EXPECT_EQ(report.issues[i].field, "time_system");
+    EXPECT_EQ(report.issues[i].message, "unknown time system 9");
+  }
+  for (int i : {2, 3}) {
+    EXPECT_EQ(report.issues[i].field, "time_of_week_s");
+    EXPECT_EQ(report.issues[i].message, "not in [0, 604800): 700000.000000");
+  }
+  EXPECT_EQ(report.issues[1].source, "/gnss/precomputed_epoch");
+  EXPECT_EQ(report.issues[4].message, "not in [0, 604800): nan");
+
+  // gnss_comm epochs carry GPST in their first observation, whose bad time of week is named without its value.
+  rfgo::GnssCommMeasurement measurement;
+  EXPECT_FALSE(fromGnssCommMeasurement(measurement, "range_meas", &epoch, &report));
+  measurement.meas.resize(1);
+  measurement.meas[0].time.week = 2051;
+  measurement.meas[0].time.tow = -1.0;
+  EXPECT_FALSE(fromGnssCommMeasurement(measurement, "range_meas", &epoch, &report));
+  ASSERT_EQ(report.issues.size(), 7u);
+  EXPECT_EQ(report.issues[5].field, "meas");
+  EXPECT_EQ(report.issues[5].message, "no observation in the epoch");
+  EXPECT_EQ(report.issues[6].field, "meas[0].time.tow");
+  EXPECT_EQ(report.issues[6].message, "not in [0, 604800)");
+  measurement.meas[0].time.tow = 46701.0;
+  EXPECT_TRUE(fromGnssCommMeasurement(measurement, "range_meas", &epoch, &report));
+  EXPECT_NEAR(epoch.time - gnss::GnssTime::fromGpsWeekSeconds(2051, 46701.0), 0.0, 1e-9);
+  EXPECT_EQ(epoch.receiver_time_system, gnss::TimeSystem::kGps);
 }
 
 TEST(MessageConversion, RealEphemeridesRoundTripToTheSameOrbits) {
