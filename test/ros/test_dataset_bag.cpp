@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -22,12 +21,11 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(DatasetBag, SimulatedDriveReplaysCompletelyAndInOrder) {
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_bag_" + std::to_string(::getpid()));
-  const std::string command = test::toolPath("rfgo_sim").string() + " --scenario " + std::string(RFGO_SOURCE_DIR) +
-                              "/config/sim/tunnel_outage.yaml --output-dir " + directory.string() + " > /dev/null 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0);
-  const std::string obs = (directory / "tunnel_outage.obs").string(), nav = (directory / "tunnel_outage.nav").string();
-  const std::string imu = (directory / "imu.csv").string(), bag_path = (directory / "drive.bag").string();
+  const test::SimulatedDataset simulated = test::simulate("tunnel_outage");
+  ASSERT_TRUE(simulated.ok()) << simulated.describe();
+  const fs::path& directory = simulated.directory;
+  const std::string obs = simulated.observation_file.string(), nav = simulated.navigation_file.string();
+  const std::string imu = simulated.imu_file.string(), bag_path = (directory / "drive.bag").string();
   const DatasetBagSummary summary = writeDatasetBag(obs, {nav}, imu, bag_path);
   EXPECT_TRUE(summary.report.clean());
 
@@ -86,7 +84,7 @@ TEST(DatasetBag, SimulatedDriveReplaysCompletelyAndInOrder) {
   EXPECT_EQ(epoch_count, observations.epochs.size());
   EXPECT_EQ(kepler_before_first_epoch, navigation.data.kepler.size()) << "ephemerides come before the first epoch";
   EXPECT_EQ(kepler_count, summary.navigation_repeats * navigation.data.kepler.size());
-  fs::remove_all(directory);
+  test::removeSimulatedDataset(simulated);
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rosbag/view.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -44,14 +43,12 @@ gnss::GlonassEphemeris glonassEphemeris(const gnss::GnssTime& tb) {
   return e;
 }
 
-Dataset simulate(const fs::path& directory) {
-  const std::string command = test::toolPath("rfgo_sim").string() + " --scenario " + std::string(RFGO_SOURCE_DIR) +
-                              "/config/sim/static.yaml --output-dir " + directory.string() + " > /dev/null 2>&1";
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+/// The first 40 epochs of the simulated static receiver (config/sim/static.yaml) and its navigation data.
+Dataset readStaticDrive(const test::SimulatedDataset& simulated) {
   Dataset dataset;
-  dataset.epochs = gnss::readRinexObservationFile((directory / "static.obs").string()).epochs;
+  dataset.epochs = gnss::readRinexObservationFile(simulated.observation_file.string()).epochs;
   dataset.epochs.resize(std::min<std::size_t>(dataset.epochs.size(), 40));
-  dataset.navigation = gnss::readRinexNavigation((directory / "static.nav").string()).data;
+  dataset.navigation = gnss::readRinexNavigation(simulated.navigation_file.string()).data;
   dataset.navigation.glonass = {glonassEphemeris(dataset.epochs.front().time)};
   return dataset;
 }
@@ -109,15 +106,15 @@ void expectSameOrbit(const gnss::KeplerEphemeris& converted, const gnss::KeplerE
 class GnssCommAdapter : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = fs::temp_directory_path() / ("rfgo_gnss_comm_" + std::to_string(::getpid()));
-    fs::create_directories(directory_);
-    dataset_ = simulate(directory_);
+    simulated_ = test::simulate("static");
+    EXPECT_TRUE(simulated_.ok()) << simulated_.describe();
+    dataset_ = readStaticDrive(simulated_);
     ASSERT_FALSE(dataset_.epochs.empty());
-    bag_path_ = (directory_ / "gvins.bag").string();
+    bag_path_ = (simulated_.directory / "gvins.bag").string();
     writeGvinsBag(dataset_, bag_path_);
   }
-  void TearDown() override { fs::remove_all(directory_); }
-  fs::path directory_;
+  void TearDown() override { test::removeSimulatedDataset(simulated_); }
+  test::SimulatedDataset simulated_;
   Dataset dataset_;
   std::string bag_path_;
 };

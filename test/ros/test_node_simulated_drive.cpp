@@ -4,7 +4,6 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/NavSatFix.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -23,16 +22,14 @@ namespace fs = std::filesystem;
 using namespace rfgo;
 
 TEST(NodeSimulatedDrive, FusesTheDriveAndFollowsTheTruth) {
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_node_drive_" + std::to_string(::getpid()));
-  const std::string command = test::toolPath("rfgo_sim").string() + " --scenario " + std::string(RFGO_SOURCE_DIR) +
-                              "/config/sim/open_sky.yaml --output-dir " + directory.string() + " > /dev/null 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  const gnss::RinexObservationFile observations = gnss::readRinexObservationFile((directory / "open_sky.obs").string());
-  const gnss::RinexNavigationReadResult navigation = gnss::readRinexNavigation((directory / "open_sky.nav").string());
+  const test::SimulatedDataset simulated = test::simulate("open_sky");
+  ASSERT_TRUE(simulated.ok()) << simulated.describe();
+  const gnss::RinexObservationFile observations = gnss::readRinexObservationFile(simulated.observation_file.string());
+  const gnss::RinexNavigationReadResult navigation = gnss::readRinexNavigation(simulated.navigation_file.string());
   InputReport report;
-  const std::vector<imu::ImuSample> samples = imu::readImuCsv((directory / "imu.csv").string(), &report);
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
-  fs::remove_all(directory);
+  const std::vector<imu::ImuSample> samples = imu::readImuCsv(simulated.imu_file.string(), &report);
+  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(simulated.truth_file.string(), &report);
+  test::removeSimulatedDataset(simulated);
   ASSERT_FALSE(samples.empty());
 
   ros::NodeHandle node;

@@ -58,13 +58,13 @@ int run(const std::string& command) {
 }
 
 TEST(UrbanNavBag, MergedBagCarriesTheImuTheReferenceAndTheRinexGnss) {
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_urbannav_" + std::to_string(::getpid()));
-  ASSERT_EQ(run(test::toolPath("rfgo_sim").string() + " --scenario " + RFGO_SOURCE_DIR +
-                "/config/sim/tunnel_outage.yaml --output-dir " + directory.string()), 0);
-  const std::string obs = (directory / "tunnel_outage.obs").string(), nav = (directory / "tunnel_outage.nav").string();
+  const test::SimulatedDataset simulated = test::simulate("tunnel_outage");
+  ASSERT_TRUE(simulated.ok()) << simulated.describe();
+  const fs::path& directory = simulated.directory;
+  const std::string obs = simulated.observation_file.string(), nav = simulated.navigation_file.string();
   InputReport report;
-  const std::vector<imu::ImuSample> samples = imu::readImuCsv((directory / "imu.csv").string(), &report);
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
+  const std::vector<imu::ImuSample> samples = imu::readImuCsv(simulated.imu_file.string(), &report);
+  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(simulated.truth_file.string(), &report);
   const gnss::RinexObservationFile observations = gnss::readRinexObservationFile(obs);
   const gnss::LeapSecondTable leap_seconds;
 
@@ -141,7 +141,7 @@ TEST(UrbanNavBag, MergedBagCarriesTheImuTheReferenceAndTheRinexGnss) {
   }
   EXPECT_LT(max_error_m, 1e-3) << "ellipsoidal height = altitude + undulation";
   EXPECT_LT(max_time_error_s, 1e-3);
-  fs::remove_all(directory);
+  test::removeSimulatedDataset(simulated);
 }
 
 }  // namespace

@@ -34,13 +34,13 @@ std::map<std::string, std::map<std::string, std::string>> readMetrics(const fs::
 }
 
 TEST(BenchmarkTool, RunsEndToEndOnATinyScenario) {
-  const fs::path sim = test::simulateShortDrive("benchmark_tool");
-  const fs::path output = sim / "benchmark";
+  const test::SimulatedDataset sim = test::simulateShortDrive("benchmark_tool");
+  const fs::path output = sim.directory / "benchmark", log = sim.directory / "benchmark.log";
   const bool plots = fs::exists("/usr/bin/python3");
-  const std::string command = test::toolPath("rfgo_benchmark").string() + " --scenario " + (sim / "short_drive.yaml").string() +
+  const std::string command = test::toolPath("rfgo_benchmark").string() + " --scenario " + sim.scenario_file.string() +
                               " --config " + (fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string() +
                               " --methods WLS,SFGO,RFGO,\"LC FGO\",\"batch RFGO\" --quiet --output-dir " + output.string() +
-                              (plots ? "" : " --no-plots") + " > " + (sim / "benchmark.log").string() + " 2>&1";
+                              (plots ? "" : " --no-plots") + " > " + log.string() + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   const auto metrics = readMetrics(output / "metrics.csv");
   // The selected rows, the EKF (always: the runtime baseline) and the SFGO run the batch starts from.

@@ -4,8 +4,6 @@
 // app/offline_replay.h.)
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -45,17 +43,14 @@ std::string withoutSolveTime(const std::string& status) {
 int run(const std::string& command) { return std::system(command.c_str()); }
 
 TEST(ReplayDeterminism, TwoReplaysOfTheSameInputWriteIdenticalFiles) {
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_determinism_" + std::to_string(::getpid()));
-  fs::create_directories(directory);
+  const test::SimulatedDataset simulated = test::simulate("urban_canyon");
+  ASSERT_TRUE(simulated.ok()) << simulated.describe();
+  const fs::path& directory = simulated.directory;
   const std::string log = " >> " + (directory / "log.txt").string() + " 2>&1";
-  ASSERT_EQ(run(test::toolPath("rfgo_sim").string() + " --scenario " +
-                (fs::path(RFGO_SOURCE_DIR) / "config" / "sim" / "urban_canyon.yaml").string() + " --output-dir " +
-                directory.string() + log),
-            0);
   const std::string replay = test::toolPath("rfgo_replay").string() + " --quiet --residuals --config " +
                              (fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string() + " --obs " +
-                             (directory / "urban_canyon.obs").string() + " --nav " +
-                             (directory / "urban_canyon.nav").string() + " --imu " + (directory / "imu.csv").string();
+                             simulated.observation_file.string() + " --nav " + simulated.navigation_file.string() +
+                             " --imu " + simulated.imu_file.string();
   ASSERT_EQ(run(replay + " -o " + (directory / "first").string() + log), 0);
   ASSERT_EQ(run(replay + " -o " + (directory / "second").string() + log), 0);
 
@@ -71,7 +66,7 @@ TEST(ReplayDeterminism, TwoReplaysOfTheSameInputWriteIdenticalFiles) {
   EXPECT_NE(header.find("gnss_only,iterations"), std::string::npos) << header;
   EXPECT_TRUE(withoutSolveTime(first_status) == withoutSolveTime(readWhole(directory / "second_status.csv")))
       << "the status files differ beyond solve_time_s and covariance_time_s";
-  fs::remove_all(directory);
+  test::removeSimulatedDataset(simulated);
 }
 
 }  // namespace

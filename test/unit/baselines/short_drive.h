@@ -1,8 +1,5 @@
 #pragma once
 // A short simulated open-sky drive for the baseline tests (made by rfgo_sim at test time, nothing stored).
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -11,13 +8,12 @@
 
 namespace rfgo::test {
 
-/// Writes a 75 s scenario (5 s stop, straight, turn, straight; GPS + Galileo + BeiDou, 1 Hz, 100 Hz IMU) and
-/// simulates it into a fresh temporary folder named after `tag`. Returns the folder (short_drive.obs, .nav,
-/// imu.csv, ground_truth.csv) and the scenario file there.
-inline std::filesystem::path simulateShortDrive(const std::string& tag) {
+/// Writes a 75 s scenario (5 s stop, straight, turn, straight; GPS + Galileo + BeiDou, 1 Hz, 100 Hz IMU) into
+/// a scratch folder named after `tag` and simulates it (simulate()): short_drive.obs, .nav, imu.csv,
+/// ground_truth.csv, and the scenario file as `scenario_file`.
+inline SimulatedDataset simulateShortDrive(const std::string& tag) {
   namespace fs = std::filesystem;
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_short_drive_" + tag + "_" + std::to_string(::getpid()));
-  fs::create_directories(directory);
+  const fs::path directory = scratchDirectory("short_drive_" + tag);
   const fs::path noise = fs::path(RFGO_SOURCE_DIR) / "config" / "sim" / "imu_noise_mems.yaml";
   std::ofstream(directory / "short_drive.yaml") << R"(name: short_drive
 seed: 3
@@ -49,10 +45,9 @@ gnss:
     pseudorange_noise_std_m: 0.5
     multipath_std_m: 0.8
 )";
-  const std::string command = toolPath("rfgo_sim").string() + " --scenario " + (directory / "short_drive.yaml").string() +
-                              " --output-dir " + directory.string() + " > " + (directory / "sim.log").string() + " 2>&1";
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
-  return directory;
+  const SimulatedDataset dataset = simulate((directory / "short_drive.yaml").string());
+  EXPECT_TRUE(dataset.ok()) << dataset.describe();
+  return dataset;
 }
 
 }  // namespace rfgo::test

@@ -29,13 +29,13 @@ struct Drive {
 
 const Drive& drive() {
   static const Drive loaded = [] {
-    const fs::path directory = test::simulateShortDrive("baselines");
+    const test::SimulatedDataset simulated = test::simulateShortDrive("baselines");
     Drive d;
-    d.epochs = gnss::readRinexObservationFile((directory / "short_drive.obs").string()).epochs;
-    d.navigation = gnss::readRinexNavigation((directory / "short_drive.nav").string()).data;
+    d.epochs = gnss::readRinexObservationFile(simulated.observation_file.string()).epochs;
+    d.navigation = gnss::readRinexNavigation(simulated.navigation_file.string()).data;
     InputReport report;
-    d.imu = imu::readImuCsv((directory / "imu.csv").string(), &report);
-    d.truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
+    d.imu = imu::readImuCsv(simulated.imu_file.string(), &report);
+    d.truth = eval::readRfgoTrajectoryCsv(simulated.truth_file.string(), &report);
     d.options = estimator::loadEstimatorOptions((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
     return d;
   }();

@@ -4,9 +4,6 @@
 // model, so the trajectories must agree within 1 cm.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 
@@ -96,20 +93,16 @@ std::vector<gnss::ObservationEpoch> precompute(const std::vector<gnss::Observati
 }
 
 TEST(PrecomputedSatellites, SameDriveAsRawObservationsGivesTheSameTrajectory) {
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_precomputed_" + std::to_string(::getpid()));
-  fs::create_directories(directory);
-  const std::string command = test::toolPath("rfgo_sim").string() + " --scenario " +
-                              (fs::path(RFGO_SOURCE_DIR) / "config" / "sim" / "open_sky.yaml").string() +
-                              " --output-dir " + directory.string() + " > " + (directory / "sim.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const test::SimulatedDataset simulated = test::simulate("open_sky");
+  ASSERT_TRUE(simulated.ok()) << simulated.describe();
 
   EstimatorOptions options = loadEstimatorOptions((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
   // A precomputed satellite carries no broadcast URA: leave it out of both runs so that the weights agree.
   options.spp.measurement.variance.include_ephemeris_variance = false;
-  const gnss::RinexNavigationReadResult navigation = gnss::readRinexNavigation((directory / "open_sky.nav").string());
-  gnss::RinexObservationFile observations = gnss::readRinexObservationFile((directory / "open_sky.obs").string());
+  const gnss::RinexNavigationReadResult navigation = gnss::readRinexNavigation(simulated.navigation_file.string());
+  gnss::RinexObservationFile observations = gnss::readRinexObservationFile(simulated.observation_file.string());
   InputReport imu_report;
-  const std::vector<imu::ImuSample> imu = imu::readImuCsv((directory / "imu.csv").string(), &imu_report);
+  const std::vector<imu::ImuSample> imu = imu::readImuCsv(simulated.imu_file.string(), &imu_report);
   ASSERT_GT(observations.epochs.size(), 150u);
   observations.epochs.resize(150);  // 150 s: the static start, the alignment and the first straight and turn
 
@@ -140,7 +133,7 @@ TEST(PrecomputedSatellites, SameDriveAsRawObservationsGivesTheSameTrajectory) {
               raw_run.solutions.size(), fused, max_difference_m);
   EXPECT_GT(fused, 100u);
   EXPECT_LT(max_difference_m, 0.01);
-  fs::remove_all(directory);
+  test::removeSimulatedDataset(simulated);
 }
 
 TEST(PrecomputedSatellites, UnusableGivenStatesAreRejected) {

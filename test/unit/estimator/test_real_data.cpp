@@ -4,9 +4,7 @@
 //  - the Boulder walk: real IMU and u-blox data, scored against the RTK reference after removing its
 //    constant datum offset (see the data README).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 
 #include "rfgo/app/offline_replay.h"
@@ -52,17 +50,17 @@ TEST(RealData, UrbanNavTstRobustLossesBeatLeastSquares) {
   RFGO_REQUIRE_SHARED_DATA(observations, "urbannav_hk_20190428_tst/rover_ublox_m8t.obs");
   RFGO_REQUIRE_SHARED_DATA(span, "urbannav_hk_20190428_tst/ground_truth_span.csv");
   RFGO_REQUIRE_SHARED_DATA(noise, "urbannav_hk_20190428_tst/xsens_imu_noise.yaml");
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_tst_" + std::to_string(::getpid()));
-  const std::string command = test::toolPath("rfgo_sim").string() + " --reference-imu span:" + span.string() +
-                              " --output-dir " + directory.string() + " --noise-yaml " + noise.string() +
-                              " --seed 1 > /dev/null 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  test::SimulateOptions imu_options;
+  imu_options.noise_yaml = noise.string();
+  imu_options.seed = 1;
+  const test::SimulatedDataset synthesized = test::simulateReferenceImu("span:" + span.string(), imu_options);
+  ASSERT_TRUE(synthesized.ok()) << synthesized.describe();
 
   ReplayInputs inputs;
   inputs.observation_path = observations.string();
   inputs.navigation_paths = {test::sharedDataFile("urbannav_hk_20190428_tst/hksc1180.19n").string(),
                              test::sharedDataFile("urbannav_hk_20190428_tst/hksc1180.19b").string()};
-  inputs.imu_path = (directory / "imu.csv").string();
+  inputs.imu_path = synthesized.imu_file.string();
   inputs.start_time_s = gnss::GnssTime::fromGpsWeekSeconds(2051, 46701.0).gpsSeconds() - 0.5;
   inputs.end_time_s = gnss::GnssTime::fromGpsWeekSeconds(2051, 47185.0).gpsSeconds() + 0.5;
   InputReport report;
@@ -74,7 +72,7 @@ TEST(RealData, UrbanNavTstRobustLossesBeatLeastSquares) {
   const ReplayResult l2 = runReplay(inputs, options);
   options = loadEstimatorOptions(std::string(RFGO_SOURCE_DIR) + "/config/urbannav_tst.yaml");
   const ReplayResult barron = runReplay(inputs, options);
-  fs::remove_all(directory);
+  test::removeSimulatedDataset(synthesized);
   EXPECT_TRUE(barron.observation_report.clean());
 
   const eval::MethodMetrics l2_metrics = score(l2, reference, false, "l2");

@@ -2,9 +2,6 @@
 // open sky accuracy, the Barron loss against L2 in the urban canyon, and the tunnel outage.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -25,16 +22,6 @@ using app::toTrajectory;
 
 namespace fs = std::filesystem;
 
-fs::path simulate(const std::string& scenario) {
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_scenario_" + scenario + "_" + std::to_string(::getpid()));
-  fs::create_directories(directory);
-  const std::string command = test::toolPath("rfgo_sim").string() + " --scenario " +
-                              (fs::path(RFGO_SOURCE_DIR) / "config" / "sim" / (scenario + ".yaml")).string() +
-                              " --output-dir " + directory.string() + " > " + (directory / "sim.log").string() + " 2>&1";
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
-  return directory;
-}
-
 struct ScenarioRun {
   eval::MethodMetrics metrics;
   eval::MatchResult match;
@@ -42,28 +29,28 @@ struct ScenarioRun {
 };
 
 /// The first ground-truth epoch at which the vehicle moves faster than 1 m/s.
-gnss::GnssTime firstMotion(const fs::path& directory) {
+gnss::GnssTime firstMotion(const test::SimulatedDataset& dataset) {
   InputReport report;
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
+  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(dataset.truth_file.string(), &report);
   for (const eval::TrajectoryPoint& point : truth.points) {
     if (point.velocity_enu_m_per_s && point.velocity_enu_m_per_s->head<2>().norm() > 1.0) return point.time;
   }
   return truth.points.back().time;
 }
 
-ScenarioRun run(const fs::path& directory, const std::string& scenario, const std::string& loss,
+ScenarioRun run(const test::SimulatedDataset& dataset, const std::string& loss,
                 std::optional<gnss::GnssTime> score_from = std::nullopt) {
   EstimatorOptions options = loadEstimatorOptions((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
   options.pseudorange_loss = robust::makeKernelOptions(loss, options.pseudorange_loss.alpha, options.pseudorange_loss.scale,
                                                        options.pseudorange_loss.barron_scaling);
   ReplayInputs inputs;
-  inputs.observation_path = (directory / (scenario + ".obs")).string();
-  inputs.navigation_paths = {(directory / (scenario + ".nav")).string()};
-  inputs.imu_path = (directory / "imu.csv").string();
+  inputs.observation_path = dataset.observation_file.string();
+  inputs.navigation_paths = {dataset.navigation_file.string()};
+  inputs.imu_path = dataset.imu_file.string();
   ScenarioRun result;
   result.replay = runReplay(inputs, options);
   InputReport report;
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
+  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(dataset.truth_file.string(), &report);
   eval::MatchOptions match_options;
   match_options.reference_step_s = 1.0;  // score the 1 Hz solutions against the 10 Hz truth on its 1 s grid
   match_options.start_time = score_from;
@@ -73,26 +60,28 @@ ScenarioRun run(const fs::path& directory, const std::string& scenario, const st
 }
 
 TEST(SimulatedScenarios, OpenSkyIsAccurate) {
-  const fs::path directory = simulate("open_sky");
-  const ScenarioRun barron = run(directory, "open_sky", "barron");
+  const test::SimulatedDataset dataset = test::simulate("open_sky");
+  EXPECT_TRUE(dataset.ok()) << dataset.describe();
+  const ScenarioRun barron = run(dataset, "barron");
   std::printf("open_sky barron: availability %.1f %%, 2D RMSE %.3f m, max %.3f m\n", barron.metrics.availability_percent,
               barron.metrics.horizontal.rmse_m, barron.metrics.horizontal.max_m);
   EXPECT_GT(barron.metrics.availability_percent, 99.0);
   EXPECT_LT(barron.metrics.horizontal.rmse_m, 1.5);
-  fs::remove_all(directory);
+  test::removeSimulatedDataset(dataset);
 }
 
 TEST(SimulatedScenarios, BarronBeatsL2InTheUrbanCanyon) {
-  const fs::path directory = simulate("urban_canyon");
+  const test::SimulatedDataset dataset = test::simulate("urban_canyon");
+  EXPECT_TRUE(dataset.ok()) << dataset.describe();
   // The drive starts with a 30 s stop at a spot where the street leaves a poor geometry: there no loss can
   // tell the NLOS satellites apart (the static biases are consistent with a shifted position), and both
   // losses give about 20 m. The stop is fused (static start) and scored in the whole-run figure; the
   // comparison of the losses is over the drive, from the first motion.
-  const gnss::GnssTime moving = firstMotion(directory);
-  const ScenarioRun l2 = run(directory, "urban_canyon", "l2", moving);
-  const ScenarioRun barron = run(directory, "urban_canyon", "barron", moving);
-  const ScenarioRun l2_all = run(directory, "urban_canyon", "l2");
-  const ScenarioRun barron_all = run(directory, "urban_canyon", "barron");
+  const gnss::GnssTime moving = firstMotion(dataset);
+  const ScenarioRun l2 = run(dataset, "l2", moving);
+  const ScenarioRun barron = run(dataset, "barron", moving);
+  const ScenarioRun l2_all = run(dataset, "l2");
+  const ScenarioRun barron_all = run(dataset, "barron");
   std::printf("urban_canyon 2D RMSE from the first motion (%zu epochs): L2 %.3f m, Barron %.3f m (ratio %.3f); "
               "whole run incl. the initial stop: L2 %.3f m, Barron %.3f m\n",
               barron.metrics.matched_epochs, l2.metrics.horizontal.rmse_m, barron.metrics.horizontal.rmse_m,
@@ -108,12 +97,13 @@ TEST(SimulatedScenarios, BarronBeatsL2InTheUrbanCanyon) {
   // 3.35 m from the first motion, 6.80 m including the stop).
   EXPECT_LE(barron.metrics.horizontal.rmse_m, 3.35);
   EXPECT_LE(barron_all.metrics.horizontal.rmse_m, 6.80);
-  fs::remove_all(directory);
+  test::removeSimulatedDataset(dataset);
 }
 
 TEST(SimulatedScenarios, TunnelOutageIsBridgedAndRecovered) {
-  const fs::path directory = simulate("tunnel_outage");
-  const ScenarioRun barron = run(directory, "tunnel_outage", "barron");
+  const test::SimulatedDataset dataset = test::simulate("tunnel_outage");
+  EXPECT_TRUE(dataset.ok()) << dataset.describe();
+  const ScenarioRun barron = run(dataset, "barron");
   // The outage: the epochs the estimator had to bridge on the IMU alone.
   double outage_start = -1.0, outage_end = -1.0, drift_at_end = 0.0;
   for (const EpochSolution& solution : barron.replay.solutions) {
@@ -138,7 +128,7 @@ TEST(SimulatedScenarios, TunnelOutageIsBridgedAndRecovered) {
   EXPECT_GE(recovered_after_s, 0.0);
   EXPECT_LE(recovered_after_s, 5.0);
   EXPECT_GT(barron.metrics.availability_percent, 99.0);
-  fs::remove_all(directory);
+  test::removeSimulatedDataset(dataset);
 }
 
 }  // namespace

@@ -3,9 +3,6 @@
 // zero-velocity constraints), not left ALIGNING with single-point fixes.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -26,19 +23,15 @@ using app::toTrajectory;
 namespace fs = std::filesystem;
 
 TEST(StaticStart, TenMinuteStandstillIsFused) {
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_scenario_static_" + std::to_string(::getpid()));
-  fs::create_directories(directory);
-  const std::string command = test::toolPath("rfgo_sim").string() + " --scenario " +
-                              (fs::path(RFGO_SOURCE_DIR) / "config" / "sim" / "static.yaml").string() +
-                              " --output-dir " + directory.string() + " > " + (directory / "sim.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const test::SimulatedDataset simulated = test::simulate("static");
+  ASSERT_TRUE(simulated.ok()) << simulated.describe();
 
   const EstimatorOptions options =
       loadEstimatorOptions((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
   ReplayInputs inputs;
-  inputs.observation_path = (directory / "static.obs").string();
-  inputs.navigation_paths = {(directory / "static.nav").string()};
-  inputs.imu_path = (directory / "imu.csv").string();
+  inputs.observation_path = simulated.observation_file.string();
+  inputs.navigation_paths = {simulated.navigation_file.string()};
+  inputs.imu_path = simulated.imu_file.string();
   const ReplayResult replay = runReplay(inputs, options);
   ASSERT_EQ(replay.solutions.size(), 600u);
 
@@ -54,7 +47,7 @@ TEST(StaticStart, TenMinuteStandstillIsFused) {
     }
   }
   InputReport report;
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
+  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(simulated.truth_file.string(), &report);
   eval::MatchOptions match_options;
   match_options.reference_step_s = 1.0;
   const eval::MatchResult match = eval::matchToReference(toTrajectory(replay.solutions, "barron"), truth, match_options);
@@ -68,7 +61,7 @@ TEST(StaticStart, TenMinuteStandstillIsFused) {
   // The single-point fixes of this log have a 2D RMSE of 0.65 m; averaging at a standstill does better.
   EXPECT_LT(metrics.horizontal.rmse_m, 0.6);
   EXPECT_LT(largest_speed, 0.05) << "the zero-velocity constraints keep a standing receiver standing";
-  fs::remove_all(directory);
+  test::removeSimulatedDataset(simulated);
 }
 
 }  // namespace

@@ -10,7 +10,6 @@
 //  - tunnel_outage has its 30 s without observations; runs are deterministic.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -39,24 +38,17 @@ constexpr double kDeg = geodesy::kPi / 180.0;
 
 fs::path scenarioFile(const std::string& name) { return fs::path(RFGO_SOURCE_DIR) / "config" / "sim" / (name + ".yaml"); }
 
-/// Runs rfgo_sim for a named scenario once per process; returns the output folder.
-fs::path simulate(const std::string& name) {
-  static std::map<std::string, fs::path> done;
-  if (done.count(name)) return done[name];
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_sim_test_" + std::to_string(::getpid())) / name;
-  const std::string command = test::toolPath("rfgo_sim").string() + " --scenario " + scenarioFile(name).string() +
-                              " --output-dir " + directory.string() + " > " + directory.string() + ".log 2>&1";
-  fs::create_directories(directory.parent_path());
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
-  done[name] = directory;
-  return directory;
+/// A named scenario simulated (once per process: test::simulate); a test failure when rfgo_sim fails.
+test::SimulatedDataset simulated(const std::string& name) {
+  test::SimulatedDataset dataset = test::simulate(name);
+  EXPECT_TRUE(dataset.ok()) << dataset.describe();
+  return dataset;
 }
 
-/// Runs rfgo_sim on a modified copy of a named scenario (name `variant`); returns the folder and the YAML.
-std::pair<fs::path, YAML::Node> simulateVariant(const std::string& base, const std::string& variant,
-                                                const std::function<void(YAML::Node&)>& modify) {
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_sim_test_" + std::to_string(::getpid())) / variant;
-  fs::create_directories(directory);
+/// Simulates a modified copy of a named scenario (name `variant`); returns the dataset and the YAML.
+std::pair<test::SimulatedDataset, YAML::Node> simulateVariant(const std::string& base, const std::string& variant,
+                                                              const std::function<void(YAML::Node&)>& modify) {
+  const fs::path directory = test::scratchDirectory(variant);
   YAML::Node scenario = YAML::LoadFile(scenarioFile(base).string());
   scenario["name"] = variant;
   scenario["imu"]["noise_yaml"] = (fs::path(RFGO_SOURCE_DIR) / "config" / "sim" / "imu_noise_mems.yaml").string();
@@ -65,10 +57,9 @@ std::pair<fs::path, YAML::Node> simulateVariant(const std::string& base, const s
     std::ofstream file(directory / (variant + ".yaml"));
     file << scenario;
   }
-  const std::string command = test::toolPath("rfgo_sim").string() + " --scenario " + (directory / (variant + ".yaml")).string() +
-                              " --output-dir " + directory.string() + " > " + (directory / "log.txt").string() + " 2>&1";
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
-  return {directory, scenario};
+  test::SimulatedDataset dataset = test::simulate((directory / (variant + ".yaml")).string());
+  EXPECT_TRUE(dataset.ok()) << dataset.describe();
+  return {dataset, scenario};
 }
 
 /// gnss_truth.csv rows keyed by (receiver tow in ms, satellite).
@@ -103,9 +94,9 @@ std::map<std::pair<long long, std::string>, TruthRow> readGnssTruth(const fs::pa
 long long towKey(const gnss::GnssTime& time) { return std::llround(time.gpsTimeOfWeek() * 1000.0); }
 
 TEST(SimulatedDataset, RinexIsReReadWithTheTruthValues) {
-  const fs::path directory = simulate("open_sky");
-  const auto truth = readGnssTruth(directory / "gnss_truth.csv");
-  const gnss::RinexObservationFile observations = gnss::readRinexObservationFile((directory / "open_sky.obs").string());
+  const test::SimulatedDataset dataset = simulated("open_sky");
+  const auto truth = readGnssTruth(dataset.gnss_truth_file);
+  const gnss::RinexObservationFile observations = gnss::readRinexObservationFile(dataset.observation_file.string());
   EXPECT_TRUE(observations.report.clean());
   std::size_t compared = 0;
   double worst_pseudorange = 0.0, worst_doppler = 0.0;
@@ -126,12 +117,12 @@ TEST(SimulatedDataset, RinexIsReReadWithTheTruthValues) {
   EXPECT_GT(compared / observations.epochs.size(), 15u) << "GPS+Galileo+BeiDou under open sky";
 
   // The re-written navigation file reproduces the geometric ranges at the true positions.
-  const gnss::RinexNavigationReadResult navigation = gnss::readRinexNavigation((directory / "open_sky.nav").string());
+  const gnss::RinexNavigationReadResult navigation = gnss::readRinexNavigation(dataset.navigation_file.string());
   EXPECT_TRUE(navigation.report.clean());
   gnss::EphemerisStore store;
   store.add(navigation.data);
   InputReport report;
-  const eval::Trajectory ground_truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
+  const eval::Trajectory ground_truth = eval::readRfgoTrajectoryCsv(dataset.truth_file.string(), &report);
   gnss::MeasurementModelOptions model;
   model.elevation_mask_rad = 0.0;
   double worst_range = 0.0;
@@ -154,19 +145,20 @@ TEST(SimulatedDataset, RinexIsReReadWithTheTruthValues) {
 
 TEST(SimulatedDataset, RtklibSppOnOpenSkyWithinFiveMetres) {
   if (!fs::exists("/usr/bin/rnx2rtkp")) GTEST_SKIP() << "rnx2rtkp (Debian package rtklib) not installed";
-  const fs::path directory = simulate("open_sky");
+  const test::SimulatedDataset dataset = simulated("open_sky");
+  const fs::path& directory = dataset.directory;
   {
     std::ofstream config(directory / "spp.conf");
     config << "pos1-posmode=single\npos1-elmask=10\npos1-ionoopt=brdc\npos1-tropopt=saas\npos1-navsys=41\n"
               "out-timesys=gpst\nout-solformat=llh\n";
   }
   const std::string command = "/usr/bin/rnx2rtkp -k " + (directory / "spp.conf").string() + " -o " +
-                              (directory / "rtklib.pos").string() + " " + (directory / "open_sky.obs").string() + " " +
-                              (directory / "open_sky.nav").string() + " > " + (directory / "rnx2rtkp.log").string() + " 2>&1";
+                              (directory / "rtklib.pos").string() + " " + dataset.observation_file.string() + " " +
+                              dataset.navigation_file.string() + " > " + (directory / "rnx2rtkp.log").string() + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   InputReport report;
   const eval::Trajectory rtklib = eval::readTrajectory("pos:" + (directory / "rtklib.pos").string(), {}, &report);
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
+  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(dataset.truth_file.string(), &report);
   eval::MatchOptions options;
   options.reference_step_s = 1.0;
   const eval::MethodMetrics metrics = eval::computeMetrics("rtklib", eval::matchToReference(rtklib, truth, options));
@@ -178,10 +170,10 @@ TEST(SimulatedDataset, RtklibSppOnOpenSkyWithinFiveMetres) {
 }
 
 TEST(SimulatedDataset, UrbanCanyonNlosFractionIsAsConfigured) {
-  const fs::path directory = simulate("urban_canyon");
+  const test::SimulatedDataset dataset = simulated("urban_canyon");
   const double target = YAML::LoadFile(scenarioFile("urban_canyon").string())["gnss"]["target_nlos_fraction"].as<double>();
   std::size_t nlos = 0, total = 0;
-  for (const auto& [key, row] : readGnssTruth(directory / "gnss_truth.csv")) {
+  for (const auto& [key, row] : readGnssTruth(dataset.gnss_truth_file)) {
     ++total;
     nlos += row.path == "NLOS" ? 1 : 0;
   }
@@ -199,7 +191,7 @@ TEST(SimulatedDataset, PseudorangeErrorsPerClassMatchConfiguration) {
   // urban_canyon with the slowly varying errors (broadcast orbit, ionosphere and troposphere residuals) off:
   // they are nearly constant per satellite over a 6 min drive, so a single run holds only a few
   // independent samples of them (they are checked across satellites in SlowErrorsMatchConfiguration).
-  const auto [directory, config] = simulateVariant("urban_canyon", "urban_canyon_fast_errors", [](YAML::Node& scenario) {
+  const auto [dataset, config] = simulateVariant("urban_canyon", "urban_canyon_fast_errors", [](YAML::Node& scenario) {
     scenario["gnss"]["errors"]["ephemeris_range_error_std_m"] = 0.0;
     scenario["gnss"]["errors"]["ionosphere_residual_fraction_std"] = 0.0;
     scenario["gnss"]["errors"]["troposphere_zenith_residual_std_m"] = 0.0;
@@ -216,13 +208,13 @@ TEST(SimulatedDataset, PseudorangeErrorsPerClassMatchConfiguration) {
   const double tropo_std = option(errors, "troposphere_zenith_residual_std_m", 0.05);
   const double half_width = 0.5 * canyon["street_width_m"].as<double>(), offset = canyon["lateral_offset_m"].as<double>();
 
-  const auto truth = readGnssTruth(directory / "gnss_truth.csv");
+  const auto truth = readGnssTruth(dataset.gnss_truth_file);
   const gnss::RinexObservationFile observations =
-      gnss::readRinexObservationFile((directory / "urban_canyon_fast_errors.obs").string());
+      gnss::readRinexObservationFile(dataset.observation_file.string());
   gnss::EphemerisStore store;
-  store.add(gnss::readRinexNavigation((directory / "urban_canyon_fast_errors.nav").string()).data);
+  store.add(gnss::readRinexNavigation(dataset.navigation_file.string()).data);
   InputReport report;
-  const eval::Trajectory ground_truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
+  const eval::Trajectory ground_truth = eval::readRfgoTrajectoryCsv(dataset.truth_file.string(), &report);
   const int clock_column = static_cast<int>(std::find(ground_truth.extra_columns.begin(), ground_truth.extra_columns.end(),
                                                       "clock_bias_m") - ground_truth.extra_columns.begin());
   gnss::MeasurementModelOptions model;
@@ -287,9 +279,9 @@ TEST(SimulatedDataset, SlowErrorsMatchConfiguration) {
   const double ephemeris_expected = errors["ephemeris_range_error_std_m"] ? errors["ephemeris_range_error_std_m"].as<double>() : 0.4;
   std::vector<double> iono_fractions, ephemeris_errors;
   for (const int seed : {11, 12, 13, 14}) {
-    const auto [directory, scenario] = simulateVariant("open_sky", "open_sky_seed" + std::to_string(seed),
+    const auto [dataset, scenario] = simulateVariant("open_sky", "open_sky_seed" + std::to_string(seed),
                                                        [seed](YAML::Node& node) { node["seed"] = seed; });
-    std::ifstream file(directory / "gnss_truth.csv");
+    std::ifstream file(dataset.gnss_truth_file);
     std::string line;
     std::vector<std::string> header;
     std::map<std::string, std::pair<double, double>> per_satellite;  // iono fraction, first orbit error
@@ -329,8 +321,8 @@ TEST(SimulatedDataset, SlowErrorsMatchConfiguration) {
 }
 
 TEST(SimulatedDataset, TunnelOutageRemovesThirtySeconds) {
-  const fs::path directory = simulate("tunnel_outage");
-  const gnss::RinexObservationFile observations = gnss::readRinexObservationFile((directory / "tunnel_outage.obs").string());
+  const test::SimulatedDataset dataset = simulated("tunnel_outage");
+  const gnss::RinexObservationFile observations = gnss::readRinexObservationFile(dataset.observation_file.string());
   double largest_gap = 0.0, gap_start = 0.0;
   for (std::size_t k = 1; k < observations.epochs.size(); ++k) {
     const double gap = observations.epochs[k].time - observations.epochs[k - 1].time;
@@ -348,20 +340,21 @@ TEST(SimulatedDataset, TunnelOutageRemovesThirtySeconds) {
   EXPECT_GE(largest_gap, 31.0 - 1e-6);
   EXPECT_LE(largest_gap, 32.0 + 1e-6);
   InputReport report;
-  const std::vector<imu::ImuSample> imu = imu::readImuCsv((directory / "imu.csv").string(), &report);
+  const std::vector<imu::ImuSample> imu = imu::readImuCsv(dataset.imu_file.string(), &report);
   EXPECT_TRUE(report.clean());
   EXPECT_NEAR(imu[1].time_s - imu[0].time_s, 0.01, 1e-6);
   EXPECT_GT(imu.size(), 24000u);
 }
 
 TEST(SimulatedDataset, SameScenarioGivesSameData) {
-  const fs::path first = simulate("tunnel_outage");
-  const fs::path again = fs::temp_directory_path() / ("rfgo_sim_test_" + std::to_string(::getpid())) / "tunnel_outage_again";
-  const std::string command = test::toolPath("rfgo_sim").string() + " --scenario " + scenarioFile("tunnel_outage").string() +
-                              " --output-dir " + again.string() + " > /dev/null 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0);
+  const test::SimulatedDataset first = simulated("tunnel_outage");
+  test::SimulateOptions second_run;
+  second_run.run_name = "again";
+  const test::SimulatedDataset again = test::simulate("tunnel_outage", second_run);
+  ASSERT_TRUE(again.ok()) << again.describe();
+  ASSERT_NE(first.directory, again.directory);
   for (const char* name : {"gnss_truth.csv", "imu.csv", "ground_truth.csv"}) {
-    std::ifstream a(first / name), b(again / name);
+    std::ifstream a(first.directory / name), b(again.directory / name);
     std::stringstream text_a, text_b;
     text_a << a.rdbuf();
     text_b << b.rdbuf();
@@ -379,8 +372,7 @@ TEST(SimulatedDataset, RealNavigationFileDrivesTheSatellites) {
   // The open_sky drive on 2019-04-28 with the HKSC broadcast ephemerides (GPS + BeiDou, GEOs included).
   RFGO_REQUIRE_SHARED_DATA(gps_nav, "urbannav_hk_20190428_tst/hksc1180.19n");
   RFGO_REQUIRE_SHARED_DATA(bds_nav, "urbannav_hk_20190428_tst/hksc1180.19b");
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_sim_test_" + std::to_string(::getpid())) / "real_nav";
-  fs::create_directories(directory);
+  const fs::path scenario_directory = test::scratchDirectory("real_nav");
   YAML::Node scenario = YAML::LoadFile(scenarioFile("open_sky").string());
   scenario["name"] = "real_nav";
   scenario["start"]["gps_week"] = 2051;
@@ -389,13 +381,13 @@ TEST(SimulatedDataset, RealNavigationFileDrivesTheSatellites) {
   scenario["gnss"]["constellations"] = YAML::Load("[GPS, BeiDou]");
   scenario["gnss"]["navigation"] = YAML::Load("[" + gps_nav.string() + ", " + bds_nav.string() + "]");
   {
-    std::ofstream file(directory / "real_nav.yaml");
+    std::ofstream file(scenario_directory / "real_nav.yaml");
     file << scenario;
   }
-  const std::string command = test::toolPath("rfgo_sim").string() + " --scenario " + (directory / "real_nav.yaml").string() +
-                              " --output-dir " + directory.string() + " > " + (directory / "log.txt").string() + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  const gnss::RinexObservationFile observations = gnss::readRinexObservationFile((directory / "real_nav.obs").string());
+  const test::SimulatedDataset dataset = test::simulate((scenario_directory / "real_nav.yaml").string());
+  ASSERT_TRUE(dataset.ok()) << dataset.describe();
+  const fs::path& directory = dataset.directory;
+  const gnss::RinexObservationFile observations = gnss::readRinexObservationFile(dataset.observation_file.string());
   std::set<std::string> satellites;
   for (const auto& epoch : observations.epochs) {
     for (const auto& satellite : epoch.satellites) satellites.insert(satellite.satellite.toString());
@@ -414,12 +406,12 @@ TEST(SimulatedDataset, RealNavigationFileDrivesTheSatellites) {
               "out-timesys=gpst\nout-solformat=llh\n";
   }
   const std::string rtklib = "/usr/bin/rnx2rtkp -k " + (directory / "spp.conf").string() + " -o " +
-                             (directory / "rtklib.pos").string() + " " + (directory / "real_nav.obs").string() + " " +
-                             (directory / "real_nav.nav").string() + " > /dev/null 2>&1";
+                             (directory / "rtklib.pos").string() + " " + dataset.observation_file.string() + " " +
+                             dataset.navigation_file.string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(rtklib.c_str()), 0);
   InputReport report;
   const eval::Trajectory solution = eval::readTrajectory("pos:" + (directory / "rtklib.pos").string(), {}, &report);
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
+  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(dataset.truth_file.string(), &report);
   eval::MatchOptions options;
   options.reference_step_s = 1.0;
   const eval::MethodMetrics metrics = eval::computeMetrics("rtklib", eval::matchToReference(solution, truth, options));
@@ -431,15 +423,16 @@ TEST(SimulatedDataset, RealNavigationFileDrivesTheSatellites) {
 
 TEST(SimulatedDataset, ReferenceImuModeWritesSyntheticImuAndFittedTruth) {
   RFGO_REQUIRE_SHARED_DATA(span, "urbannav_hk_20190428_tst/ground_truth_span.csv");
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_sim_test_" + std::to_string(::getpid())) / "reference_imu";
-  const std::string command = test::toolPath("rfgo_sim").string() + " --reference-imu span:" + span.string() +
-                              " --output-dir " + directory.string() + " --rate-hz 100 --seed 4 > /dev/null 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  test::SimulateOptions options;
+  options.imu_rate_hz = 100.0;
+  options.seed = 4;
+  const test::SimulatedDataset dataset = test::simulateReferenceImu("span:" + span.string(), options);
+  ASSERT_TRUE(dataset.ok()) << dataset.describe();
   InputReport report;
-  const std::vector<imu::ImuSample> imu = imu::readImuCsv((directory / "imu.csv").string(), &report);
+  const std::vector<imu::ImuSample> imu = imu::readImuCsv(dataset.imu_file.string(), &report);
   EXPECT_TRUE(report.clean());
   EXPECT_EQ(imu.size(), 48401u);
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
+  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(dataset.truth_file.string(), &report);
   const eval::Trajectory reference = eval::readSpanCsv(span.string(), &report);
   ASSERT_EQ(truth.points.size(), reference.points.size());
   const eval::MethodMetrics fit = eval::computeMetrics("fit", eval::matchToReference(truth, reference, {}));
@@ -457,12 +450,12 @@ namespace {
 TEST(SimulatedDataset, DopplersGiveTheTrueVelocityAndClockDrift) {
   // rfgo's WLS SPP on the re-read open_sky data: the Doppler velocity matches the ground-truth velocity and
   // the solved clock drift the simulated one (a sign or scale error in the Dopplers would show at once).
-  const fs::path directory = simulate("open_sky");
-  const gnss::RinexObservationFile observations = gnss::readRinexObservationFile((directory / "open_sky.obs").string());
+  const test::SimulatedDataset dataset = simulated("open_sky");
+  const gnss::RinexObservationFile observations = gnss::readRinexObservationFile(dataset.observation_file.string());
   gnss::EphemerisStore store;
-  store.add(gnss::readRinexNavigation((directory / "open_sky.nav").string()).data);
+  store.add(gnss::readRinexNavigation(dataset.navigation_file.string()).data);
   InputReport report;
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
+  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(dataset.truth_file.string(), &report);
   const auto drift_column = static_cast<std::size_t>(
       std::find(truth.extra_columns.begin(), truth.extra_columns.end(), "clock_drift_m_per_s") - truth.extra_columns.begin());
   const gnss::SppOptions options;
@@ -497,8 +490,7 @@ namespace rfgo::sim {
 namespace {
 
 TEST(SimulatedDataset, BadScenarioFilesNameFileLineAndKey) {
-  const fs::path directory = fs::temp_directory_path() / ("rfgo_sim_test_" + std::to_string(::getpid())) / "bad";
-  fs::create_directories(directory);
+  const fs::path directory = test::scratchDirectory("bad");
   const std::string header = "name: bad\nstart: {gps_week: 2300, gps_tow_s: 0}\norigin: {lat_deg: 22.3, lon_deg: 114.1, height_m: 5}\n";
   const std::vector<std::pair<std::string, std::string>> cases{
       {"name: bad\norigin: {lat_deg: 22.3, lon_deg: 114.1, height_m: 5}\nroute: {segments: [{stop: 5}]}\n", ":1: start: missing"},
@@ -515,11 +507,9 @@ TEST(SimulatedDataset, BadScenarioFilesNameFileLineAndKey) {
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const fs::path file = directory / ("bad" + std::to_string(i) + ".yaml");
     std::ofstream(file) << cases[i].first;
-    const fs::path log = directory / ("bad" + std::to_string(i) + ".log");
-    const std::string command = test::toolPath("rfgo_sim").string() + " --scenario " + file.string() + " --output-dir " +
-                                (directory / "out").string() + " > " + log.string() + " 2>&1";
-    EXPECT_NE(std::system(command.c_str()), 0) << cases[i].first;
-    std::ifstream stream(log);
+    const test::SimulatedDataset run = test::simulate(file.string());
+    EXPECT_NE(run.exit_status, 0) << cases[i].first;
+    std::ifstream stream(run.log_file);
     const std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find(file.string() + cases[i].second), std::string::npos) << text;
   }
