@@ -4,27 +4,30 @@
 
 #include <Eigen/Geometry>
 
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/ros/precomputed_conversion.h"
 
 namespace rfgo::ros_adapter {
 
 FusionNode::FusionNode(ros::NodeHandle& node, ros::NodeHandle& private_node)
     : parameters_(loadNodeParameters(private_node)),
-      options_(withNodeSequencing(parameters_.config_file.empty() ? estimator::EstimatorOptions()
-                                                                  : estimator::loadEstimatorOptions(parameters_.config_file),
-                                  parameters_)),
-      imu_monitor_(node.resolveName("imu"), parameters_.imu_stale_after_s, options_.node.input_warn_clear_after_s),
-      gnss_monitor_(node.resolveName("gnss/epoch"), parameters_.gnss_stale_after_s, options_.node.input_warn_clear_after_s),
-      ephemeris_monitor_(node.resolveName("gnss/kepler_ephemeris"), 0.0, options_.node.input_warn_clear_after_s),
+      configuration_(parameters_.config_file.empty() ? app::RfgoConfiguration()
+                                                     : app::loadRfgoConfiguration(parameters_.config_file)),
+      imu_monitor_(node.resolveName("imu"), parameters_.imu_stale_after_s, configuration_.node.input_warn_clear_after_s),
+      gnss_monitor_(node.resolveName("gnss/epoch"), parameters_.gnss_stale_after_s,
+                    configuration_.node.input_warn_clear_after_s),
+      ephemeris_monitor_(node.resolveName("gnss/kepler_ephemeris"), 0.0, configuration_.node.input_warn_clear_after_s),
       tf_listener_(tf_buffer_) {
-  lookUpSensorFrames(&options_);
+  estimator::EstimatorOptions& options = configuration_.estimator;
+  options = withNodeSequencing(options, parameters_);
+  lookUpSensorFrames(&options);
   ROS_INFO_STREAM("rfgo_node: configuration " << (parameters_.config_file.empty() ? "built-in defaults" : parameters_.config_file)
-                  << ", loss " << robust::kernelName(options_.pseudorange_loss.type) << ", window "
-                  << options_.window_size << ", world frame " << parameters_.world_frame);
-  publisher_ = std::make_unique<OutputPublisher>(node, parameters_, options_.node, tf_buffer_);
+                  << ", loss " << robust::kernelName(options.pseudorange_loss.type) << ", window "
+                  << options.window_size << ", world frame " << parameters_.world_frame);
+  publisher_ = std::make_unique<OutputPublisher>(node, parameters_, configuration_.node, tf_buffer_);
   solver_ = std::make_unique<SolverThread>(
-      options_, [this](const estimator::EpochSolution& solution, double latency_s) { onEpochOutput(solution, latency_s); },
+      options, configuration_.node,
+      [this](const estimator::EpochSolution& solution, double latency_s) { onEpochOutput(solution, latency_s); },
       [this](const estimator::EpochSolution& prediction) { publisher_->publishImuRate(prediction); },
       [this](const std::string& why) { onReset(why); });
 

@@ -78,8 +78,8 @@ void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& st
     case EstimatorState::kWaitingForEphemeris: {
       const double waiting_s = statistics.first_epoch_wall_s < 0.0 ? 0.0 : now_s - statistics.first_epoch_wall_s;
       const auto level = statistics.first_epoch_wall_s < 0.0 ? DiagnosticStatus::OK
-                         : waiting_s > options_.node.ephemeris_wait_error_after_s ? DiagnosticStatus::ERROR
-                                                                                  : DiagnosticStatus::WARN;
+                         : waiting_s > configuration_.node.ephemeris_wait_error_after_s ? DiagnosticStatus::ERROR
+                                                                                         : DiagnosticStatus::WARN;
       status.summary(level, name + " for " + std::to_string(static_cast<int>(waiting_s)) + " s since the first epoch (" +
                                 std::to_string(ephemeris_monitor_.acceptedCount()) + " ephemerides accepted): " + reason);
       break;
@@ -154,7 +154,7 @@ void FusionNode::reportNode(diagnostic_updater::DiagnosticStatusWrapper& status)
   if (datum) {
     datum_text << geodesy::radToDeg(datum->latitude_rad) << " deg, " << geodesy::radToDeg(datum->longitude_rad)
                << " deg, " << datum->height_m << " m";
-    datum_text << (options_.node.use_datum ? " (node.datum)" : " (first fix)");
+    datum_text << (configuration_.node.use_datum ? " (node.datum)" : " (first fix)");
   } else {
     datum_text << "not yet (first fix)";
   }

@@ -40,7 +40,7 @@ geometry_msgs::Transform toTransformMessage(const Eigen::Isometry3d& transform) 
 }  // namespace
 
 OutputPublisher::OutputPublisher(ros::NodeHandle& node, const NodeParameters& parameters,
-                                 const estimator::NodeOptions& options, const tf2_ros::Buffer& tf_buffer)
+                                 const app::NodeOptions& options, const tf2_ros::Buffer& tf_buffer)
     : parameters_(parameters), options_(options), tf_buffer_(tf_buffer) {
   if (options_.use_datum) {
     datum_.setDatum({geodesy::degToRad(options_.datum(0)), geodesy::degToRad(options_.datum(1)), options_.datum(2)});

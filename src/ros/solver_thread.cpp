@@ -24,9 +24,10 @@ bool isPrediction(const estimator::EpochSolution& solution) {
 
 }  // namespace
 
-SolverThread::SolverThread(const estimator::EstimatorOptions& options, EpochCallback on_epoch,
-                           ImuRateCallback on_imu_rate, ResetCallback on_reset)
+SolverThread::SolverThread(const estimator::EstimatorOptions& options, const app::NodeOptions& node_options,
+                           EpochCallback on_epoch, ImuRateCallback on_imu_rate, ResetCallback on_reset)
     : options_(options),
+      node_options_(node_options),
       on_epoch_(std::move(on_epoch)),
       on_imu_rate_(std::move(on_imu_rate)),
       on_reset_(std::move(on_reset)),
@@ -58,27 +59,27 @@ bool SolverThread::push(Input input, std::size_t* queued, std::size_t capacity, 
 }
 
 bool SolverThread::pushImu(const imu::ImuSample& sample, double arrival_wall_s) {
-  return push(ImuInput{sample, arrival_wall_s}, &queued_imu_, static_cast<std::size_t>(options_.node.imu_queue_size),
+  return push(ImuInput{sample, arrival_wall_s}, &queued_imu_, static_cast<std::size_t>(node_options_.imu_queue_size),
               &statistics_.imu_queue_drops);
 }
 
 bool SolverThread::pushEpoch(const gnss::ObservationEpoch& epoch, double arrival_wall_s) {
-  return push(EpochInput{epoch, arrival_wall_s}, &queued_epochs_, static_cast<std::size_t>(options_.node.epoch_queue_size),
+  return push(EpochInput{epoch, arrival_wall_s}, &queued_epochs_, static_cast<std::size_t>(node_options_.epoch_queue_size),
               &statistics_.epoch_queue_drops);
 }
 
 bool SolverThread::pushEphemeris(const gnss::KeplerEphemeris& ephemeris) {
-  return push(ephemeris, &queued_navigation_, static_cast<std::size_t>(options_.node.navigation_queue_size),
+  return push(ephemeris, &queued_navigation_, static_cast<std::size_t>(node_options_.navigation_queue_size),
               &statistics_.navigation_queue_drops);
 }
 
 bool SolverThread::pushEphemeris(const gnss::GlonassEphemeris& ephemeris) {
-  return push(ephemeris, &queued_navigation_, static_cast<std::size_t>(options_.node.navigation_queue_size),
+  return push(ephemeris, &queued_navigation_, static_cast<std::size_t>(node_options_.navigation_queue_size),
               &statistics_.navigation_queue_drops);
 }
 
 bool SolverThread::pushIonosphere(const gnss::IonosphereCoefficients& coefficients) {
-  return push(coefficients, &queued_navigation_, static_cast<std::size_t>(options_.node.navigation_queue_size),
+  return push(coefficients, &queued_navigation_, static_cast<std::size_t>(node_options_.navigation_queue_size),
               &statistics_.navigation_queue_drops);
 }
 
@@ -203,10 +204,10 @@ void SolverThread::publishImuRate(double arrival_wall_s) {
   const double time_s = sequencer_.newestForwardedImuTime();
   const double span_s = time_s - keyframe_time_.gpsSeconds();
   if (!(span_s > 0.0) || span_s > options_.health.maximum_outage_s) return;  // beyond the bridging limit: none
-  if (samples_since_imu_output_ < static_cast<std::size_t>(options_.node.imu_output_decimation)) return;
+  if (samples_since_imu_output_ < static_cast<std::size_t>(node_options_.imu_output_decimation)) return;
   // predict() integrates span * rate samples: a token bucket on the wall clock keeps the samples integrated
   // per second within the budget (long GNSS outages, accelerated playback); the outputs are thinned.
-  const double budget = options_.node.imu_output_budget_samples_per_s;
+  const double budget = node_options_.imu_output_budget_samples_per_s;
   const double now_s = wallNow();
   budget_tokens_ = std::min(budget, budget_tokens_ + (now_s - budget_refill_wall_s_) * budget);
   budget_refill_wall_s_ = now_s;

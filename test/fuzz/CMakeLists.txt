@@ -32,7 +32,7 @@ file(GLOB RFGO_FUZZ_CORE_SOURCES
   ${RFGO_ROOT}/src/core/robust/barron_loss.cpp
   ${RFGO_ROOT}/src/core/imu/imu_csv.cpp
   ${RFGO_ROOT}/src/core/imu/imu_noise_yaml.cpp
-  ${RFGO_ROOT}/src/core/estimator/config_loader.cpp
+  ${RFGO_ROOT}/src/core/app/configuration_loader.cpp
   ${RFGO_ROOT}/src/core/sim/route.cpp
   ${RFGO_ROOT}/src/core/sim/vehicle_trajectory.cpp
   ${RFGO_ROOT}/src/core/sim/smoothing_spline.cpp

@@ -25,7 +25,7 @@
 #include <cmath>
 
 #include "rfgo/app/offline_replay.h"
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/gnss/ubx/ubx_frame_decoder.h"
 #include "rfgo/imu/imu_csv.h"
 #include "rfgo/ros/message_conversion.h"
@@ -129,11 +129,13 @@ TEST(UbloxLiveWalk, FixesThroughThePseudoTerminalEqualTheOfflineReplay) {
     std::ofstream config(config_path);
     config << text.str() << "\nsolver:\n  max_solver_time_s: 30.0\n";
   }
-  const estimator::EstimatorOptions options = estimator::loadEstimatorOptions(config_path.string());
+  const app::RfgoConfiguration configuration = app::loadRfgoConfiguration(config_path.string());
+  const estimator::EstimatorOptions& options = configuration.estimator;
 
   // The offline reference, as rfgo_replay --ubx computes it.
   app::ReplayInputs inputs;
   inputs.ubx_path = ubx_path.string();
+  inputs.ubx_decoder = configuration.ubx;
   inputs.imu_path = imu_path.string();
   const app::ReplayResult offline = app::runReplay(inputs, options);
   std::map<long long, Eigen::Vector3d> offline_by_ms;

@@ -11,12 +11,14 @@
 ///   batch SFGO / batch RFGO
 ///                  the whole trajectory in one Ceres problem (baselines/batch_factor_graph.h), initialized
 ///                  from the SFGO sliding-window run
-/// Every method gets the same EstimatorOptions (the dataset's YAML): models, masks, noise, initialization.
+/// Every method gets the same EstimatorOptions (the dataset's YAML): models, masks, noise, initialization;
+/// the EKF and the batch also their own `baselines` settings.
 
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "rfgo/baselines/baseline_options.h"
 #include "rfgo/estimator/epoch_solution.h"
 #include "rfgo/estimator/estimator_options.h"
 #include "rfgo/gnss/ephemeris.h"
@@ -63,10 +65,12 @@ std::vector<BenchmarkMethod> paperMethods(const estimator::EstimatorOptions& opt
 /// Called after every epoch with (epochs done, epochs total).
 using MethodProgress = std::function<void(std::size_t, std::size_t)>;
 
-/// Runs one method. `initial` is the run the batch starts from (the SFGO run); `work_directory` holds
+/// Runs one method. `baseline_options` are the EKF's and the batch's own settings (the configuration's
+/// `baselines` section); `initial` is the run the batch starts from (the SFGO run); `work_directory` holds
 /// RTKLIB's files. Throws std::runtime_error when a required input is missing.
 MethodRun runMethod(const BenchmarkMethod& method, const BenchmarkData& data, const estimator::EstimatorOptions& options,
-                    const MethodRun* initial, const std::string& work_directory, const MethodProgress& progress = {});
+                    const baselines::BaselineOptions& baseline_options, const MethodRun* initial,
+                    const std::string& work_directory, const MethodProgress& progress = {});
 
 /// The estimator options of a sliding-window / EKF method: `options` with the method's loss, α, window.
 estimator::EstimatorOptions methodOptions(const BenchmarkMethod& method, const estimator::EstimatorOptions& options);

@@ -20,6 +20,7 @@
 #include "rfgo/estimator/estimator_options.h"
 #include "rfgo/gnss/ephemeris.h"
 #include "rfgo/gnss/observation.h"
+#include "rfgo/gnss/ubx/ubx_stream_decoder.h"
 #include "rfgo/imu/imu_sample.h"
 
 namespace rfgo::app {
@@ -28,6 +29,7 @@ struct ReplayInputs {
   std::string observation_path;                ///< RINEX observation file
   std::vector<std::string> navigation_paths;   ///< RINEX navigation files (merged)
   std::string ubx_path;  ///< u-blox UBX log: when set, its epochs replace observation_path and its ephemerides join the NAV files
+  gnss::ubx::UbxStreamDecoderOptions ubx_decoder;  ///< how ubx_path is decoded (the configuration's `ubx` section)
   std::string imu_path;                        ///< rfgo IMU CSV (imu/imu_csv.h); stamps + imu_time_offset_s = GPST
   double start_time_s = -1e300;                ///< GPST seconds: epochs before are skipped
   double end_time_s = 1e300;                   ///< GPST seconds: epochs after are skipped

@@ -1,8 +1,8 @@
 #pragma once
 /// @file baseline_options.h
 /// The options of the comparison baselines that go beyond the shared EstimatorOptions (the `baselines`
-/// section of config/rfgo.yaml). Plain data, so that EstimatorOptions can hold them without depending on
-/// the baselines' code.
+/// section of config/rfgo.yaml, keys in baseline_options_schema.h). Plain data, so that the configuration
+/// (app/rfgo_configuration.h) can hold them without depending on the baselines' code.
 
 namespace rfgo::baselines {
 

@@ -24,7 +24,7 @@
 ///
 /// Adding an option field is one line in the struct's visit(), e.g.
 ///   v.number("maximum_gap_s", o.maximum_gap_s, "longest bridged gap [s]", Range::positive());
-/// plus the key with its default in config/rfgo.yaml (test_estimator_config_loader checks both).
+/// plus the key with its default in config/rfgo.yaml (test_app_configuration_loader checks both).
 
 #include <algorithm>
 #include <cctype>

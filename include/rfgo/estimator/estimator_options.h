@@ -1,18 +1,17 @@
 #pragma once
 /// @file estimator_options.h
-/// Every tunable of the sliding-window estimator, with documented defaults. The YAML loader
-/// (config_loader.h) fills this struct for both rfgo_replay and rfgo_node.
+/// Every tunable of the sliding-window estimator, with documented defaults. The keys are in
+/// estimator_options_schema.h; the configuration loader (app/configuration_loader.h) fills this struct, part of
+/// app::RfgoConfiguration, for rfgo_replay, rfgo_node and the other tools.
 
 #include <ceres/types.h>
 
 #include <Eigen/Core>
 
-#include "rfgo/baselines/baseline_options.h"
 #include "rfgo/estimator/clock_factors.h"
 #include "rfgo/estimator/loosely_coupled_factor.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/spp.h"
-#include "rfgo/gnss/ubx/ubx_stream_decoder.h"
 #include "rfgo/imu/imu_sample.h"
 #include "rfgo/imu/preintegration.h"
 #include "rfgo/robust/robust_loss.h"
@@ -180,32 +179,6 @@ struct EpochSequencerOptions {
   double maximum_epoch_imu_mismatch_s = 10.0;
 };
 
-/// rfgo_node's outputs, queues and monitoring (YAML section `node:`, read by rfgo_node only; frames and
-/// topics are ROS parameters of the launch file). ROS-free data: src/ros/ uses it.
-struct NodeOptions {
-  /// odometry/imu is published for every this many accepted IMU samples (1 = the IMU rate).
-  int imu_output_decimation = 1;
-  /// CPU bound of the IMU-rate output: predict() re-integrates the IMU from the newest keyframe, so when
-  /// the keyframe is old (a GNSS outage), outputs are thinned to keep the IMU samples integrated per second
-  /// below this [1/s].
-  double imu_output_budget_samples_per_s = 200000.0;
-  /// TF at the IMU rate (from odometry/imu) instead of at the epoch rate.
-  bool tf_at_imu_rate = false;
-  int path_max_poses = 2000;           ///< nav_msgs/Path length bound (oldest poses dropped)
-  double path_min_spacing_m = 0.5;     ///< a path pose is added after moving this far [m]
-  /// ENU datum of map_frame: `datum` = [latitude deg, longitude deg, height m] when use_datum, else the
-  /// estimator's anchor (the first fix).
-  bool use_datum = false;
-  Eigen::Vector3d datum = Eigen::Vector3d::Zero();
-  int imu_queue_size = 4000;           ///< IMU samples queued for the solver thread (beyond: dropped, counted)
-  int epoch_queue_size = 50;           ///< GNSS epochs queued for the solver thread
-  int navigation_queue_size = 2000;    ///< ephemerides and ionosphere messages queued
-  /// An input WARN (rejected messages) clears once the input has been clean this long [s].
-  double input_warn_clear_after_s = 10.0;
-  /// Waiting for ephemerides longer than this after the first epoch is a diagnostic ERROR (WARN before) [s].
-  double ephemeris_wait_error_after_s = 30.0;
-};
-
 /// The estimator.
 struct EstimatorOptions {
   int window_size = 20;                 ///< keyframes in the window (one per GNSS epoch)
@@ -229,7 +202,6 @@ struct EstimatorOptions {
 
   gnss::SppOptions spp;                          ///< measurement model, masks and the SPP used to align
   gnss::EphemerisSelectionOptions ephemeris;     ///< ephemeris selection
-  gnss::ubx::UbxStreamDecoderOptions ubx;        ///< UBX decoder tunables (the `ubx` section)
   imu::ImuNoiseParameters imu_noise;             ///< IMU noise densities
   imu::PreintegrationOptions preintegration;
   ClockModelOptions clock;
@@ -253,10 +225,6 @@ struct EstimatorOptions {
   HealthOptions health;
   /// Loosely coupled variant (SPP position/velocity factors instead of pseudoranges); off by default.
   LooselyCoupledOptions loosely_coupled;
-  /// rfgo_node only (outputs, queues, monitoring).
-  NodeOptions node;
-  /// The comparison baselines (rfgo_benchmark): EKF and batch settings beyond these options.
-  baselines::BaselineOptions baselines;
 };
 
 }  // namespace rfgo::estimator

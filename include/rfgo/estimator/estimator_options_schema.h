@@ -1,8 +1,9 @@
 #pragma once
 /// @file estimator_options_schema.h
-/// The configuration schema of the estimator: visit() for every options struct of estimator_options.h,
-/// which lays out config/rfgo.yaml (see common/options_schema.h for the Visitor members). The GNSS, IMU
-/// and robust-loss keys come from the visit() of their modules.
+/// The configuration schema of the estimator: visit() for every options struct of estimator_options.h
+/// (see common/options_schema.h for the Visitor members). The GNSS, IMU and robust-loss keys come from the
+/// visit() of their modules. The whole file (config/rfgo.yaml) is app::RfgoConfiguration's schema
+/// (app/rfgo_configuration_schema.h), which puts these keys beside the `ubx`, `node` and `baselines` sections.
 ///
 /// To add an option: one line in the visit() of its struct, e.g.
 ///   v.number("maximum_gap_s", o.maximum_gap_s, "longest bridged gap [s]", Range::positive());
@@ -13,7 +14,6 @@
 #include "rfgo/common/options_schema.h"
 #include "rfgo/estimator/estimator_options.h"
 #include "rfgo/gnss/gnss_options_schema.h"
-#include "rfgo/gnss/ubx/ubx_options_schema.h"
 #include "rfgo/imu/imu_options_schema.h"
 #include "rfgo/robust/robust_options_schema.h"
 
@@ -182,28 +182,6 @@ void visit(Visitor& v, EpochSequencerOptions& o) {
 }
 
 template <typename Visitor>
-void visit(Visitor& v, NodeOptions& o) {
-  using schema::Range;
-  v.integer("imu_output_decimation", o.imu_output_decimation, "odometry/imu every this many IMU samples (1: IMU rate)",
-            Range::atLeast(1));
-  v.number("imu_output_budget_samples_per_s", o.imu_output_budget_samples_per_s,
-           "IMU-rate outputs are thinned to integrate at most this many IMU samples per second (GNSS outage) [1/s]",
-           Range::positive());
-  v.flag("tf_at_imu_rate", o.tf_at_imu_rate, "TF at the IMU rate instead of the epoch rate");
-  v.integer("path_max_poses", o.path_max_poses, "nav_msgs/Path length bound", Range::atLeast(1));
-  v.number("path_min_spacing_m", o.path_min_spacing_m, "a path pose after moving this far [m]", Range::nonNegative());
-  v.flag("use_datum", o.use_datum, "map_frame anchored at `datum` (else at the first fix)");
-  v.numberList("datum", o.datum.data(), 3, "ENU datum: latitude [deg], longitude [deg], height [m]");
-  v.integer("imu_queue_size", o.imu_queue_size, "IMU samples queued for the solver thread", Range::atLeast(1));
-  v.integer("epoch_queue_size", o.epoch_queue_size, "GNSS epochs queued for the solver thread", Range::atLeast(1));
-  v.integer("navigation_queue_size", o.navigation_queue_size, "ephemeris/ionosphere messages queued", Range::atLeast(1));
-  v.number("input_warn_clear_after_s", o.input_warn_clear_after_s,
-           "an input WARN clears once the input was clean this long [s]", Range::positive());
-  v.number("ephemeris_wait_error_after_s", o.ephemeris_wait_error_after_s,
-           "waiting this long for ephemerides after the first epoch is an ERROR [s]", Range::positive());
-}
-
-template <typename Visitor>
 void visit(Visitor& v, LooselyCoupledOptions& o) {
   using schema::Range;
   v.flag("enabled", o.enabled, "loosely coupled: SPP position/velocity factors instead of pseudorange/Doppler factors");
@@ -212,40 +190,10 @@ void visit(Visitor& v, LooselyCoupledOptions& o) {
            Range::positive());
 }
 
-/// The whole configuration file.
-}  // namespace rfgo::estimator
-
-namespace rfgo::baselines {
-
+/// The first keys of the estimator in the file: the window, the robust losses and the GNSS and IMU
+/// measurement models (window_size, use_doppler, robust, gnss, imu).
 template <typename Visitor>
-void visit(Visitor& v, EkfOptions& o) {
-  using schema::Range;
-  v.flag("robust", o.robust, "re-weight the pseudoranges with robust.pseudorange (rfgo_benchmark sets it per row)");
-  v.integer("iterations", o.iterations, "Gauss-Newton / reweighting passes of the update (1: classic EKF)",
-            Range::between(1, 50));
-}
-
-template <typename Visitor>
-void visit(Visitor& v, BatchOptions& o) {
-  using schema::Range;
-  v.integer("max_iterations", o.max_iterations, "Levenberg-Marquardt iterations of the one batch solve",
-            Range::atLeast(1));
-  v.integer("passes", o.passes, "batch solves; the preintegrations are re-integrated at the new biases in between",
-            Range::between(1, 10));
-}
-
-template <typename Visitor>
-void visit(Visitor& v, BaselineOptions& o) {
-  schema::nested(v, "ekf", "tightly coupled error-state EKF", o.ekf);
-  schema::nested(v, "batch", "batch factor graph (offline)", o.batch);
-}
-
-}  // namespace rfgo::baselines
-
-namespace rfgo::estimator {
-
-template <typename Visitor>
-void visit(Visitor& v, EstimatorOptions& o) {
+void visitWindowAndMeasurementKeys(Visitor& v, EstimatorOptions& o) {
   using schema::Range;
   v.integer("window_size", o.window_size, "keyframes in the sliding window (one per GNSS epoch)", Range::between(2, 500));
   v.flag("use_doppler", o.use_doppler, "Doppler (range-rate) factors");
@@ -277,7 +225,12 @@ void visit(Visitor& v, EstimatorOptions& o) {
     i.number("time_offset_s", o.imu_time_offset_s, "added to every IMU stamp: GNSS time = IMU stamp + this [s]");
     schema::nested(i, "time_offset_estimation", "online IMU-GNSS time offset", o.time_offset_estimation);
   });
-  schema::nested(v, "ubx", "u-blox UBX decoder (--ubx inputs of rfgo_spp, rfgo_replay; rfgo_ubx2rinex)", o.ubx);
+}
+
+/// The other keys of the estimator: the clock model, the solver, the covariance, the sequencer, the
+/// initialization, the health checks and the loosely coupled variant (clock ... loosely_coupled).
+template <typename Visitor>
+void visitStateAndSolverKeys(Visitor& v, EstimatorOptions& o) {
   schema::nested(v, "clock", "receiver clock random walk", o.clock);
   schema::nested(v, "solver", "", o.solver);
   schema::nested(v, "covariance", "marginal covariance of the newest keyframe", o.covariance);
@@ -285,8 +238,14 @@ void visit(Visitor& v, EstimatorOptions& o) {
   schema::nested(v, "initialization", "", o.initialization);
   schema::nested(v, "health", "divergence detection and recovery", o.health);
   schema::nested(v, "loosely_coupled", "LC variant (paper's LC equation), for comparisons", o.loosely_coupled);
-  schema::nested(v, "node", "rfgo_node: outputs, queues, monitoring (frames are ROS parameters)", o.node);
-  schema::nested(v, "baselines", "comparison baselines of rfgo_benchmark", o.baselines);
+}
+
+/// Every key of the estimator, in the order of the file. The file's top level (app::RfgoConfiguration)
+/// visits the two halves itself, with the `ubx` section between them, where config/rfgo.yaml has it.
+template <typename Visitor>
+void visit(Visitor& v, EstimatorOptions& o) {
+  visitWindowAndMeasurementKeys(v, o);
+  visitStateAndSolverKeys(v, o);
 }
 
 }  // namespace rfgo::estimator

@@ -29,6 +29,7 @@
 #include "rfgo/IonosphereParameters.h"
 #include "rfgo/KeplerEphemeris.h"
 #include "rfgo/PrecomputedEpoch.h"
+#include "rfgo/app/rfgo_configuration.h"
 #include "rfgo/common/input_error.h"
 #include "rfgo/estimator/estimator_options.h"
 #include "rfgo/gnss/gnss_time.h"
@@ -72,7 +73,9 @@ class FusionNode {
   void reportNode(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   NodeParameters parameters_;
-  estimator::EstimatorOptions options_;
+  /// The configuration file (~config_file); its estimator part with the ROS parameters' sequencer overrides
+  /// and the sensor frames from TF applied. The node reads `node` and the estimator part.
+  app::RfgoConfiguration configuration_;
   gnss::LeapSecondTable leap_seconds_;
   std::string imu_frame_source_ = "configuration", antenna_frame_source_ = "configuration";
 

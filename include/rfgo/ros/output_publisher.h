@@ -18,8 +18,8 @@
 
 #include <string>
 
+#include "rfgo/app/node_options.h"
 #include "rfgo/estimator/epoch_solution.h"
-#include "rfgo/estimator/estimator_options.h"
 #include "rfgo/gnss/gnss_time.h"
 #include "rfgo/ros/node_parameters.h"
 #include "rfgo/ros/pose_conversion.h"
@@ -34,7 +34,7 @@ struct NodeStatusFigures {
 
 class OutputPublisher {
  public:
-  OutputPublisher(ros::NodeHandle& node, const NodeParameters& parameters, const estimator::NodeOptions& options,
+  OutputPublisher(ros::NodeHandle& node, const NodeParameters& parameters, const app::NodeOptions& options,
                   const tf2_ros::Buffer& tf_buffer);
 
   /// An epoch-rate output (processed epoch or IMU-only gap output).
@@ -54,7 +54,7 @@ class OutputPublisher {
   void appendToPath(const nav_msgs::Odometry& odometry);
 
   const NodeParameters parameters_;
-  const estimator::NodeOptions options_;
+  const app::NodeOptions options_;
   const tf2_ros::Buffer& tf_buffer_;
   gnss::LeapSecondTable leap_seconds_;
   MapDatum datum_;

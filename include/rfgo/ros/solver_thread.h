@@ -21,6 +21,7 @@
 #include <variant>
 #include <vector>
 
+#include "rfgo/app/node_options.h"
 #include "rfgo/estimator/epoch_sequencer.h"
 #include "rfgo/ros/latency_statistics.h"
 
@@ -57,8 +58,9 @@ class SolverThread {
   /// The sequencer was reset (service call or time jumped back); `why` for the log.
   using ResetCallback = std::function<void(const std::string& why)>;
 
-  SolverThread(const estimator::EstimatorOptions& options, EpochCallback on_epoch, ImuRateCallback on_imu_rate,
-               ResetCallback on_reset);
+  /// `node_options`: the queue sizes and the IMU-rate output's decimation and budget (the `node` section).
+  SolverThread(const estimator::EstimatorOptions& options, const app::NodeOptions& node_options, EpochCallback on_epoch,
+               ImuRateCallback on_imu_rate, ResetCallback on_reset);
   ~SolverThread();
   SolverThread(const SolverThread&) = delete;
   SolverThread& operator=(const SolverThread&) = delete;
@@ -89,6 +91,7 @@ class SolverThread {
   void updateStatistics();
 
   const estimator::EstimatorOptions options_;
+  const app::NodeOptions node_options_;
   EpochCallback on_epoch_;
   ImuRateCallback on_imu_rate_;
   ResetCallback on_reset_;

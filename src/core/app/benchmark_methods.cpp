@@ -175,7 +175,8 @@ std::vector<BenchmarkMethod> paperMethods(const estimator::EstimatorOptions& opt
 }
 
 MethodRun runMethod(const BenchmarkMethod& method, const BenchmarkData& data, const estimator::EstimatorOptions& options,
-                    const MethodRun* initial, const std::string& work_directory, const MethodProgress& progress) {
+                    const baselines::BaselineOptions& baseline_options, const MethodRun* initial,
+                    const std::string& work_directory, const MethodProgress& progress) {
   MethodRun run;
   run.method = method;
   const estimator::EstimatorOptions method_options = methodOptions(method, options);
@@ -185,7 +186,7 @@ MethodRun runMethod(const BenchmarkMethod& method, const BenchmarkData& data, co
     case MethodKind::kRtklibSpp:
       return runRtklib(data, options, std::move(run), work_directory);
     case MethodKind::kEkf: {
-      baselines::EkfOptions ekf = options.baselines.ekf;
+      baselines::EkfOptions ekf = baseline_options.ekf;
       ekf.robust = method.loss != "l2";  // the row decides (EKF or EKF-Barron)
       const auto started = Clock::now();
       baselines::BaselineRun baseline = baselines::runEkf(data.epochs, data.navigation, data.imu_samples, method_options, ekf,
@@ -207,7 +208,7 @@ MethodRun runMethod(const BenchmarkMethod& method, const BenchmarkData& data, co
     }
     case MethodKind::kBatch: {
       if (!initial) throw std::runtime_error(method.name + " needs the SFGO run as its initial trajectory");
-      const baselines::BatchOptions batch = options.baselines.batch;
+      const baselines::BatchOptions batch = baseline_options.batch;
       const auto started = Clock::now();
       const double cpu_started = threadCpuSeconds();
       baselines::BatchResult result =

@@ -135,7 +135,7 @@ ReplayResult streamReplay(const ReplayInputs& inputs, const estimator::Estimator
   std::size_t epochs_total = 0;
   if (!inputs.ubx_path.empty()) {
     gnss::ubx::UbxLogReadOptions ubx_options;
-    ubx_options.decoder = options.ubx;  // the `ubx` section
+    ubx_options.decoder = inputs.ubx_decoder;  // the `ubx` section
     ubx_log = gnss::ubx::readUbxLog(inputs.ubx_path, ubx_options);
     navigation.merge(ubx_log->navigation);
     for (const gnss::ObservationEpoch& epoch : ubx_log->epochs) epochs_total += inRange(epoch) ? 1 : 0;

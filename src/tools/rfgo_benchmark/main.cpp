@@ -16,7 +16,7 @@
 #include "rfgo/app/benchmark_methods.h"
 #include "rfgo/app/benchmark_report.h"
 #include "rfgo/common/input_report_warnings.h"
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/eval/report.h"
 #include "rfgo/eval/trajectory_source.h"
 #include "rfgo/gnss/rinex_nav_reader.h"
@@ -90,7 +90,7 @@ void simulateScenario(tools::BenchmarkArguments* arguments) {
   }
 }
 
-app::BenchmarkData loadData(const tools::BenchmarkArguments& arguments, const estimator::EstimatorOptions& options,
+app::BenchmarkData loadData(const tools::BenchmarkArguments& arguments, const gnss::ubx::UbxStreamDecoderOptions& ubx_decoder,
                             double* start_s, double* end_s) {
   app::BenchmarkData data;
   data.observation_path = arguments.observation_path;
@@ -99,7 +99,7 @@ app::BenchmarkData loadData(const tools::BenchmarkArguments& arguments, const es
   std::vector<gnss::ObservationEpoch> epochs;
   if (!arguments.ubx_path.empty()) {
     gnss::ubx::UbxLogReadOptions ubx_options;
-    ubx_options.decoder = options.ubx;
+    ubx_options.decoder = ubx_decoder;
     gnss::ubx::UbxLogContent log = gnss::ubx::readUbxLog(arguments.ubx_path, ubx_options);
     warnAboutInput(std::cerr, "rfgo_benchmark", log.report, "UBX records");
     data.navigation.merge(log.navigation);
@@ -210,11 +210,12 @@ int main(int argc, char** argv) {
     const std::string machine = machineDescription();
     fs::create_directories(arguments.output_dir);
     if (!arguments.scenario_path.empty()) simulateScenario(&arguments);
-    estimator::EstimatorOptions options =
-        arguments.config_path.empty() ? estimator::EstimatorOptions() : estimator::loadEstimatorOptions(arguments.config_path);
+    app::RfgoConfiguration configuration =
+        arguments.config_path.empty() ? app::RfgoConfiguration() : app::loadRfgoConfiguration(arguments.config_path);
+    estimator::EstimatorOptions& options = configuration.estimator;
     if (arguments.window_size > 0) options.window_size = arguments.window_size;
     double start_s = 0.0, end_s = 0.0;
-    const app::BenchmarkData data = loadData(arguments, options, &start_s, &end_s);
+    const app::BenchmarkData data = loadData(arguments, configuration.ubx, &start_s, &end_s);
     InputReport reference_report;
     eval::Trajectory reference = eval::readTrajectory(arguments.reference, eval::TumReadOptions{}, &reference_report);
     reference.name = "reference";
@@ -240,10 +241,11 @@ int main(int argc, char** argv) {
       if (method.kind == app::MethodKind::kBatch && !initial) {
         // The batch starts from the SFGO run: make it if it was not selected.
         app::BenchmarkMethod l2{"SFGO", app::MethodKind::kSlidingWindow, "l2", 2.0, options.pseudorange_loss.scale};
-        runs.push_back(app::runMethod(l2, data, options, nullptr, arguments.output_dir));
+        runs.push_back(app::runMethod(l2, data, options, configuration.baselines, nullptr, arguments.output_dir));
         sfgo = initial = &runs.back();
       }
-      runs.push_back(app::runMethod(method, data, options, initial, arguments.output_dir, progressBar(method.name, arguments.quiet)));
+      runs.push_back(app::runMethod(method, data, options, configuration.baselines, initial, arguments.output_dir,
+                                    progressBar(method.name, arguments.quiet)));
       if (method.name == "SFGO") sfgo = &runs.back();
       evaluations.push_back(app::evaluateRun(runs.back(), reference, match));
       if (!runs.back().note.empty()) std::cerr << method.name << ": " << runs.back().note << "\n";

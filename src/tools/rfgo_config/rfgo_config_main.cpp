@@ -1,4 +1,4 @@
-// rfgo_config: prints the estimator configuration, every key with its value, unit and allowed range.
+// rfgo_config: prints the configuration (app::RfgoConfiguration), every key with its value, unit and allowed range.
 //   rfgo_config                    the built-in defaults (this is config/rfgo.yaml)
 //   rfgo_config --config FILE      FILE checked and completed with the defaults (what rfgo_replay/rfgo_node use)
 //   --plain                        without comments
@@ -8,7 +8,7 @@
 #include <exception>
 #include <string>
 
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 
 namespace {
 
@@ -38,10 +38,10 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    const rfgo::estimator::EstimatorOptions options =
-        config_path.empty() ? rfgo::estimator::EstimatorOptions() : rfgo::estimator::loadEstimatorOptions(config_path);
+    const rfgo::app::RfgoConfiguration configuration =
+        config_path.empty() ? rfgo::app::RfgoConfiguration() : rfgo::app::loadRfgoConfiguration(config_path);
     if (with_comments) std::fputs(kHeader, stdout);
-    std::fputs(rfgo::estimator::estimatorOptionsToYaml(options, with_comments).c_str(), stdout);
+    std::fputs(rfgo::app::rfgoConfigurationToYaml(configuration, with_comments).c_str(), stdout);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "rfgo_config: %s\n", error.what());
     return 1;

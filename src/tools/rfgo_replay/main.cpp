@@ -15,8 +15,8 @@
 #include "rfgo/common/input_report_warnings.h"
 #include "rfgo/app/replay_outputs.h"
 #include "rfgo/common/command_line.h"
-#include "rfgo/estimator/config_loader.h"
-#include "rfgo/estimator/estimator_options_schema.h"
+#include "rfgo/app/configuration_loader.h"
+#include "rfgo/app/rfgo_configuration_schema.h"
 #include "rfgo/gnss/rinex_obs_reader.h"
 #include "rfgo/gnss/ubx/ubx_log_reader.h"
 
@@ -105,17 +105,19 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    rfgo::estimator::EstimatorOptions options =
-        args.config_path.empty() ? rfgo::estimator::EstimatorOptions() : rfgo::estimator::loadEstimatorOptions(args.config_path);
+    rfgo::app::RfgoConfiguration configuration =
+        args.config_path.empty() ? rfgo::app::RfgoConfiguration() : rfgo::app::loadRfgoConfiguration(args.config_path);
     // Flags that set options go through the options schema: the same types and ranges as the YAML file.
     for (const auto& [flag, key, text] : args.option_flags) {
       try {
-        rfgo::schema::overrideOption(options, key, text, flag);
+        rfgo::schema::overrideOption(configuration, key, text, flag);
       } catch (const rfgo::InputError& error) {
         std::cerr << "rfgo_replay: " << error.what() << "\n";
         return 2;
       }
     }
+    rfgo::estimator::EstimatorOptions& options = configuration.estimator;
+    args.inputs.ubx_decoder = configuration.ubx;
     if (args.adaptive) options.adaptive_shape.enabled = true;
     if (args.no_doppler) options.use_doppler = false;
     if (args.wall_time_budget) options.solver.wall_time_budget_offline = true;
@@ -130,7 +132,7 @@ int main(int argc, char** argv) {
         week = peek.next(&first) ? first.time.gpsWeek() : 0;
       } else {
         rfgo::gnss::ubx::UbxLogReadOptions ubx_options;
-        ubx_options.decoder = options.ubx;
+        ubx_options.decoder = configuration.ubx;
         const std::vector<rfgo::gnss::ObservationEpoch> epochs = rfgo::gnss::ubx::readUbxLog(args.inputs.ubx_path, ubx_options).epochs;
         week = epochs.empty() ? 0 : epochs.front().time.gpsWeek();
       }

@@ -14,7 +14,7 @@
 
 #include "rfgo/common/command_line.h"
 #include "rfgo/common/geodesy.h"
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/eval/rtklib_pos.h"
 #include "rfgo/gnss/gnss_constants.h"
 #include "rfgo/gnss/ephemeris_store.h"
@@ -114,8 +114,8 @@ int main(int argc, char** argv) {
   ubx::UbxLogReadOptions ubx_options;  // the `ubx` section of --config
   if (!config_path.empty()) {
     try {
-      const estimator::EstimatorOptions loaded = estimator::loadEstimatorOptions(config_path);
-      options = loaded.spp;
+      const app::RfgoConfiguration loaded = app::loadRfgoConfiguration(config_path);
+      options = loaded.estimator.spp;
       ubx_options.decoder = loaded.ubx;
     } catch (const std::exception& error) {
       std::cerr << "rfgo_spp: " << error.what() << "\n";

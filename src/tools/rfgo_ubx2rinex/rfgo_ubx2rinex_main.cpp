@@ -4,7 +4,7 @@
 #include <iostream>
 #include <string>
 
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/gnss/rinex_nav_writer.h"
 #include "rfgo/gnss/rinex_obs_writer.h"
 #include "rfgo/gnss/ubx/ubx_log_reader.h"
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   }
   try {
     ubx::UbxLogReadOptions read_options;
-    if (!config_path.empty()) read_options.decoder = estimator::loadEstimatorOptions(config_path).ubx;  // `ubx` section
+    if (!config_path.empty()) read_options.decoder = app::loadRfgoConfiguration(config_path).ubx;  // `ubx` section
     const ubx::UbxLogContent log = ubx::readUbxLog(input, read_options);
     std::cerr << "rfgo_ubx2rinex: " << input << ": " << ubx::summarizeUbxLog(log);
     for (std::size_t k = 0; k < log.report.issues.size() && k < 10; ++k) {

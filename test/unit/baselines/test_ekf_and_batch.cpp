@@ -7,7 +7,7 @@
 #include "rfgo/app/solution_trajectory.h"
 #include "rfgo/baselines/baseline_replay.h"
 #include "rfgo/baselines/batch_factor_graph.h"
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/eval/error_metrics.h"
 #include "rfgo/eval/trajectory_io.h"
 #include "rfgo/gnss/rinex_nav_reader.h"
@@ -36,7 +36,8 @@ const Drive& drive() {
     InputReport report;
     d.imu = imu::readImuCsv((directory / "imu.csv").string(), &report);
     d.truth = eval::readRfgoTrajectoryCsv((directory / "ground_truth.csv").string(), &report);
-    d.options = estimator::loadEstimatorOptions((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+    d.options =
+        app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
     return d;
   }();
   return loaded;

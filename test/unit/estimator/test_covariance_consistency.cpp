@@ -10,14 +10,15 @@
 #include <vector>
 
 #include "rfgo/app/offline_replay.h"
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "simulated_drive.h"
 
 namespace rfgo::estimator {
 namespace {
 
 EstimatorOptions driveOptions() {
-  return loadEstimatorOptions((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+  return app::loadRfgoConfiguration((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string())
+      .estimator;
 }
 
 struct Consistency {

@@ -8,7 +8,7 @@
 #include <functional>
 #include <limits>
 
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/estimator/sliding_window_estimator.h"
 #include "simulated_drive.h"
 
@@ -24,7 +24,8 @@ const test::SimulatedDrive& openSky() {
 
 EstimatorOptions driveOptions() {
   EstimatorOptions options =
-      loadEstimatorOptions((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+      app::loadRfgoConfiguration((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string())
+          .estimator;
   // The iteration limit only, as offline replays: under a sanitizer's slowdown the live 0.1 s budget cut the
   // solves short and made them DEGRADED (scripts/sanitize.sh).
   options.solver.max_solver_time_s = 1e9;

@@ -11,7 +11,7 @@
 #include <map>
 
 #include "rfgo/app/offline_replay.h"
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/gnss/gnss_constants.h"
 #include "rfgo/gnss/measurement_model.h"
 #include "rfgo/gnss/precomputed_measurement.h"
@@ -103,7 +103,8 @@ TEST(PrecomputedSatellites, SameDriveAsRawObservationsGivesTheSameTrajectory) {
                               " --output-dir " + directory.string() + " > " + (directory / "sim.log").string() + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
 
-  EstimatorOptions options = loadEstimatorOptions((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+  EstimatorOptions options =
+      app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
   // A precomputed satellite carries no broadcast URA: leave it out of both runs so that the weights agree.
   options.spp.measurement.variance.include_ephemeris_variance = false;
   const gnss::RinexNavigationReadResult navigation = gnss::readRinexNavigation((directory / "open_sky.nav").string());

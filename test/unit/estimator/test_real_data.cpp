@@ -11,7 +11,7 @@
 
 #include "rfgo/app/offline_replay.h"
 #include "rfgo/app/solution_trajectory.h"
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/eval/error_metrics.h"
 #include "rfgo/eval/rtklib_pos.h"
 #include "rfgo/eval/trajectory_io.h"
@@ -69,10 +69,11 @@ TEST(RealData, UrbanNavTstRobustLossesBeatLeastSquares) {
   const eval::Trajectory reference = eval::readSpanCsv(span.string(), &report);
   ASSERT_EQ(reference.points.size(), 485u);
 
-  EstimatorOptions options = loadEstimatorOptions(std::string(RFGO_SOURCE_DIR) + "/config/urbannav_tst.yaml");
+  const std::string config_path = std::string(RFGO_SOURCE_DIR) + "/config/urbannav_tst.yaml";
+  EstimatorOptions options = app::loadRfgoConfiguration(config_path).estimator;
   options.pseudorange_loss = robust::makeKernelOptions("l2");
   const ReplayResult l2 = runReplay(inputs, options);
-  options = loadEstimatorOptions(std::string(RFGO_SOURCE_DIR) + "/config/urbannav_tst.yaml");
+  options = app::loadRfgoConfiguration(config_path).estimator;
   const ReplayResult barron = runReplay(inputs, options);
   fs::remove_all(directory);
   EXPECT_TRUE(barron.observation_report.clean());
@@ -95,7 +96,10 @@ TEST(RealData, BoulderWalkWithTheRealImu) {
   ReplayInputs inputs;
   inputs.ubx_path = ubx_log.string();
   inputs.imu_path = test::sharedDataFile("walk_20250828_boulder/imu.csv").string();
-  const EstimatorOptions options = loadEstimatorOptions(std::string(RFGO_SOURCE_DIR) + "/config/walk_boulder.yaml");
+  const app::RfgoConfiguration configuration =
+      app::loadRfgoConfiguration(std::string(RFGO_SOURCE_DIR) + "/config/walk_boulder.yaml");
+  inputs.ubx_decoder = configuration.ubx;
+  const EstimatorOptions& options = configuration.estimator;
   const ReplayResult replay = runReplay(inputs, options);
   EXPECT_TRUE(replay.imu_report.clean());
   const eval::Trajectory reference = rtkReference(reference_file.string());
@@ -119,7 +123,10 @@ TEST(RealData, BoulderWalkTimeOffsetEstimate) {
   ReplayInputs inputs;
   inputs.ubx_path = ubx_log.string();
   inputs.imu_path = test::sharedDataFile("walk_20250828_boulder/imu.csv").string();
-  EstimatorOptions options = loadEstimatorOptions(std::string(RFGO_SOURCE_DIR) + "/config/walk_boulder.yaml");
+  const app::RfgoConfiguration configuration =
+      app::loadRfgoConfiguration(std::string(RFGO_SOURCE_DIR) + "/config/walk_boulder.yaml");
+  inputs.ubx_decoder = configuration.ubx;
+  EstimatorOptions options = configuration.estimator;
   options.imu_time_offset_s = 0.0;
   options.time_offset_estimation.enabled = true;
   const ReplayResult replay = runReplay(inputs, options);

@@ -11,7 +11,7 @@
 
 #include "rfgo/app/offline_replay.h"
 #include "rfgo/app/solution_trajectory.h"
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/eval/error_metrics.h"
 #include "rfgo/eval/trajectory_io.h"
 #include "test_support.h"
@@ -53,7 +53,8 @@ gnss::GnssTime firstMotion(const fs::path& directory) {
 
 ScenarioRun run(const fs::path& directory, const std::string& scenario, const std::string& loss,
                 std::optional<gnss::GnssTime> score_from = std::nullopt) {
-  EstimatorOptions options = loadEstimatorOptions((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+  EstimatorOptions options =
+      app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
   options.pseudorange_loss = robust::makeKernelOptions(loss, options.pseudorange_loss.alpha, options.pseudorange_loss.scale,
                                                        options.pseudorange_loss.barron_scaling);
   ReplayInputs inputs;

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/app/offline_replay.h"
 #include "rfgo/app/solution_trajectory.h"
 #include "rfgo/eval/error_metrics.h"
@@ -34,7 +34,7 @@ TEST(StaticStart, TenMinuteStandstillIsFused) {
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
 
   const EstimatorOptions options =
-      loadEstimatorOptions((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+      app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
   ReplayInputs inputs;
   inputs.observation_path = (directory / "static.obs").string();
   inputs.navigation_paths = {(directory / "static.nav").string()};

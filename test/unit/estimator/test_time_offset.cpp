@@ -10,7 +10,7 @@
 
 #include "numeric_jacobian.h"
 #include "rfgo/app/offline_replay.h"
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/estimator/marginalization.h"
 #include "rfgo/estimator/time_offset_factors.h"
 #include "rfgo/imu/so3.h"
@@ -128,7 +128,8 @@ TEST(TimeOffsetRandomWalk, InflatesTheOffsetCovarianceOfThePrior) {
 
 EstimatorOptions driveOptions() {
   EstimatorOptions options =
-      loadEstimatorOptions((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+      app::loadRfgoConfiguration((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string())
+          .estimator;
   options.time_offset_estimation.enabled = true;
   return options;
 }

@@ -15,10 +15,12 @@
 #include <vector>
 
 #include "rfgo/common/input_error.h"
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 
-namespace rfgo::estimator {
+namespace rfgo::app {
 namespace {
+
+using estimator::EstimatorOptions;
 
 namespace fs = std::filesystem;
 
@@ -58,7 +60,7 @@ std::string readFile(const std::string& path) {
 
 TEST(ConfigLoader, ReferenceFileListsEveryKeyWithItsBuiltInDefault) {
   const std::map<std::string, std::string> reference = flattenText(readFile(kReferenceFile));
-  const std::map<std::string, std::string> defaults = flattenText(estimatorOptionsToYaml(EstimatorOptions()));
+  const std::map<std::string, std::string> defaults = flattenText(rfgoConfigurationToYaml(RfgoConfiguration()));
   ASSERT_GT(defaults.size(), 150u) << "the dump lost sections";
   for (const auto& [key, value] : defaults) {
     const auto found = reference.find(key);
@@ -73,7 +75,7 @@ TEST(ConfigLoader, ReferenceFileListsEveryKeyWithItsBuiltInDefault) {
     EXPECT_TRUE(defaults.count(key)) << "config/rfgo.yaml has " << key << ", which the schema does not write";
   }
   // Loading the reference file gives exactly the built-in options.
-  EXPECT_EQ(estimatorOptionsToYaml(loadEstimatorOptions(kReferenceFile)), estimatorOptionsToYaml(EstimatorOptions()));
+  EXPECT_EQ(rfgoConfigurationToYaml(loadRfgoConfiguration(kReferenceFile)), rfgoConfigurationToYaml(RfgoConfiguration()));
 }
 
 TEST(ConfigLoader, EveryShippedConfigurationLoadsAndItsDumpReadsBack) {
@@ -81,21 +83,23 @@ TEST(ConfigLoader, EveryShippedConfigurationLoadsAndItsDumpReadsBack) {
   for (const auto& entry : fs::directory_iterator(std::string(RFGO_SOURCE_DIR) + "/config")) {
     if (entry.path().extension() != ".yaml") continue;
     ++files;
-    EstimatorOptions options;
-    ASSERT_NO_THROW(options = loadEstimatorOptions(entry.path().string())) << entry.path();
+    RfgoConfiguration configuration;
+    ASSERT_NO_THROW(configuration = loadRfgoConfiguration(entry.path().string())) << entry.path();
     for (bool with_comments : {false, true}) {
-      const std::string dump = estimatorOptionsToYaml(options, with_comments);
-      EXPECT_EQ(estimatorOptionsToYaml(parseEstimatorOptions(dump, "dump")), estimatorOptionsToYaml(options))
+      const std::string dump = rfgoConfigurationToYaml(configuration, with_comments);
+      EXPECT_EQ(rfgoConfigurationToYaml(parseRfgoConfiguration(dump, "dump")), rfgoConfigurationToYaml(configuration))
           << entry.path() << (with_comments ? " (annotated dump)" : "");
     }
   }
   EXPECT_GE(files, 4);
-  const EstimatorOptions sim = loadEstimatorOptions(std::string(RFGO_SOURCE_DIR) + "/config/sim_drive.yaml");
+  const EstimatorOptions sim =
+      loadRfgoConfiguration(std::string(RFGO_SOURCE_DIR) + "/config/sim_drive.yaml").estimator;
   EXPECT_NEAR(sim.imu_noise.gyro_noise_density_rad_per_s_sqrt_hz, 1.5e-3, 1e-12);  // from noise_file
   EXPECT_TRUE(sim.imu_to_body_rotation.isIdentity(1e-12));  // rfgo_sim writes its IMU in the FLU body
   EXPECT_FALSE(sim.spp.measurement.enabled_constellations[static_cast<int>(gnss::Constellation::kGlonass)]);
   EXPECT_FALSE(sim.spp.measurement.variance.include_ephemeris_variance);
-  const EstimatorOptions walk = loadEstimatorOptions(std::string(RFGO_SOURCE_DIR) + "/config/walk_boulder.yaml");
+  const EstimatorOptions walk =
+      loadRfgoConfiguration(std::string(RFGO_SOURCE_DIR) + "/config/walk_boulder.yaml").estimator;
   EXPECT_NEAR(walk.imu_to_body_rotation(1, 0), 1.0, 1e-12);  // yaw +90 deg: x_imu -> y_body
   EXPECT_EQ(walk.initialization.minimum_satellites, 4);
   EXPECT_DOUBLE_EQ(walk.imu_noise.rate_hz, 150.0);
@@ -134,7 +138,7 @@ YAML::Node nodeAt(YAML::Node root, const std::vector<std::string>& keys) {
 /// Changes each written key in turn: the dump of what was read must change in that key, and only there.
 /// This fails for a key the writer writes but the reader does not read (or reads into another field).
 TEST(ConfigLoader, EveryWrittenKeyIsRead) {
-  const std::string baseline_text = estimatorOptionsToYaml(EstimatorOptions());
+  const std::string baseline_text = rfgoConfigurationToYaml(RfgoConfiguration());
   const std::map<std::string, std::string> baseline = flattenText(baseline_text);
   const std::vector<std::string> choice_values = {"cauchy", "huber", "paper", "unit_curvature", "gps_for_all", "native",
                                                   "euler",  "midpoint", "dense_schur", "sparse_normal_cholesky",
@@ -186,7 +190,7 @@ TEST(ConfigLoader, EveryWrittenKeyIsRead) {
       emitter << modified;
       std::string reread;
       try {
-        reread = estimatorOptionsToYaml(parseEstimatorOptions(emitter.c_str(), "modified"));
+        reread = rfgoConfigurationToYaml(parseRfgoConfiguration(emitter.c_str(), "modified"));
       } catch (const InputError&) {
         continue;  // e.g. a kernel name given to linear_solver
       }
@@ -213,14 +217,14 @@ TEST(ConfigLoader, EveryWrittenKeyIsRead) {
 }
 
 TEST(ConfigLoader, OptionsThatHadNoKeyAreRead) {
-  const EstimatorOptions o = parseEstimatorOptions(
+  const EstimatorOptions o = parseRfgoConfiguration(
       "imu:\n  time_offset_s: -0.25\n  preintegration: {scheme: euler, duplicate_tolerance_s: 2.0e-6}\n"
       "initialization: {accelerometer_averaging_s: 2.5, clock_bias_std_m: 50}\n"
       "gnss:\n  ephemeris: {galileo_max_age_s: 7200}\n  variance: {glonass_factor: 2, doppler_std_hz: 0.2, minimum_elevation_deg: 10}\n"
       "  troposphere_model: {relative_humidity: 0.5}\n  ionosphere_source: gps_for_all\n  transmit_time_iterations: 5\n"
       "  spp: {max_iterations: 7}\n  raim_max_exclusions: 1\n"
       "clock: {minimum_sigma_m: 0.01}\n",
-      "inline");
+      "inline").estimator;
   EXPECT_DOUBLE_EQ(o.imu_time_offset_s, -0.25);
   EXPECT_EQ(o.preintegration.scheme, imu::IntegrationScheme::kEuler);
   EXPECT_DOUBLE_EQ(o.preintegration.duplicate_tolerance_s, 2e-6);
@@ -240,13 +244,14 @@ TEST(ConfigLoader, OptionsThatHadNoKeyAreRead) {
 
 TEST(ConfigLoader, PartialSectionsKeepDefaults) {
   const EstimatorOptions options =
-      parseEstimatorOptions("solver: {linear_solver: dense_schur}\nrobust:\n  doppler: {scale: 2.5}\n", "inline");
+      parseRfgoConfiguration("solver: {linear_solver: dense_schur}\nrobust:\n  doppler: {scale: 2.5}\n", "inline")
+          .estimator;
   EXPECT_EQ(options.solver.linear_solver, ceres::DENSE_SCHUR);
   EXPECT_EQ(options.window_size, EstimatorOptions().window_size);
   EXPECT_EQ(options.pseudorange_loss.type, robust::KernelType::kBarron);
   EXPECT_EQ(options.doppler_loss.type, robust::KernelType::kHuber);
   EXPECT_DOUBLE_EQ(options.doppler_loss.scale, 2.5);
-  EXPECT_EQ(estimatorOptionsToYaml(parseEstimatorOptions("", "empty")), estimatorOptionsToYaml(EstimatorOptions()));
+  EXPECT_EQ(rfgoConfigurationToYaml(parseRfgoConfiguration("", "empty")), rfgoConfigurationToYaml(RfgoConfiguration()));
 }
 
 TEST(ConfigLoader, OneBarronScalingDefault) {
@@ -256,14 +261,16 @@ TEST(ConfigLoader, OneBarronScalingDefault) {
   EXPECT_EQ(robust::RobustKernelOptions().barron_scaling, estimator);
   EXPECT_EQ(robust::makeRobustLoss("barron")->options().barron_scaling, estimator);
   // A Barron loss given without `barron_scaling` gets the same scaling as the default loss.
-  EXPECT_EQ(parseEstimatorOptions("robust: {doppler: {loss: barron}}", "inline").doppler_loss.barron_scaling, estimator);
-  EXPECT_EQ(parseEstimatorOptions("robust: {pseudorange: {barron_scaling: paper}}", "inline").pseudorange_loss.barron_scaling,
-            robust::BarronScaling::kPaper);
+  EXPECT_EQ(parseRfgoConfiguration("robust: {doppler: {loss: barron}}", "inline").estimator.doppler_loss.barron_scaling,
+            estimator);
+  EXPECT_EQ(
+      parseRfgoConfiguration("robust: {pseudorange: {barron_scaling: paper}}", "inline").estimator.pseudorange_loss.barron_scaling,
+      robust::BarronScaling::kPaper);
 }
 
 void expectError(const std::string& yaml, std::size_t line, const std::string& field, const std::string& message = "") {
   try {
-    parseEstimatorOptions(yaml, "test.yaml");
+    parseRfgoConfiguration(yaml, "test.yaml");
     ADD_FAILURE() << "no error for:\n" << yaml;
   } catch (const InputError& error) {
     EXPECT_EQ(error.issue().source, "test.yaml");
@@ -321,7 +328,7 @@ TEST(ConfigLoader, BadValuesNameTheLineAndTheKey) {
   expectError("health: {maximum_imu_gap_s: 0}\n", 1, "health.maximum_imu_gap_s");
   expectError("gnss: 3\n", 1, "gnss", "map");
   expectError("window_size: 20\nuse_doppler: a: b\n", 2, "");  // YAML syntax error
-  EXPECT_THROW(loadEstimatorOptions("/nonexistent/rfgo.yaml"), InputError);
+  EXPECT_THROW(loadRfgoConfiguration("/nonexistent/rfgo.yaml"), InputError);
 }
 
 TEST(ConfigLoader, NoiseFileIsStrictAndRelativeToTheConfiguration) {
@@ -330,7 +337,7 @@ TEST(ConfigLoader, NoiseFileIsStrictAndRelativeToTheConfiguration) {
   const std::string densities = "gyro_noise_density: 2e-3\ngyro_random_walk: 3e-5\naccel_noise_density: 4e-2\n";
   std::ofstream(directory / "sub" / "noise.yaml") << densities << "accel_random_walk: 5e-4\n";
   std::ofstream(directory / "rfgo.yaml") << "imu:\n  noise_file: sub/noise.yaml\n  noise: {rate_hz: 200}\n";
-  const EstimatorOptions options = loadEstimatorOptions((directory / "rfgo.yaml").string());
+  const EstimatorOptions options = loadRfgoConfiguration((directory / "rfgo.yaml").string()).estimator;
   EXPECT_DOUBLE_EQ(options.imu_noise.gyro_noise_density_rad_per_s_sqrt_hz, 2e-3);
   EXPECT_DOUBLE_EQ(options.imu_noise.accel_bias_random_walk_m_per_s3_sqrt_hz, 5e-4);
   EXPECT_DOUBLE_EQ(options.imu_noise.rate_hz, 200.0);  // `noise` overrides the file
@@ -338,7 +345,7 @@ TEST(ConfigLoader, NoiseFileIsStrictAndRelativeToTheConfiguration) {
   const auto expectNoiseError = [&](const std::string& content, std::size_t line, const std::string& field) {
     std::ofstream(directory / "sub" / "noise.yaml") << content;
     try {
-      loadEstimatorOptions((directory / "rfgo.yaml").string());
+      loadRfgoConfiguration((directory / "rfgo.yaml").string());
       ADD_FAILURE() << "no error for:\n" << content;
     } catch (const InputError& error) {
       EXPECT_EQ(error.issue().source, (directory / "sub" / "noise.yaml").string()) << error.what();
@@ -353,4 +360,4 @@ TEST(ConfigLoader, NoiseFileIsStrictAndRelativeToTheConfiguration) {
 }
 
 }  // namespace
-}  // namespace rfgo::estimator
+}  // namespace rfgo::app
