@@ -1,5 +1,6 @@
 // The YAML configuration against its schema: config/rfgo.yaml lists every key with its built-in default,
-// every key written is read back, every shipped file loads, and bad input names the file, line and key.
+// every key written is read back, every shipped file loads, each section fills its module's part of
+// RfgoConfiguration, and bad input names the file, line and key.
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -16,6 +17,8 @@
 
 #include "rfgo/common/input_error.h"
 #include "rfgo/app/configuration_loader.h"
+#include "rfgo/app/rfgo_configuration_schema.h"
+#include "rfgo/common/yaml_options.h"
 
 namespace rfgo::app {
 namespace {
@@ -214,6 +217,38 @@ TEST(ConfigLoader, EveryWrittenKeyIsRead) {
   walk(YAML::Load(baseline_text), {});
   EXPECT_EQ(changed_keys, leaves);
   EXPECT_GT(leaves, 110);
+}
+
+TEST(ConfigLoader, EachSectionFillsItsModulesPart) {
+  const RfgoConfiguration configuration = parseRfgoConfiguration(
+      "window_size: 12\nubx: {max_phase_std_index: 3}\nnode: {imu_queue_size: 7, use_datum: true, datum: [1, 2, 3]}\n"
+      "baselines: {ekf: {iterations: 4}, batch: {passes: 3}}\n",
+      "inline");
+  EXPECT_EQ(configuration.estimator.window_size, 12);
+  EXPECT_EQ(configuration.ubx.rawx.max_phase_std_index, 3);
+  EXPECT_EQ(configuration.node.imu_queue_size, 7);
+  EXPECT_TRUE(configuration.node.use_datum);
+  EXPECT_DOUBLE_EQ(configuration.node.datum(2), 3.0);
+  EXPECT_EQ(configuration.baselines.ekf.iterations, 4);
+  EXPECT_EQ(configuration.baselines.batch.passes, 3);
+}
+
+/// The estimator's own schema (visit of EstimatorOptions) is the file without the ubx, node and baselines
+/// sections, key for key and in the same order.
+TEST(ConfigLoader, EstimatorSchemaIsTheFileWithoutTheOtherSections) {
+  RfgoConfiguration configuration;
+  schema::YamlOptionsWriter estimator_writer(false);
+  visit(estimator_writer, configuration.estimator);
+  YAML::Node file = YAML::Load(rfgoConfigurationToYaml(configuration));
+  std::vector<std::string> file_keys, estimator_keys;
+  for (const auto& entry : file) {
+    const std::string key = entry.first.as<std::string>();
+    if (key != "ubx" && key != "node" && key != "baselines") file_keys.push_back(key);
+  }
+  for (const auto& entry : YAML::Load(estimator_writer.text())) estimator_keys.push_back(entry.first.as<std::string>());
+  EXPECT_EQ(estimator_keys, file_keys);
+  for (const char* key : {"ubx", "node", "baselines"}) file.remove(key);
+  EXPECT_EQ(flattenText(YAML::Dump(file)), flattenText(estimator_writer.text()));
 }
 
 TEST(ConfigLoader, OptionsThatHadNoKeyAreRead) {
