@@ -1,8 +1,9 @@
 #pragma once
 /// @file estimator_options.h
-/// Every tunable of the sliding-window estimator, with documented defaults. The keys are in
-/// estimator_options_schema.h; the configuration loader (app/configuration_loader.h) fills this struct, part of
-/// app::RfgoConfiguration, for rfgo_replay, rfgo_node and the other tools.
+/// Every tunable of the sliding-window estimator, with documented defaults (docs/estimator.md, "How the
+/// defaults were chosen", has the measurements behind them). The keys are in estimator_options_schema.h; the
+/// configuration loader (app/configuration_loader.h) fills this struct, part of app::RfgoConfiguration, for
+/// rfgo_replay, rfgo_node and the other tools.
 
 #include <ceres/types.h>
 
@@ -20,8 +21,8 @@ namespace rfgo::estimator {
 
 /// Ceres solve per epoch.
 struct SolverOptions {
-  /// Levenberg-Marquardt iterations per epoch (most epochs converge in 2-4; the cap matters when the window
-  /// must move far, e.g. leaving a stop in a canyon: urban_canyon Barron 6.84 m at 10, 6.74 m at 20).
+  /// Levenberg-Marquardt iterations per epoch. Most epochs converge in 2-4; 20 leaves room for the epochs
+  /// where the window must move far (leaving a stop in a canyon).
   int max_iterations = 20;
   double max_solver_time_s = 0.1;           ///< wall-time budget of one solve [s] (live; see below)
   /// Apply max_solver_time_s in offline replays too. Default false: offline the solver stops on
@@ -40,11 +41,9 @@ struct SolverOptions {
   double function_tolerance = 1e-6;
   double gradient_tolerance = 1e-10;
   double parameter_tolerance = 1e-8;
-  /// Levenberg-Marquardt's first trust-region radius of every solve (Ceres' default). Larger radii start closer
-  /// to Gauss-Newton and take fewer iterations (UrbanNav TST, N = 20: 1e7 with function_tolerance 1e-7, a median
-  /// 3 iterations instead of 7), but on the Boulder walk at N = 10 a radius of 1e6 or more sends the window into
-  /// another minimum of the robust cost (2D RMSE 29 m instead of 0.48 m; 1e5 is still fine): the cautious first
-  /// steps keep the window in the basin it is in (docs/estimator.md, "Solve time").
+  /// Levenberg-Marquardt's first trust-region radius of every solve (Ceres' default 1e4). Larger radii take
+  /// fewer iterations but can send the non-convex window into another minimum of the robust cost; the cautious
+  /// first steps keep it in the basin it is in.
   double initial_trust_region_radius = 1e4;
   int threads = 1;
 };
@@ -56,7 +55,7 @@ struct CovarianceOptions {
   enum class Algorithm {
     /// The information matrix J^T J of the whole window, Jacobi-scaled, factored by a sparse LDL^T, and solved
     /// for the newest keyframe's 9 columns; rank deficient when a scaled pivot falls below
-    /// minimum_relative_pivot. About 20x cheaper than sparse_qr on a 20-keyframe window (docs/estimator.md).
+    /// minimum_relative_pivot. Several times cheaper than sparse_qr, to the same variances (docs/estimator.md).
     kNormalEquations,
     /// Ceres Covariance with SPARSE_QR on the window Jacobian: the reference (a QR never squares the
     /// condition number), slower.
@@ -77,16 +76,14 @@ struct CovarianceOptions {
 struct TimeOffsetEstimationOptions {
   bool enabled = false;        ///< estimate a correction of imu_time_offset_s online
   /// 1-sigma prior of the correction around 0 [s]: weak, so that it does not pull a real offset of a few tenths
-  /// of a second (a 0.1 s prior recovered 0.28 s of a simulated 0.3 s offset; 0.5 s recovers it to a few ms).
+  /// of a second toward 0.
   double prior_std_s = 0.5;
   double maximum_abs_s = 1.0;  ///< the correction is bounded to +-this [s]
   /// Random walk of the correction in the marginalization prior [s/sqrt(s)]: at each marginalization the
   /// prior's information on the correction is relaxed by a variance of this^2 times the time between the
   /// removed and the next keyframe (marginalization.h: addScalarRandomWalk), so that epochs fixed into the prior
-  /// while the correction was still wrong do not hold it back. 0: the prior keeps all of it. Simulated open sky
-  /// (test_estimator_time_offset), error at the end for true offsets 0 / 0.1 / 0.3 s: 0 -> -0.3 / -3.4 / -19.1 ms,
-  /// 0.001 -> +0.7 / -0.7 / -9.6 ms, 0.002 -> +3.0 / +3.3 / +0.4 ms, 0.003 -> +5.4 / +6.6 / +6.4 ms,
-  /// 0.01 -> 0.3 s: +19.8 ms (a larger walk leaves the window's own, noisier information).
+  /// while the correction was still wrong do not hold it back. 0: the prior keeps all of it. 0.002 recovers
+  /// offsets up to a few tenths of a second; a larger walk leaves the window's own, noisier information.
   double random_walk_std_s_per_sqrt_s = 0.002;
 };
 
@@ -195,9 +192,8 @@ struct EstimatorOptions {
   /// Used signals whose robust weight rho'(s) falls below this count as down-weighted.
   double downweight_threshold = 0.5;
   /// Pseudorange factors whose robust weight rho'(s) / rho'(0) at the final estimate is below this are left out
-  /// of the marginalization prior (outliers are not made permanent). Measured on UrbanNav TST (Barron): 0.1
-  /// keeps the 2D RMSE at 6.11 m; the down-weight threshold 0.5 (|r| > 1.6 sigma) drops inliers too and gives
-  /// 6.23 m; simulated urban_canyon 6.80 / 6.79 m.
+  /// of the marginalization prior (outliers are not made permanent). 0.1 leaves out the clear outliers; the
+  /// down-weight threshold 0.5 (|r| > 1.6 sigma) would leave out inliers too.
   double marginalization_minimum_robust_weight = 0.1;
 
   gnss::SppOptions spp;                          ///< measurement model, masks and the SPP used to align
