@@ -16,14 +16,15 @@ double wallNow() {
 
 }  // namespace
 
-SolverThread::SolverThread(const estimator::EstimatorOptions& options, EpochCallback on_epoch,
-                           ImuRateCallback on_imu_rate, ResetCallback on_reset)
+SolverThread::SolverThread(const estimator::EstimatorOptions& options, const app::NodeOptions& node_options,
+                           EpochCallback on_epoch, ImuRateCallback on_imu_rate, ResetCallback on_reset)
     : options_(options),
+      node_options_(node_options),
       on_epoch_(std::move(on_epoch)),
       on_imu_rate_(std::move(on_imu_rate)),
       on_reset_(std::move(on_reset)),
       predictor_(options),
-      imu_output_budget_(options.node.imu_output_budget_samples_per_s),
+      imu_output_budget_(node_options.imu_output_budget_samples_per_s),
       sequencer_(options),
       thread_([this] { run(); }) {}
 
@@ -53,7 +54,7 @@ bool SolverThread::push(Input input, std::size_t* queued, std::size_t capacity, 
 
 bool SolverThread::pushImu(const imu::ImuSample& sample, double arrival_wall_s) {
   const bool queued = push(ImuInput{sample, arrival_wall_s}, &queued_imu_,
-                           static_cast<std::size_t>(options_.node.imu_queue_size), &statistics_.imu_queue_drops);
+                           static_cast<std::size_t>(node_options_.imu_queue_size), &statistics_.imu_queue_drops);
   publishImuRate(sample, arrival_wall_s);
   return queued;
 }
@@ -63,7 +64,7 @@ void SolverThread::publishImuRate(const imu::ImuSample& sample, double arrival_w
   std::lock_guard<std::mutex> lock(imu_output_mutex_);
   ++samples_since_imu_output_;
   if (!prediction || !prediction->valid || !on_imu_rate_) return;
-  if (samples_since_imu_output_ < static_cast<std::size_t>(options_.node.imu_output_decimation)) return;
+  if (samples_since_imu_output_ < static_cast<std::size_t>(node_options_.imu_output_decimation)) return;
   // One output integrates one IMU interval: the bucket bounds the outputs (and their CPU) per second.
   if (!imu_output_budget_.spend(wallNow(), 1.0)) {
     ++imu_outputs_thinned_;
@@ -76,22 +77,22 @@ void SolverThread::publishImuRate(const imu::ImuSample& sample, double arrival_w
 }
 
 bool SolverThread::pushEpoch(const gnss::ObservationEpoch& epoch, double arrival_wall_s) {
-  return push(EpochInput{epoch, arrival_wall_s}, &queued_epochs_, static_cast<std::size_t>(options_.node.epoch_queue_size),
+  return push(EpochInput{epoch, arrival_wall_s}, &queued_epochs_, static_cast<std::size_t>(node_options_.epoch_queue_size),
               &statistics_.epoch_queue_drops);
 }
 
 bool SolverThread::pushEphemeris(const gnss::KeplerEphemeris& ephemeris) {
-  return push(ephemeris, &queued_navigation_, static_cast<std::size_t>(options_.node.navigation_queue_size),
+  return push(ephemeris, &queued_navigation_, static_cast<std::size_t>(node_options_.navigation_queue_size),
               &statistics_.navigation_queue_drops);
 }
 
 bool SolverThread::pushEphemeris(const gnss::GlonassEphemeris& ephemeris) {
-  return push(ephemeris, &queued_navigation_, static_cast<std::size_t>(options_.node.navigation_queue_size),
+  return push(ephemeris, &queued_navigation_, static_cast<std::size_t>(node_options_.navigation_queue_size),
               &statistics_.navigation_queue_drops);
 }
 
 bool SolverThread::pushIonosphere(const gnss::IonosphereCoefficients& coefficients) {
-  return push(coefficients, &queued_navigation_, static_cast<std::size_t>(options_.node.navigation_queue_size),
+  return push(coefficients, &queued_navigation_, static_cast<std::size_t>(node_options_.navigation_queue_size),
               &statistics_.navigation_queue_drops);
 }
 

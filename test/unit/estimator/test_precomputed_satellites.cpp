@@ -8,7 +8,7 @@
 #include <map>
 
 #include "rfgo/app/offline_replay.h"
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/gnss/gnss_constants.h"
 #include "rfgo/gnss/measurement_model.h"
 #include "rfgo/gnss/precomputed_measurement.h"
@@ -96,7 +96,8 @@ TEST(PrecomputedSatellites, SameDriveAsRawObservationsGivesTheSameTrajectory) {
   const test::SimulatedDataset simulated = test::simulate("open_sky");
   ASSERT_TRUE(simulated.ok()) << simulated.describe();
 
-  EstimatorOptions options = loadEstimatorOptions((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+  EstimatorOptions options =
+      app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
   // A precomputed satellite carries no broadcast URA: leave it out of both runs so that the weights agree.
   options.spp.measurement.variance.include_ephemeris_variance = false;
   const gnss::RinexNavigationReadResult navigation = gnss::readRinexNavigation(simulated.navigation_file.string());

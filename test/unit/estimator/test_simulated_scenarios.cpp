@@ -8,7 +8,7 @@
 
 #include "rfgo/app/offline_replay.h"
 #include "rfgo/app/solution_trajectory.h"
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/eval/error_metrics.h"
 #include "rfgo/eval/trajectory_io.h"
 #include "test_support.h"
@@ -40,7 +40,8 @@ gnss::GnssTime firstMotion(const test::SimulatedDataset& dataset) {
 
 ScenarioRun run(const test::SimulatedDataset& dataset, const std::string& loss,
                 std::optional<gnss::GnssTime> score_from = std::nullopt) {
-  EstimatorOptions options = loadEstimatorOptions((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+  EstimatorOptions options =
+      app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
   options.pseudorange_loss = robust::makeKernelOptions(loss, options.pseudorange_loss.alpha, options.pseudorange_loss.scale,
                                                        options.pseudorange_loss.barron_scaling);
   ReplayInputs inputs;

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "rfgo/estimator/config_loader.h"
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/app/offline_replay.h"
 #include "rfgo/app/solution_trajectory.h"
 #include "rfgo/eval/error_metrics.h"
@@ -27,7 +27,7 @@ TEST(StaticStart, TenMinuteStandstillIsFused) {
   ASSERT_TRUE(simulated.ok()) << simulated.describe();
 
   const EstimatorOptions options =
-      loadEstimatorOptions((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string());
+      app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
   ReplayInputs inputs;
   inputs.observation_path = simulated.observation_file.string();
   inputs.navigation_paths = {simulated.navigation_file.string()};
