@@ -1,5 +1,7 @@
 #include "rfgo/estimator/marginalization.h"
 
+#include "rfgo/imu/orientation_manifold.h"
+#include "rfgo/imu/so3.h"
 #include "rfgo/robust/robust_loss.h"
 
 #include <Eigen/Eigenvalues>
@@ -24,6 +26,21 @@ Eigen::MatrixXd toTangent(const Eigen::MatrixXd& ambient_jacobian, const Margina
       block.ambient_size, block.manifold->TangentSize());
   block.manifold->PlusJacobian(block.data, plus_jacobian.data());
   return ambient_jacobian * plus_jacobian;
+}
+
+// d (x [-] x_lin) / d x_ambient at x, with `delta` = x [-] x_lin (tangent). For the orientation manifold,
+// Log(q_lin^-1 q Exp(d)) = delta + Jr^-1(delta) d to first order, so the ambient jacobian is Jr^-1(delta) M(q),
+// M the Minus jacobian at q: exact at every x. The yaw of a window aligned at rest moves far from the prior's
+// linearization point (by the whole heading when the vehicle first moves); M(q) alone, exact only at x = x_lin,
+// then gave a gradient that was no descent direction and stalled the solve. Other manifolds: M(x) (exact at x_lin).
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+RowMajorMatrix priorMinusJacobian(const MarginalizationBlock& block, const double* x, const double* delta) {
+  RowMajorMatrix minus_jacobian(block.manifold->TangentSize(), block.ambient_size);
+  block.manifold->MinusJacobian(x, minus_jacobian.data());
+  if (dynamic_cast<const imu::OrientationManifold*>(block.manifold)) {
+    minus_jacobian = imu::rightJacobianInverse(Eigen::Map<const Eigen::Vector3d>(delta)) * minus_jacobian;
+  }
+  return minus_jacobian;
 }
 
 }  // namespace
@@ -190,10 +207,7 @@ bool MarginalizationPrior::Evaluate(double const* const* parameters, double* res
                                                                                             block.ambient_size);
     const Eigen::MatrixXd tangent_part = prior_.jacobian.middleCols(tangent_offsets_[b], size);
     if (block.manifold) {
-      // d delta / d x_ambient via the manifold's Minus Jacobian at x (exact at x = x_lin).
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> minus_jacobian(size, block.ambient_size);
-      block.manifold->MinusJacobian(parameters[b], minus_jacobian.data());
-      out = tangent_part * minus_jacobian;
+      out = tangent_part * priorMinusJacobian(block, parameters[b], delta.data() + tangent_offsets_[b]);
     } else {
       out = tangent_part;
     }

@@ -10,6 +10,8 @@
 #include <random>
 
 #include "rfgo/estimator/marginalization.h"
+#include "rfgo/imu/orientation_manifold.h"
+#include "rfgo/imu/so3.h"
 
 namespace rfgo::estimator {
 namespace {
@@ -275,6 +277,46 @@ TEST(Marginalization, RobustFactorsCarryTheirWeightAtTheEstimateOrAreLeftOut) {
   EXPECT_EQ(with_inlier.factors_left_out, 0u);
   ASSERT_FALSE(with_inlier.empty());
   EXPECT_NEAR((with_inlier.jacobian.transpose() * with_inlier.jacobian)(0, 0), expected_information(0.5), 1e-12);
+}
+
+// The prior's residual on an orientation is J Log(q_lin^-1 q); its jacobian must be that of this residual wherever
+// q is, not only at q_lin. A window aligned at rest holds its yaw in the prior at the arbitrary alignment heading,
+// and turns by the whole heading (here 0.95 rad) when the vehicle first moves: with the jacobian of q_lin (M(q)
+// without Jr^-1) the gradient of the tilt information pointed the wrong way and Levenberg-Marquardt stalled.
+TEST(Marginalization, OrientationPriorJacobianIsExactAwayFromTheLinearizationPoint) {
+  imu::OrientationManifold manifold;
+  const Eigen::Quaterniond linearization(Eigen::AngleAxisd(0.3, Eigen::Vector3d(0.2, -0.1, 1.0).normalized()));
+  const Eigen::Quaterniond turned = linearization * imu::quaternionExp(Eigen::Vector3d(0.04, -0.03, 0.95));
+  double orientation[4] = {turned.x(), turned.y(), turned.z(), turned.w()};
+  LinearizedPrior linearized;
+  linearized.blocks = {{orientation, 4, &manifold}};
+  linearized.linearization_points = {{linearization.x(), linearization.y(), linearization.z(), linearization.w()}};
+  linearized.jacobian = (Eigen::Matrix3d() << 20.0, 1.0, 0.0, 0.5, 18.0, 0.0, 0.0, 0.0, 0.3).finished();  // tilt stiff, yaw weak
+  linearized.residual = Eigen::Vector3d(0.1, -0.2, 0.05);
+  const MarginalizationPrior prior(linearized);
+  Eigen::Matrix<double, 3, 4, Eigen::RowMajor> ambient;
+  Eigen::Vector3d residual;
+  const double* parameters[] = {orientation};
+  double* jacobians[] = {ambient.data()};
+  ASSERT_TRUE(prior.Evaluate(parameters, residual.data(), jacobians));
+  Eigen::Matrix<double, 4, 3, Eigen::RowMajor> plus_jacobian;
+  manifold.PlusJacobian(orientation, plus_jacobian.data());
+  const Eigen::Matrix3d analytic = ambient * plus_jacobian;  // d r / d (right tangent)
+  Eigen::Matrix3d numeric;
+  const double step = 1e-6;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector3d delta = Eigen::Vector3d::Zero(), forward, backward;
+    double moved[4];
+    const double* moved_parameters[] = {moved};
+    delta(k) = step;
+    manifold.Plus(orientation, delta.data(), moved);
+    prior.Evaluate(moved_parameters, forward.data(), nullptr);
+    delta(k) = -step;
+    manifold.Plus(orientation, delta.data(), moved);
+    prior.Evaluate(moved_parameters, backward.data(), nullptr);
+    numeric.col(k) = (forward - backward) / (2.0 * step);
+  }
+  EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), 1e-6) << "analytic\n" << analytic << "\nnumeric\n" << numeric;
 }
 
 }  // namespace
