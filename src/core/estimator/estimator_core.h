@@ -6,6 +6,7 @@
 
 #include "rfgo/estimator/epoch_solution.h"
 #include "rfgo/estimator/estimator_options.h"
+#include "rfgo/estimator/heading_gauge_manifold.h"
 #include "rfgo/estimator/initial_alignment.h"
 #include "rfgo/estimator/marginalization.h"
 #include "rfgo/gnss/ephemeris_store.h"
@@ -73,6 +74,7 @@ class EstimatorCore {
   robust::RobustLoss pseudorange_loss_;
   robust::RobustLoss doppler_loss_;
   imu::OrientationManifold orientation_manifold_;
+  HeadingGaugeManifold heading_gauge_manifold_;  ///< holds the yaw of a window at rest with the heading unknown
   std::unique_ptr<robust::AlphaEstimator> alpha_estimator_;  ///< only with adaptive_shape.enabled
   InitialAlignment alignment_;
   std::optional<geodesy::LocalEnuFrame> frame_;

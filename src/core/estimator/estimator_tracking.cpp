@@ -263,7 +263,9 @@ void EstimatorCore::attachMeasurements(const std::vector<gnss::PreparedMeasureme
 void EstimatorCore::solveWindow(EpochSolution* solution) {
   solution->satellites_used = 0;
   solution->satellites_downweighted = 0;
-  const SharedLosses losses = sharedLosses(0.0);
+  SharedLosses losses = sharedLosses(0.0);
+  // At rest with the heading unknown the window's yaw is unobservable: held by a gauge (heading_gauge_manifold.h).
+  if (status_.headingUnknown()) losses.heading_gauge = &heading_gauge_manifold_;
   const auto started = std::chrono::steady_clock::now();
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = options_.solver.linear_solver;
@@ -292,6 +294,7 @@ void EstimatorCore::solveWindow(EpochSolution* solution) {
       newest_covariance_valid_ = false;
       if (options_.covariance.enabled) {
         const auto covariance_started = std::chrono::steady_clock::now();
+        releaseHeadingGauge(window_, losses, &problem);
         newest_covariance_valid_ =
             newestKeyframeCovariance(&problem, parameterBlocksInWindowOrder(window_, problem), &window_.back()->blocks,
                                      options_.covariance, &newest_covariance_);

@@ -26,6 +26,17 @@ std::array<StateBlock, 5> stateBlocks(KeyframeBlocks& b) {
            {b.clock_drift_m_per_s, 1, false}}};
 }
 
+// Every keyframe of the window is at a standstill: rotating the whole window about the vertical changes no factor
+// but the prior (heading_gauge_manifold.h).
+bool windowAtStandstill(const Window& window) {
+  return std::all_of(window.begin(), window.end(),
+                     [](const auto& keyframe) { return keyframe->zero_velocity_factor != nullptr; });
+}
+
+bool holdsHeading(const Window& window, const SharedLosses& losses) {
+  return losses.heading_gauge && window.size() > 1 && windowAtStandstill(window);
+}
+
 bool priorHolds(const MarginalizationPrior* prior, const double* block) {
   if (!prior) return false;
   for (const MarginalizationBlock& kept : prior->prior().blocks) {
@@ -162,10 +173,12 @@ ClockActivity computeClockActivity(const Window& window, const MarginalizationPr
 
 void buildProblem(const Window& window, MarginalizationPrior* prior, const ClockActivity& activity,
                   const SharedLosses& losses, ceres::Problem* problem) {
-  for (const auto& keyframe_pointer : window) {
-    for (const StateBlock& block : stateBlocks(keyframe_pointer->blocks)) {
-      if (block.is_orientation) problem->AddParameterBlock(block.data, block.size, losses.orientation_manifold);
-      else problem->AddParameterBlock(block.data, block.size);
+  const bool hold_heading = holdsHeading(window, losses);
+  for (std::size_t k = 0; k < window.size(); ++k) {
+    for (const StateBlock& block : stateBlocks(window[k]->blocks)) {
+      if (!block.is_orientation) problem->AddParameterBlock(block.data, block.size);
+      else if (k == 0 && hold_heading) problem->AddParameterBlock(block.data, block.size, losses.heading_gauge);
+      else problem->AddParameterBlock(block.data, block.size, losses.orientation_manifold);
     }
   }
   if (prior && !prior->prior().empty()) {
@@ -184,6 +197,11 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
       problem->SetParameterUpperBound(losses.time_offset_s, 0, losses.time_offset_bound_s);
     }
   }
+}
+
+void releaseHeadingGauge(const Window& window, const SharedLosses& losses, ceres::Problem* problem) {
+  if (!holdsHeading(window, losses)) return;
+  problem->SetManifold(window.front()->blocks.orientation_xyzw, losses.orientation_manifold);
 }
 
 std::vector<double*> parameterBlocksInWindowOrder(const Window& window, const ceres::Problem& problem) {

@@ -42,11 +42,19 @@ struct SharedLosses {
   double* time_offset_s = nullptr;
   double time_offset_bound_s = 0.5;
   ceres::CostFunction* time_offset_prior = nullptr;
+  /// The heading gauge (heading_gauge_manifold.h), or nullptr: set while the heading is unknown. When every
+  /// keyframe of the window is at a standstill (has a zero-velocity factor), the oldest keyframe's orientation
+  /// is on it in the problem, so that the unobservable yaw of the whole window is held.
+  ceres::Manifold* heading_gauge = nullptr;
 };
 
 /// Adds every factor of the window (and the prior) to `problem`.
 void buildProblem(const Window& window, MarginalizationPrior* prior, const ClockActivity& activity,
                   const SharedLosses& losses, ceres::Problem* problem);
+
+/// Puts the oldest keyframe's orientation back on the full orientation manifold if buildProblem held its heading:
+/// the covariance is computed without the gauge (the yaw stays as uncertain as its prior says).
+void releaseHeadingGauge(const Window& window, const SharedLosses& losses, ceres::Problem* problem);
 
 /// Every parameter block of `problem`, keyframe by keyframe from the oldest (position, orientation, velocity,
 /// IMU biases, clock drift, the clock biases in the problem), then the blocks of no keyframe (the time offset).
