@@ -53,7 +53,9 @@ void EstimatorCore::solveWindow(EpochSolution* solution) {
 
 void EstimatorCore::solvePass(const ceres::Solver::Options& solver_options, bool last_pass,
                               ceres::Solver::Summary* summary, EpochSolution* solution) {
-  const WindowFactorContext context = factorContext(0.0);
+  WindowFactorContext context = factorContext(0.0);
+  // At rest with the heading unknown the window's yaw is unobservable: held by a gauge (heading_gauge_manifold.h).
+  if (status_.headingUnknown()) context.heading_gauge = &heading_gauge_manifold_;
   const ClockActivity activity = computeClockActivity(window_, prior_.get(), reference_clock_);
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -67,6 +69,7 @@ void EstimatorCore::solvePass(const ceres::Solver::Options& solver_options, bool
   newest_covariance_valid_ = false;
   if (!options_.covariance.enabled) return;
   const auto covariance_started = std::chrono::steady_clock::now();
+  releaseHeadingGauge(window_, context, &problem);
   newest_covariance_valid_ = newestKeyframeCovariance(&problem, parameterBlocksInWindowOrder(window_, problem),
                                                       &window_.back()->blocks, options_.covariance, &newest_covariance_);
   solution->covariance_time_s = secondsSince(covariance_started);

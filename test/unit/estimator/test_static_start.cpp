@@ -3,6 +3,8 @@
 // zero-velocity constraints), not left ALIGNING with single-point fixes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -62,6 +64,41 @@ TEST(StaticStart, TenMinuteStandstillIsFused) {
   EXPECT_LT(metrics.horizontal.rmse_m, 0.6);
   EXPECT_LT(largest_speed, 0.05) << "the zero-velocity constraints keep a standing receiver standing";
   test::removeSimulatedDataset(simulated);
+}
+
+// The initial stop of the open-sky drive: the heading is unknown at rest and held by the gauge, so every
+// standing epoch's solve converges (RUNNING), below the iteration cap.
+TEST(StaticStart, OpenSkyInitialStopConverges) {
+  const test::SimulatedDataset simulated = test::simulate("open_sky");
+  ASSERT_TRUE(simulated.ok()) << simulated.describe();
+  const EstimatorOptions options =
+      app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
+  ReplayInputs inputs;
+  inputs.observation_path = simulated.observation_file.string();
+  inputs.navigation_paths = {simulated.navigation_file.string()};
+  inputs.imu_path = simulated.imu_file.string();
+  const ReplayResult replay = runReplay(inputs, options);
+  InputReport report;
+  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(simulated.truth_file.string(), &report);
+  // The stop ends at the first truth point that moves faster than 1 cm/s.
+  double first_motion_s = 0.0;
+  for (const eval::TrajectoryPoint& point : truth.points) {
+    first_motion_s = point.time.gpsSeconds();
+    if (point.velocity_enu_m_per_s && point.velocity_enu_m_per_s->head<2>().norm() > 0.01) break;
+  }
+  int stop_epochs = 0, largest_iterations = 0;
+  for (const EpochSolution& solution : replay.solutions) {
+    if (solution.time.gpsSeconds() >= first_motion_s) break;
+    if (!solution.valid || solution.gnss_only || solution.status_reason == StatusReason::kAligned) continue;  // no solve
+    ++stop_epochs;
+    largest_iterations = std::max(largest_iterations, solution.iterations);
+    EXPECT_EQ(solution.state, EstimatorState::kRunning) << "t = " << solution.time.gpsSeconds() << ": " << solution.state_reason;
+    EXPECT_TRUE(solution.converged) << "t = " << solution.time.gpsSeconds();
+    EXPECT_LT(solution.iterations, options.solver.max_iterations) << "t = " << solution.time.gpsSeconds();
+  }
+  std::printf("open_sky initial stop: %d solved epochs before the first motion at %.1f s, at most %d iterations\n", stop_epochs,
+              first_motion_s - replay.solutions.front().time.gpsSeconds(), largest_iterations);
+  EXPECT_GE(stop_epochs, 25) << "the stop lasts 30 s at 1 Hz";
 }
 
 }  // namespace
