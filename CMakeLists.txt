@@ -87,7 +87,7 @@ target_compile_options(rfgo_core PRIVATE ${RFGO_WARNING_FLAGS})
 
 # ------------------------------------------------------------------ ROS adapters and the node
 if(RFGO_WITH_ROS)
-  file(GLOB RFGO_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/*.cpp)
+  file(GLOB_RECURSE RFGO_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/*.cpp)
   list(FILTER RFGO_ROS_SOURCES EXCLUDE REGEX ".*_main\\.cpp$")
   add_library(rfgo_ros ${RFGO_ROS_SOURCES})
   target_include_directories(rfgo_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
@@ -95,7 +95,7 @@ if(RFGO_WITH_ROS)
   target_compile_options(rfgo_ros PRIVATE ${RFGO_WARNING_FLAGS})
   add_dependencies(rfgo_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
-  add_executable(rfgo_node ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/rfgo_node_main.cpp)
+  add_executable(rfgo_node ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/fusion/rfgo_node_main.cpp)
   target_link_libraries(rfgo_node rfgo_ros)
   target_compile_options(rfgo_node PRIVATE ${RFGO_WARNING_FLAGS})
   install(TARGETS rfgo_node RUNTIME DESTINATION ${RFGO_BIN_DESTINATION})

@@ -14,7 +14,7 @@
 #include <mutex>
 
 #include "rfgo/gnss/ubx/ubx_frame_decoder.h"
-#include "rfgo/ros/ublox_receiver_config.h"
+#include "rfgo/ros/ublox/ublox_receiver_config.h"
 
 namespace rfgo::ros_adapter {
 namespace {

@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "rfgo/gnss/ubx/ubx_frame_decoder.h"
-#include "rfgo/ros/ublox_byte_source.h"
-#include "rfgo/ros/ublox_receiver_config.h"
+#include "rfgo/ros/ublox/ublox_byte_source.h"
+#include "rfgo/ros/ublox/ublox_receiver_config.h"
 
 namespace rfgo::ros_adapter {
 namespace {

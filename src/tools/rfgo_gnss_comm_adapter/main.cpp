@@ -10,7 +10,7 @@
 #include <ros/ros.h>
 
 #include "rfgo/ros/gnss_comm_conversion.h"
-#include "rfgo/ros/ublox_gnss_output.h"
+#include "rfgo/ros/ublox/ublox_gnss_output.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
-// rfgo_ublox_node: a u-blox receiver (serial, TCP) or UBX log to rfgo_node (include/rfgo/ros/ublox_node.h).
+// rfgo_ublox_node: a u-blox receiver (serial, TCP) or UBX log to rfgo_node (include/rfgo/ros/ublox/ublox_node.h).
 #include <ros/ros.h>
 
-#include "rfgo/ros/ublox_node.h"
+#include "rfgo/ros/ublox/ublox_node.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "rfgo_ublox_node");

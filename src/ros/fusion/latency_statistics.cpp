@@ -1,4 +1,4 @@
-#include "rfgo/ros/latency_statistics.h"
+#include "rfgo/ros/fusion/latency_statistics.h"
 
 #include <algorithm>
 #include <vector>

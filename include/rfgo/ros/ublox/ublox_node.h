@@ -36,9 +36,9 @@
 
 #include "rfgo/gnss/ubx/ubx_frame_decoder.h"
 #include "rfgo/gnss/ubx/ubx_stream_decoder.h"
-#include "rfgo/ros/ublox_byte_source.h"
-#include "rfgo/ros/ublox_gnss_output.h"
-#include "rfgo/ros/ublox_receiver_config.h"
+#include "rfgo/ros/ublox/ublox_byte_source.h"
+#include "rfgo/ros/ublox/ublox_gnss_output.h"
+#include "rfgo/ros/ublox/ublox_receiver_config.h"
 
 namespace rfgo::ros_adapter {
 

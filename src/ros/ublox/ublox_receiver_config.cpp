@@ -1,4 +1,4 @@
-#include "rfgo/ros/ublox_receiver_config.h"
+#include "rfgo/ros/ublox/ublox_receiver_config.h"
 
 #include <cstdio>
 

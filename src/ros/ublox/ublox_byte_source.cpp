@@ -1,4 +1,4 @@
-#include "rfgo/ros/ublox_byte_source.h"
+#include "rfgo/ros/ublox/ublox_byte_source.h"
 
 #include <fcntl.h>
 #include <netdb.h>

@@ -1,4 +1,4 @@
-#include "rfgo/ros/solver_thread.h"
+#include "rfgo/ros/fusion/solver_thread.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "rfgo/ros/ublox_node.h"
+#include "rfgo/ros/ublox/ublox_node.h"
 
 #include <sensor_msgs/NavSatFix.h>
 

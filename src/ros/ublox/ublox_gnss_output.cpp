@@ -1,4 +1,4 @@
-#include "rfgo/ros/ublox_gnss_output.h"
+#include "rfgo/ros/ublox/ublox_gnss_output.h"
 
 #include "rfgo/ros/message_conversion.h"
 

@@ -27,7 +27,7 @@
 #include "rfgo/estimator/epoch_sequencer.h"
 #include "rfgo/estimator/imu_rate_predictor.h"
 #include "rfgo/imu/imu_rate_monitor.h"
-#include "rfgo/ros/latency_statistics.h"
+#include "rfgo/ros/fusion/latency_statistics.h"
 
 namespace rfgo::ros_adapter {
 

@@ -1,4 +1,4 @@
-#include "rfgo/ros/input_monitor.h"
+#include "rfgo/ros/fusion/input_monitor.h"
 
 #include <diagnostic_msgs/DiagnosticStatus.h>
 

@@ -33,10 +33,10 @@
 #include "rfgo/common/input_error.h"
 #include "rfgo/estimator/estimator_options.h"
 #include "rfgo/gnss/gnss_time.h"
-#include "rfgo/ros/input_monitor.h"
-#include "rfgo/ros/node_parameters.h"
-#include "rfgo/ros/output_publisher.h"
-#include "rfgo/ros/solver_thread.h"
+#include "rfgo/ros/fusion/input_monitor.h"
+#include "rfgo/ros/fusion/node_parameters.h"
+#include "rfgo/ros/fusion/output_publisher.h"
+#include "rfgo/ros/fusion/solver_thread.h"
 
 namespace rfgo::ros_adapter {
 

@@ -1,4 +1,4 @@
-#include "rfgo/ros/node_parameters.h"
+#include "rfgo/ros/fusion/node_parameters.h"
 
 #include "rfgo/common/input_error.h"
 

@@ -2,7 +2,7 @@
 // (src/ros/fusion_node.cpp) only wires ROS to it.
 #include <ros/ros.h>
 
-#include "rfgo/ros/fusion_node.h"
+#include "rfgo/ros/fusion/fusion_node.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "rfgo_node");

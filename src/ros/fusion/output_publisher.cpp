@@ -1,4 +1,4 @@
-#include "rfgo/ros/output_publisher.h"
+#include "rfgo/ros/fusion/output_publisher.h"
 
 #include <geometry_msgs/TransformStamped.h>
 #include <sensor_msgs/NavSatFix.h>

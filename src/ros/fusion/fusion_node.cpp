@@ -1,6 +1,6 @@
 // FusionNode: construction and wiring (parameters, configuration, TF look-ups, publisher, solver thread,
 // subscriptions, service, diagnostics). Callbacks: node_inputs.cpp; diagnostics: node_diagnostics.cpp.
-#include "rfgo/ros/fusion_node.h"
+#include "rfgo/ros/fusion/fusion_node.h"
 
 #include <Eigen/Geometry>
 

@@ -23,7 +23,7 @@
 #include "rfgo/app/node_options.h"
 #include "rfgo/estimator/epoch_solution.h"
 #include "rfgo/gnss/gnss_time.h"
-#include "rfgo/ros/node_parameters.h"
+#include "rfgo/ros/fusion/node_parameters.h"
 #include "rfgo/app/map_frame_output.h"
 
 namespace rfgo::ros_adapter {

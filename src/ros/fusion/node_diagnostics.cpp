@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "rfgo/common/geodesy.h"
-#include "rfgo/ros/fusion_node.h"
+#include "rfgo/ros/fusion/fusion_node.h"
 
 namespace rfgo::ros_adapter {
 

@@ -2,7 +2,7 @@
 // solver thread. No estimation here.
 #include <ros/ros.h>
 
-#include "rfgo/ros/fusion_node.h"
+#include "rfgo/ros/fusion/fusion_node.h"
 
 #include "rfgo/ros/precomputed_conversion.h"
 #include "rfgo/ros/message_conversion.h"
