@@ -11,9 +11,9 @@ namespace rfgo::app {
 struct NodeOptions {
   /// odometry/imu is published for every this many accepted IMU samples (1 = the IMU rate).
   int imu_output_decimation = 1;
-  /// CPU bound of the IMU-rate output: predict() re-integrates the IMU from the newest keyframe, so when
-  /// the keyframe is old (a GNSS outage), outputs are thinned to keep the IMU samples integrated per second
-  /// below this [1/s].
+  /// CPU bound of the IMU-rate output (estimator/imu_rate_predictor.h): each output integrates one IMU
+  /// interval; beyond this many outputs per wall second (an IMU flood, accelerated playback) they are thinned
+  /// (token bucket, counted) [1/s].
   double imu_output_budget_samples_per_s = 200000.0;
   /// TF at the IMU rate (from odometry/imu) instead of at the epoch rate.
   bool tf_at_imu_rate = false;
