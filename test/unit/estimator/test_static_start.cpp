@@ -24,17 +24,25 @@ using app::toTrajectory;
 
 namespace fs = std::filesystem;
 
-TEST(StaticStart, TenMinuteStandstillIsFused) {
-  const test::SimulatedDataset simulated = test::simulate("static");
-  ASSERT_TRUE(simulated.ok()) << simulated.describe();
+EstimatorOptions simulatedDriveOptions() {
+  return app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
+}
 
-  const EstimatorOptions options =
-      app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
+// The offline replay of a simulated dataset.
+ReplayResult replaySimulated(const test::SimulatedDataset& simulated, const EstimatorOptions& options) {
   ReplayInputs inputs;
   inputs.observation_path = simulated.observation_file.string();
   inputs.navigation_paths = {simulated.navigation_file.string()};
   inputs.imu_path = simulated.imu_file.string();
-  const ReplayResult replay = runReplay(inputs, options);
+  return runReplay(inputs, options);
+}
+
+TEST(StaticStart, TenMinuteStandstillIsFused) {
+  const test::SimulatedDataset simulated = test::simulate("static");
+  ASSERT_TRUE(simulated.ok()) << simulated.describe();
+
+  const EstimatorOptions options = simulatedDriveOptions();
+  const ReplayResult replay = replaySimulated(simulated, options);
   ASSERT_EQ(replay.solutions.size(), 600u);
 
   std::size_t fused = 0;
@@ -71,13 +79,8 @@ TEST(StaticStart, TenMinuteStandstillIsFused) {
 TEST(StaticStart, OpenSkyInitialStopConverges) {
   const test::SimulatedDataset simulated = test::simulate("open_sky");
   ASSERT_TRUE(simulated.ok()) << simulated.describe();
-  const EstimatorOptions options =
-      app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
-  ReplayInputs inputs;
-  inputs.observation_path = simulated.observation_file.string();
-  inputs.navigation_paths = {simulated.navigation_file.string()};
-  inputs.imu_path = simulated.imu_file.string();
-  const ReplayResult replay = runReplay(inputs, options);
+  const EstimatorOptions options = simulatedDriveOptions();
+  const ReplayResult replay = replaySimulated(simulated, options);
   InputReport report;
   const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(simulated.truth_file.string(), &report);
   // The stop ends at the first truth point that moves faster than 1 cm/s.
