@@ -20,7 +20,7 @@ namespace rfgo::estimator {
 struct PredictionSnapshot {
   gnss::GnssTime time;                       ///< the keyframe's time
   KeyframeBlocks blocks;
-  geodesy::Geodetic enu_origin;              ///< the estimator's ENU frame
+  geodesy::LocalEnuFrame frame;              ///< the estimator's ENU frame
   Eigen::Vector3d gravity_enu = Eigen::Vector3d(0.0, 0.0, -9.80665);   ///< [m/s^2]
   Eigen::Vector3d antenna_lever_arm_body_m = Eigen::Vector3d::Zero();
   /// clock_estimated[s]: the keyframe's clock s is estimated (NaN in outputs otherwise).

@@ -52,4 +52,11 @@ Eigen::Vector3d angularRateAt(const std::vector<ImuSample>& samples, double time
 /// The largest spacing of consecutive samples (0 with one sample), or `end_s - start_s` without samples [s].
 double largestSampleGap(const std::vector<ImuSample>& samples, double start_s, double end_s);
 
+/// Whether `samples` (between(start_s, end_s)) bridge the interval: at least two, the first within
+/// `maximum_gap_s` after the start, the last within `maximum_lag_s` before the end (a stream that stopped is not
+/// a gap to bridge by holding its last sample), no spacing beyond `maximum_gap_s`. The largest spacing in
+/// `largest_gap_s` when given [s].
+bool samplesBridgeInterval(const std::vector<ImuSample>& samples, double start_s, double end_s, double maximum_gap_s,
+                           double maximum_lag_s, double* largest_gap_s = nullptr);
+
 }  // namespace rfgo::imu

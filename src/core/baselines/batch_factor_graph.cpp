@@ -128,9 +128,7 @@ std::vector<imu::ImuSample> linkToPrevious(std::size_t k, BatchContext* batch, B
   if (k == 0) return batch->body_samples.between(t - 0.05, t);
   const double start_s = batch->nodes[k - 1]->time.gpsSeconds();
   std::vector<imu::ImuSample> samples = batch->body_samples.between(start_s, t);
-  const double largest_gap_s = imu::largestSampleGap(samples, start_s, t);
-  const bool bridged = samples.size() >= 2 && samples.front().time_s <= start_s + health.maximum_imu_gap_s &&
-                       samples.back().time_s >= t - health.maximum_imu_gap_s && largest_gap_s <= health.maximum_imu_gap_s &&
+  const bool bridged = imu::samplesBridgeInterval(samples, start_s, t, health.maximum_imu_gap_s, health.maximum_imu_gap_s) &&
                        t - start_s <= health.maximum_outage_s;
   if (bridged) {
     node.preintegration = imu::preintegrateBuffer(samples, start_s, t, batch->options.preintegration, batch->options.imu_noise,

@@ -139,15 +139,13 @@ estimator::EpochSolution TightlyCoupledEkf::processEpoch(const gnss::Observation
   } else {
     const double start_s = state_time_.gpsSeconds(), end_s = epoch.time.gpsSeconds();
     const std::vector<imu::ImuSample> samples = imu_buffer_.between(start_s, end_s);
-    const double largest_gap_s = imu::largestSampleGap(samples, start_s, end_s);
     const double maximum_lag_s = std::min(options_.health.maximum_imu_gap_s, options_.initialization.maximum_imu_lag_s);
     if (!(end_s > start_s)) {
       estimator::describeSolution(estimator::EstimatorState::kRunning, estimator::StatusReason::kEpochNotAfterPrevious,
                                   "", &solution);
       return solution;
     }
-    if (samples.size() < 2 || samples.front().time_s > start_s + options_.health.maximum_imu_gap_s ||
-        samples.back().time_s < end_s - maximum_lag_s || largest_gap_s > options_.health.maximum_imu_gap_s) {
+    if (!imu::samplesBridgeInterval(samples, start_s, end_s, options_.health.maximum_imu_gap_s, maximum_lag_s)) {
       restartAlignment();
       solution = align(epoch, std::move(prepared), std::move(solution));
     } else {

@@ -70,11 +70,9 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
 
 bool EstimatorCore::imuCoversInterval(const std::vector<imu::ImuSample>& samples, double start_s, double end_s,
                                       double* largest_gap_s) const {
-  *largest_gap_s = imu::largestSampleGap(samples, start_s, end_s);
-  // The IMU data must reach the epoch (a stream that stopped is not a gap to bridge by holding its last sample).
+  // The IMU data must reach the epoch to within maximum_imu_lag_s.
   const double maximum_lag_s = std::min(options_.health.maximum_imu_gap_s, options_.initialization.maximum_imu_lag_s);
-  return samples.size() >= 2 && samples.front().time_s <= start_s + options_.health.maximum_imu_gap_s &&
-         samples.back().time_s >= end_s - maximum_lag_s && *largest_gap_s <= options_.health.maximum_imu_gap_s;
+  return imu::samplesBridgeInterval(samples, start_s, end_s, options_.health.maximum_imu_gap_s, maximum_lag_s, largest_gap_s);
 }
 
 std::unique_ptr<Keyframe> EstimatorCore::predictedKeyframe(const Keyframe& previous, const gnss::GnssTime& time,
@@ -189,7 +187,7 @@ std::optional<PredictionSnapshot> EstimatorCore::predictionSnapshot() const {
   PredictionSnapshot snapshot;
   snapshot.time = newest.time;
   snapshot.blocks = newest.blocks;
-  snapshot.enu_origin = frame_->originGeodetic();
+  snapshot.frame = *frame_;
   snapshot.gravity_enu = gravity_enu_;
   snapshot.antenna_lever_arm_body_m = options_.antenna_lever_arm_body_m;
   snapshot.clock_estimated = computeClockActivity(window_, prior_.get(), reference_clock_).active.back();

@@ -51,7 +51,7 @@ EpochSolution predictFromSnapshot(const PredictionSnapshot& snapshot, const imu:
   EpochSolution solution;
   solution.time = time;
   const KeyframeBlocks predicted = predictKeyframe(snapshot.blocks, preintegration, snapshot.gravity_enu);
-  fillStateOfKeyframe(predicted, geodesy::LocalEnuFrame(snapshot.enu_origin), snapshot.antenna_lever_arm_body_m,
+  fillStateOfKeyframe(predicted, snapshot.frame, snapshot.antenna_lever_arm_body_m,
                       snapshot.clock_estimated, &solution);
   solution.window_keyframes = snapshot.window_keyframes;
   solution.window_span_s = time - snapshot.window_start;

@@ -60,4 +60,12 @@ double largestSampleGap(const std::vector<ImuSample>& samples, double start_s, d
   return largest_gap_s;
 }
 
+bool samplesBridgeInterval(const std::vector<ImuSample>& samples, double start_s, double end_s, double maximum_gap_s,
+                           double maximum_lag_s, double* largest_gap_s) {
+  const double largest_s = largestSampleGap(samples, start_s, end_s);
+  if (largest_gap_s) *largest_gap_s = largest_s;
+  return samples.size() >= 2 && samples.front().time_s <= start_s + maximum_gap_s &&
+         samples.back().time_s >= end_s - maximum_lag_s && largest_s <= maximum_gap_s;
+}
+
 }  // namespace rfgo::imu
