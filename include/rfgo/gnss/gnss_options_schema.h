@@ -6,6 +6,7 @@
 #include <string>
 
 #include "rfgo/common/options_schema.h"
+#include "rfgo/gnss/carrier_phase.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/measurement_model.h"
 #include "rfgo/gnss/satellite_id.h"
@@ -151,6 +152,24 @@ void visit(Visitor& v, EphemerisSelectionOptions& o) {
   v.flag("prefer_galileo_inav", o.prefer_galileo_inav, "prefer I/NAV over F/NAV");
   v.flag("prefer_gps_lnav", o.prefer_gps_lnav, "GPS/QZSS: prefer LNAV over CNAV (L2C/L5) ephemerides");
   v.number("glonass_integration_step_s", o.glonass_integration_step_s, "RK4 step of the GLONASS orbit [s]",
+           Range::positive());
+}
+
+template <typename Visitor>
+void visit(Visitor& v, CycleSlipOptions& o) {
+  using schema::Range;
+  v.flag("use_loss_of_lock_indicator", o.use_loss_of_lock_indicator, "no pair when the receiver's loss-of-lock bit is set");
+  v.flag("reject_half_cycle_ambiguous", o.reject_half_cycle_ambiguous,
+         "no pair when either phase has an unresolved half-cycle ambiguity");
+  v.number("doppler_floor_m", o.doppler_floor_m,
+           "Doppler check: largest phase change the mean Doppler does not explain, at dt -> 0 [m]", Range::positive());
+  v.number("doppler_rate_m_per_s", o.doppler_rate_m_per_s, "... growing by this per second of interval [m/s]",
+           Range::atLeast(0.0));
+  v.number("geometry_free_threshold_m", o.geometry_free_threshold_m,
+           "two carriers: largest change of lambda1 phi1 - lambda2 phi2 [m]", Range::positive());
+  v.number("melbourne_wubbena_threshold_cycles", o.melbourne_wubbena_threshold_cycles,
+           "two carriers: largest change of the Melbourne-Wuebbena combination [wide-lane cycles]", Range::positive());
+  v.number("maximum_interval_s", o.maximum_interval_s, "longer keyframe intervals give no TDCP factor [s]",
            Range::positive());
 }
 

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "rfgo/gnss/atmosphere.h"
+#include "rfgo/gnss/carrier_phase.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/measurement_rejection.h"
 #include "rfgo/gnss/observation.h"
@@ -127,6 +128,9 @@ struct PreparedMeasurement {
   double doppler_hz = kNotAvailable;      ///< raw
   double cn0_dbhz = kNotAvailable;
   std::uint8_t loss_of_lock_flags = 0;
+  /// The carrier phase of the signal (and of one on another carrier), for the time-differenced
+  /// carrier-phase factors and their slip checks.
+  CarrierPhaseSample carrier_phase;
 
   bool satellite_valid = false;       ///< an ephemeris was usable and the signal known (computeSatellites)
   bool usable = false;                ///< satellite_valid and passes the masks (applyReceiverGeometry)
@@ -155,6 +159,8 @@ struct PreparedMeasurement {
   double ionosphere_delay_m = 0.0;    ///< on this signal's frequency
   double troposphere_delay_m = 0.0;
   double corrected_pseudorange_m = kNotAvailable;      ///< P + c dt_sat - I - T (see the file comment)
+  /// lambda phi + c dt_sat + I - T [m] (observation_model.h), NaN without a phase.
+  double corrected_carrier_phase_m = kNotAvailable;
   double pseudorange_variance_m2 = 0.0;
   double range_rate_variance_m2_per_s2 = 0.0;
 

@@ -34,11 +34,13 @@ struct SignalObservation {
   double cn0_dbhz = kNotAvailable;         ///< [dB-Hz]
   double pseudorange_std_m = kNotAvailable;     ///< receiver-reported 1-sigma [m], NaN if not given
   double doppler_std_hz = kNotAvailable;        ///< receiver-reported 1-sigma [Hz], NaN if not given
+  double carrier_phase_std_cycles = kNotAvailable;  ///< receiver-reported 1-sigma [cycles], NaN if not given
   std::uint8_t loss_of_lock_flags = 0;     ///< LossOfLockBits of the phase observation
   int signal_strength_indicator = 0;       ///< RINEX SSI 1..9 of the pseudorange, 0 if not given
 
   bool hasPseudorange() const { return std::isfinite(pseudorange_m) && pseudorange_m != 0.0; }
   bool hasDoppler() const { return std::isfinite(doppler_hz); }
+  bool hasCarrierPhase() const { return std::isfinite(carrier_phase_cycles) && carrier_phase_cycles != 0.0; }
   bool hasCn0() const { return std::isfinite(cn0_dbhz); }
 };
 

@@ -30,6 +30,7 @@
 ///   corrected pseudorange  = P + c dt_sat - I - T           =  rho + c dt_rx          + noise
 ///   range rate from Doppler = -c D / f
 ///   corrected range rate   = -c D / f + c d(dt_sat)/dt       =  rho_dot + c d(dt_rx)/dt + noise
+///   corrected carrier phase = lambda phi + c dt_sat + I - T   =  rho + c dt_rx + lambda N + noise
 
 #include <Eigen/Core>
 
@@ -64,6 +65,12 @@ double modelledRangeRateMPerS(const Eigen::Vector3d& satellite_ecef_m, const Eig
 /// P + c dt_sat - I - T [m] (satellite clock with the group delay applied, in seconds).
 double correctedPseudorangeM(double pseudorange_m, double satellite_clock_s, double ionosphere_delay_m,
                              double troposphere_delay_m);
+
+/// lambda phi + c dt_sat + I - T [m] (lambda = c / f): the carrier phase in metres with the satellite clock and
+/// the modelled delays removed, which equals rho + c dt_rx + lambda N + noise (carrier_phase.h); the phase is
+/// advanced by the ionosphere where the code is delayed.
+double correctedCarrierPhaseM(double phase_cycles, double frequency_hz, double satellite_clock_s,
+                              double ionosphere_delay_m, double troposphere_delay_m);
 
 /// Range rate -c D / f [m/s] of a Doppler D [Hz] on a carrier f [Hz].
 double rangeRateFromDopplerMPerS(double doppler_hz, double frequency_hz);

@@ -35,6 +35,35 @@ const SignalObservation* chooseSignal(const SatelliteObservation& satellite, con
   return firstWithPseudorange(satellite, options.signal_fallback[system_index]);
 }
 
+/// The primary signal's phase, and the phase of the first signal on another carrier: the fallback codes first
+/// (the configured other bands), then the satellite's signals in record order.
+CarrierPhaseSample carrierPhaseOf(const SatelliteObservation& satellite, const SignalObservation& primary,
+                                  double frequency_hz, int channel, const std::vector<std::string>& other_bands) {
+  CarrierPhaseSample sample;
+  sample.signal_code = primary.code;
+  sample.frequency_hz = frequency_hz;
+  sample.phase_cycles = primary.carrier_phase_cycles;
+  sample.phase_std_cycles = primary.carrier_phase_std_cycles;
+  sample.pseudorange_m = primary.pseudorange_m;
+  sample.doppler_hz = primary.doppler_hz;
+  sample.loss_of_lock_flags = primary.loss_of_lock_flags;
+  auto try_second = [&](const SignalObservation& signal) {
+    if (!sample.second_signal_code.empty() || !signal.hasCarrierPhase()) return;
+    const double second_hz = signalFrequencyHz(satellite.satellite.constellation, signal.code, channel);
+    if (second_hz <= 0.0 || std::abs(second_hz - frequency_hz) < 1e6) return;
+    sample.second_signal_code = signal.code;
+    sample.second_frequency_hz = second_hz;
+    sample.second_phase_cycles = signal.carrier_phase_cycles;
+    sample.second_pseudorange_m = signal.hasPseudorange() ? signal.pseudorange_m : kNotAvailable;
+    sample.second_loss_of_lock_flags = signal.loss_of_lock_flags;
+  };
+  for (const std::string& code : other_bands) {
+    if (const SignalObservation* signal = satellite.findSignal(code)) try_second(*signal);
+  }
+  for (const SignalObservation& signal : satellite.signals) try_second(signal);
+  return sample;
+}
+
 double cn0Factor(double reference_dbhz, double cn0_dbhz) {
   if (!std::isfinite(cn0_dbhz)) return 0.0;
   return std::pow(10.0, (reference_dbhz - cn0_dbhz) / 10.0);
@@ -122,6 +151,7 @@ std::vector<PreparedMeasurement> computeSatellites(const ObservationEpoch& epoch
       measurements.push_back(std::move(m));
       continue;
     }
+    m.carrier_phase = carrierPhaseOf(observed, *signal, m.frequency_hz, channel, options.signal_fallback[system_index]);
     if (observed.precomputed) {  // the given state replaces the ephemeris store
       m.rejection = preparePrecomputedSatellite(*observed.precomputed, epoch.time, store, &m);
       measurements.push_back(std::move(m));
@@ -216,6 +246,15 @@ void applyReceiverGeometry(const Eigen::Vector3d& receiver_ecef_m, const GnssTim
         correctedPseudorangeM(m.pseudorange_m, m.satellite_clock_s, m.ionosphere_delay_m, m.troposphere_delay_m);
     if (m.precomputed) {
       m.corrected_pseudorange_m += precomputedSagnacRestoreM(*m.precomputed, m.satellite_state.position_m, receiver_ecef_m);
+    }
+    m.corrected_carrier_phase_m = kNotAvailable;
+    if (m.carrier_phase.hasPhase()) {
+      m.corrected_carrier_phase_m = correctedCarrierPhaseM(m.carrier_phase.phase_cycles, m.frequency_hz, m.satellite_clock_s,
+                                                           m.ionosphere_delay_m, m.troposphere_delay_m);
+      if (m.precomputed) {
+        m.corrected_carrier_phase_m +=
+            precomputedSagnacRestoreM(*m.precomputed, m.satellite_state.position_m, receiver_ecef_m);
+      }
     }
     m.pseudorange_variance_m2 =
         pseudorangeVarianceM2(options.variance, m.satellite.constellation, m.elevation_rad, m.cn0_dbhz,

@@ -52,6 +52,12 @@ double correctedPseudorangeM(double pseudorange_m, double satellite_clock_s, dou
   return pseudorange_m + kSpeedOfLightMPerS * satellite_clock_s - ionosphere_delay_m - troposphere_delay_m;
 }
 
+double correctedCarrierPhaseM(double phase_cycles, double frequency_hz, double satellite_clock_s,
+                              double ionosphere_delay_m, double troposphere_delay_m) {
+  return kSpeedOfLightMPerS / frequency_hz * phase_cycles + kSpeedOfLightMPerS * satellite_clock_s + ionosphere_delay_m -
+         troposphere_delay_m;
+}
+
 double rangeRateFromDopplerMPerS(double doppler_hz, double frequency_hz) {
   return -kSpeedOfLightMPerS * doppler_hz / frequency_hz;
 }

@@ -82,6 +82,7 @@ bool UbxRawxParser::parse(const std::vector<std::uint8_t>& payload, ObservationE
     if ((tracking & kCarrierPhaseValid) != 0 && phase_cycles != kNoPhaseCycles && std::isfinite(phase_cycles) &&
         phase_cycles != 0.0 && phase_std_index <= options_.max_phase_std_index) {
       signal.carrier_phase_cycles = phase_cycles;
+      signal.carrier_phase_std_cycles = 0.004 * phase_std_index;  // cpStdev: 0.004 cycles per unit
     }
     if (std::isfinite(doppler_hz)) {
       signal.doppler_hz = doppler_hz;
