@@ -26,6 +26,28 @@ robust:
     resolves: 1                             # solves per epoch with the new alpha (0: from the next epoch); >= 0
   downweight_threshold: 0.5                 # robust weight below which a signal counts as down-weighted; [0, 1]
   marginalization_minimum_weight: 0.1       # pseudoranges whose robust weight at the final estimate is below this are left out of the prior; [0, 1]
+# time-differenced carrier phase (TDCP)
+carrier_phase:
+  enabled: false                            # time-differenced carrier-phase (TDCP) factors between consecutive keyframes
+  constant_std_m: 0.005                     # a of sigma_phase^2 = max(a, receiver std)^2 + (b / sin E)^2 [m]; > 0
+  elevation_std_m: 0.005                    # b of the same [m]; >= 0
+  use_receiver_std: true                    # floor a by the receiver-reported phase standard deviation
+  # robust loss on the whitened TDCP residuals
+  loss:
+    loss: cauchy                            # kernel; l2, huber, cauchy, tukey, geman_mcclure, welsch, pseudo_huber, barron
+    alpha: 2                                # Barron shape (2 = L2, 0 = Cauchy, -2 = Geman-McClure, -.inf = Welsch); other kernels ignore it; <= 2 or -.inf
+    scale: 2                                # threshold / Barron c, in sigmas of the whitened residual; > 0
+    barron_scaling: unit_curvature          # Barron only: unit_curvature (rho'(0) = 1, inliers keep 1/sigma^2) or paper (cost = the paper's zeta); unit_curvature, paper
+  # when two epochs' phases are not continuous
+  cycle_slips:
+    use_loss_of_lock_indicator: true        # no pair when the receiver's loss-of-lock bit is set
+    reject_half_cycle_ambiguous: false      # no pair when either phase has an unresolved half-cycle ambiguity
+    doppler_floor_m: 0.25                   # Doppler check: largest phase change the mean Doppler does not explain, at dt -> 0 [m]; > 0
+    doppler_rate_m_per_s: 0.5               # ... growing by this per second of interval [m/s]; >= 0
+    geometry_free_threshold_m: 0.05         # two carriers: largest change of lambda1 phi1 - lambda2 phi2 [m]; > 0
+    melbourne_wubbena_threshold_cycles: 4   # two carriers: largest change of the Melbourne-Wuebbena combination [wide-lane cycles]; > 0
+    maximum_interval_s: 10                  # longer keyframe intervals give no TDCP factor [s]; > 0
+  marginalization_minimum_weight: 0.1       # TDCP factors whose robust weight at the final estimate is below this are left out of the prior; [0, 1]
 # measurement model, masks, variances, single-point positioning, ephemeris selection
 gnss:
   constellations: [GPS, GLONASS, Galileo, BeiDou, QZSS]  # constellations used; any of GPS, GLONASS, Galileo, BeiDou, QZSS, SBAS, NavIC

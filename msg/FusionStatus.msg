@@ -26,6 +26,8 @@ float64 window_span_s          # [s] time from the oldest to the newest keyframe
 uint16 satellites_received     # signals in the epoch
 uint16 satellites_used         # signals with a factor in the solve
 uint16 satellites_downweighted # used signals whose robust weight fell below the down-weight threshold
+uint16 carrier_phases_used     # time-differenced carrier-phase factors to the previous epoch (carrier_phase.enabled)
+uint16 cycle_slips_detected    # phase pairs refused by a cycle-slip check (loss of lock, Doppler, dual-frequency)
 
 # robust loss
 string loss_name               # "barron", "l2", "huber", "cauchy", "tukey", ...

@@ -21,3 +21,9 @@ float64 pseudorange_sigma_m        # [m] 1-sigma from the variance model
 float64 whitened_residual          # [-] residual / sigma
 float64 robust_weight              # [-] rho'(s) of the robust loss at the solution, 1 = full weight
 float64 doppler_residual_m_per_s   # [m/s] range-rate residual; NaN if Doppler not used
+
+# carrier phase (carrier_phase.enabled)
+string carrier_phase_continuity    # continuity check against the previous epoch: continuous, loss_of_lock, doppler_mismatch, ... ("" if not checked)
+float64 carrier_phase_residual_m   # [m] TDCP residual at the solution; NaN without a TDCP factor
+float64 carrier_phase_sigma_m      # [m] its 1-sigma
+float64 carrier_phase_robust_weight  # [-] rho'(s) of the TDCP loss, 1 = full weight

@@ -99,6 +99,7 @@ bool toObservationEpoch(const rfgo::GnssEpoch& message, const std::string& topic
     signal.cn0_dbhz = valueIf(raw.valid_fields & rfgo::RawObservation::HAS_CN0, raw.cn0_dbhz);
     signal.pseudorange_std_m = raw.pseudorange_std_m;
     signal.doppler_std_hz = raw.doppler_std_hz;
+    signal.carrier_phase_std_cycles = raw.carrier_phase_std_cycles;
     signal.loss_of_lock_flags = raw.loss_of_lock_flags;
     epoch->satellites[found->second].signals.push_back(signal);
   }
@@ -130,7 +131,7 @@ rfgo::GnssEpoch toGnssEpochMessage(const gnss::ObservationEpoch& epoch, const gn
       raw.doppler_hz = signal.doppler_hz;
       raw.cn0_dbhz = static_cast<float>(signal.cn0_dbhz);
       raw.pseudorange_std_m = static_cast<float>(signal.pseudorange_std_m);
-      raw.carrier_phase_std_cycles = std::numeric_limits<float>::quiet_NaN();
+      raw.carrier_phase_std_cycles = static_cast<float>(signal.carrier_phase_std_cycles);
       raw.doppler_std_hz = static_cast<float>(signal.doppler_std_hz);
       raw.loss_of_lock_flags = signal.loss_of_lock_flags;
       raw.lock_time_s = std::numeric_limits<float>::quiet_NaN();
@@ -390,6 +391,8 @@ rfgo::FusionStatus toFusionStatusMessage(const estimator::EpochSolution& solutio
   message.satellites_received = static_cast<std::uint16_t>(solution.satellites_received);
   message.satellites_used = static_cast<std::uint16_t>(solution.satellites_used);
   message.satellites_downweighted = static_cast<std::uint16_t>(solution.satellites_downweighted);
+  message.carrier_phases_used = static_cast<std::uint16_t>(solution.carrier_phases_used);
+  message.cycle_slips_detected = static_cast<std::uint16_t>(solution.cycle_slips_detected);
   message.loss_name = solution.loss_name;
   message.robust_alpha = solution.robust_alpha;
   message.robust_scale = solution.robust_scale;
@@ -413,6 +416,10 @@ rfgo::FusionStatus toFusionStatusMessage(const estimator::EpochSolution& solutio
     residual.whitened_residual = report.whitened_residual;
     residual.robust_weight = report.robust_weight;
     residual.doppler_residual_m_per_s = report.doppler_residual_m_per_s;
+    residual.carrier_phase_continuity = report.carrier_phase_continuity;
+    residual.carrier_phase_residual_m = report.carrier_phase_residual_m;
+    residual.carrier_phase_sigma_m = report.carrier_phase_sigma_m;
+    residual.carrier_phase_robust_weight = report.carrier_phase_robust_weight;
     message.residuals.push_back(residual);
   }
   return message;

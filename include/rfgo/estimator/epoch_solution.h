@@ -76,6 +76,13 @@ struct SatelliteResidualReport {
   double whitened_residual = std::numeric_limits<double>::quiet_NaN();
   double robust_weight = std::numeric_limits<double>::quiet_NaN();   ///< rho'(s), 1 = full weight
   double doppler_residual_m_per_s = std::numeric_limits<double>::quiet_NaN();
+  /// Carrier phase (carrier_phase.enabled): the continuity check against the previous keyframe
+  /// (gnss::phaseContinuityName; empty when not checked), and the TDCP factor's residual [m], sigma [m] and
+  /// robust weight at the solution (NaN without a factor).
+  std::string carrier_phase_continuity;
+  double carrier_phase_residual_m = std::numeric_limits<double>::quiet_NaN();
+  double carrier_phase_sigma_m = std::numeric_limits<double>::quiet_NaN();
+  double carrier_phase_robust_weight = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct EpochSolution {
@@ -119,6 +126,9 @@ struct EpochSolution {
   int window_keyframes = 0;
   double window_span_s = 0.0;
   int satellites_received = 0, satellites_used = 0, satellites_downweighted = 0;
+  /// Carrier phase (carrier_phase.enabled): TDCP factors to the previous keyframe, and the phase pairs that a
+  /// cycle-slip check refused (loss of lock, Doppler, geometry-free, Melbourne-Wuebbena).
+  int carrier_phases_used = 0, cycle_slips_detected = 0;
   std::string loss_name;
   double robust_alpha = std::numeric_limits<double>::quiet_NaN();
   double robust_scale = std::numeric_limits<double>::quiet_NaN();

@@ -95,6 +95,26 @@ struct AdaptiveShapeOptions {
   int resolves = 1;            ///< solves with the updated α per epoch (0: apply from the next epoch)
 };
 
+/// Time-differenced carrier-phase (TDCP) factors between consecutive keyframes
+/// (time_differenced_carrier_phase_factor.h), one per satellite whose phase is continuous at both
+/// (gnss/carrier_phase.h). Noise of one phase, with E the elevation and s_rx the receiver-reported phase
+/// standard deviation in metres (0 when the receiver gives none, or use_receiver_std is false):
+///   sigma_phase^2 = max(a, s_rx)^2 + (b / sin E)^2,   sigma_TDCP^2 = sigma_phase,i^2 + sigma_phase,j^2
+/// The defaults are a few millimetres of tracking noise and the centimetres of phase multipath of a car roof
+/// in a city (RTKLIB's default carrier-phase error is 3 mm + 3 mm / sin E).
+struct CarrierPhaseOptions {
+  bool enabled = false;                ///< TDCP factors in the window
+  double constant_std_m = 0.005;       ///< a [m]
+  double elevation_std_m = 0.005;      ///< b [m]
+  bool use_receiver_std = true;        ///< floor a by the receiver's phase standard deviation (u-blox cpStdev)
+  /// Robust loss on the whitened TDCP residuals: Cauchy (Barron alpha 0) at 2 sigma. A phase that follows a
+  /// changing reflection, or a slip that the checks missed, gives residuals of many sigma.
+  robust::RobustKernelOptions loss = robust::makeKernelOptions("cauchy", 2.0, 2.0);
+  gnss::CycleSlipOptions cycle_slips;  ///< when a phase pair is not continuous
+  /// TDCP factors whose robust weight at the final estimate is below this are left out of the prior.
+  double marginalization_minimum_robust_weight = 0.1;
+};
+
 /// GNSS-only initialization and the state machine around it.
 struct InitializationOptions {
   int minimum_satellites = 5;               ///< SPP fix needed to align
@@ -219,6 +239,7 @@ struct EstimatorOptions {
   EpochSequencerOptions sequencer;
   InitializationOptions initialization;
   HealthOptions health;
+  CarrierPhaseOptions carrier_phase;  ///< TDCP factors; off by default
   /// Loosely coupled variant (SPP position/velocity factors instead of pseudoranges); off by default.
   LooselyCoupledOptions loosely_coupled;
 };

@@ -190,6 +190,21 @@ void visit(Visitor& v, LooselyCoupledOptions& o) {
            Range::positive());
 }
 
+template <typename Visitor>
+void visit(Visitor& v, CarrierPhaseOptions& o) {
+  using schema::Range;
+  v.flag("enabled", o.enabled, "time-differenced carrier-phase (TDCP) factors between consecutive keyframes");
+  v.number("constant_std_m", o.constant_std_m, "a of sigma_phase^2 = max(a, receiver std)^2 + (b / sin E)^2 [m]",
+           Range::positive());
+  v.number("elevation_std_m", o.elevation_std_m, "b of the same [m]", Range::atLeast(0.0));
+  v.flag("use_receiver_std", o.use_receiver_std, "floor a by the receiver-reported phase standard deviation");
+  schema::nested(v, "loss", "robust loss on the whitened TDCP residuals", o.loss);
+  schema::nested(v, "cycle_slips", "when two epochs' phases are not continuous", o.cycle_slips);
+  v.number("marginalization_minimum_weight", o.marginalization_minimum_robust_weight,
+           "TDCP factors whose robust weight at the final estimate is below this are left out of the prior",
+           Range::between(0.0, 1.0));
+}
+
 /// The first keys of the estimator in the file: the window, the robust losses and the GNSS and IMU
 /// measurement models (window_size, use_doppler, robust, gnss, imu).
 template <typename Visitor>
@@ -207,6 +222,7 @@ void visitWindowAndMeasurementKeys(Visitor& v, EstimatorOptions& o) {
              "pseudoranges whose robust weight at the final estimate is below this are left out of the prior",
              Range::between(0.0, 1.0));
   });
+  schema::nested(v, "carrier_phase", "time-differenced carrier phase (TDCP)", o.carrier_phase);
   v.section("gnss", "measurement model, masks, variances, single-point positioning, ephemeris selection", [&](auto& g) {
     visit(g, o.spp);
     g.number("time_offset_s", o.gnss_time_offset_s, "added to every GNSS epoch stamp: GPST = stamp + this [s]");

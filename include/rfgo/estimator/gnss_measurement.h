@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 
+#include "rfgo/gnss/carrier_phase.h"
 #include "rfgo/gnss/satellite_id.h"
 
 namespace rfgo::estimator {
@@ -29,12 +30,19 @@ struct GnssMeasurement {
   double corrected_range_rate_m_per_s = std::numeric_limits<double>::quiet_NaN();
   double range_rate_sigma_m_per_s = 0.5;      ///< 1-sigma [m/s]
 
+  /// lambda phi + c dt_sat + I - T [m] (observation_model.h): with another keyframe's, the change of range and
+  /// receiver clock between them (time_differenced_carrier_phase_factor.h); NaN without a phase.
+  double corrected_carrier_phase_m = std::numeric_limits<double>::quiet_NaN();
+  /// The raw phase of the signal, with the loss-of-lock flags and a second carrier, for the slip checks.
+  gnss::CarrierPhaseSample carrier_phase;
+
   double elevation_rad = 0.0;   ///< at the approximate receiver position
   double azimuth_rad = 0.0;     ///< clockwise from north
   double cn0_dbhz = std::numeric_limits<double>::quiet_NaN();
 
   bool hasPseudorange() const { return std::isfinite(corrected_pseudorange_m); }
   bool hasRangeRate() const { return std::isfinite(corrected_range_rate_m_per_s); }
+  bool hasCarrierPhase() const { return std::isfinite(corrected_carrier_phase_m); }
 };
 
 }  // namespace rfgo::estimator

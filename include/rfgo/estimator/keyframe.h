@@ -16,6 +16,7 @@
 #include "rfgo/estimator/gnss_measurement.h"
 #include "rfgo/estimator/loosely_coupled_factor.h"
 #include "rfgo/estimator/pseudorange_factor.h"
+#include "rfgo/estimator/time_differenced_carrier_phase_factor.h"
 #include "rfgo/estimator/time_offset_factors.h"
 #include "rfgo/estimator/zero_velocity_factor.h"
 #include "rfgo/gnss/gnss_time.h"
@@ -54,6 +55,15 @@ struct UsedSignal {
   std::size_t report_index = 0;
 };
 
+/// One satellite's time-differenced carrier phase from the previous keyframe to this one.
+struct CarrierPhaseLink {
+  int clock_index = 0;  ///< the receiver clock block at both keyframes (the signal's)
+  std::size_t report_index = 0;  ///< the current signal's entry in EpochSolution::residuals
+  std::unique_ptr<TimeDifferencedCarrierPhaseFactor> factor;
+  /// With a zero lever arm: the same factor on the positions and clocks only; the window uses it instead.
+  std::unique_ptr<BodyOriginTimeDifferencedCarrierPhaseFactor> body_origin_factor;
+};
+
 struct Keyframe {
   gnss::GnssTime time;
   KeyframeBlocks blocks;
@@ -70,6 +80,8 @@ struct Keyframe {
   /// Inter-system bias random walk of each non-reference constellation (kSharedClockWithInterSystemBias).
   std::array<std::unique_ptr<InterSystemBiasRandomWalkFactor>, gnss::kConstellationCount> inter_system_bias_factors;
   std::unique_ptr<ClockDriftRandomWalkFactor> clock_drift_factor;
+  /// TDCP factors to the previous keyframe (carrier_phase.enabled), one per satellite with continuous phase.
+  std::vector<CarrierPhaseLink> carrier_phase_links;
   /// Standstill (IMU at rest, estimated speed ~0): a zero-velocity factor on this keyframe, and, when the
   /// interval from the previous keyframe is at rest too, a zero-rotation link to it (null otherwise).
   std::unique_ptr<ZeroVelocityFactor> zero_velocity_factor;

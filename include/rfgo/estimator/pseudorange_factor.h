@@ -15,6 +15,7 @@
 
 #include "rfgo/common/geodesy.h"
 #include "rfgo/estimator/gnss_measurement.h"
+#include "rfgo/estimator/receiver_geometry.h"
 
 namespace rfgo::estimator {
 
@@ -30,14 +31,11 @@ class PseudorangeFactor final : public ceres::SizedCostFunction<1, 3, 4, 1> {
   double residualMetres(const double* position_enu, const double* orientation_xyzw, const double* clock_bias_m) const;
   const GnssMeasurement& measurement() const { return measurement_; }
   /// The antenna is at the body origin: the residual does not depend on the orientation.
-  bool leverArmIsZero() const { return lever_arm_is_zero_; }
+  bool leverArmIsZero() const { return antenna_range_.leverArmIsZero(); }
 
  private:
   GnssMeasurement measurement_;
-  Eigen::Vector3d origin_ecef_m_;
-  Eigen::Matrix3d enu_to_ecef_;
-  Eigen::Vector3d lever_arm_body_m_;
-  bool lever_arm_is_zero_;
+  AntennaRange antenna_range_;
 };
 
 }  // namespace rfgo::estimator

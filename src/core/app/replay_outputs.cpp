@@ -35,17 +35,19 @@ std::ofstream openForWriting(const std::string& path) {
 void writeStatusCsvHeader(std::ostream& stream) {
   stream << "gps_week,gps_tow_s,state,valid,gnss_only,solve_time_s,covariance_time_s,iterations,initial_cost,final_cost,converged,"
             "window_keyframes,window_span_s,satellites_received,satellites_used,satellites_downweighted,"
+            "carrier_phases_used,cycle_slips_detected,"
             "loss,alpha,scale,imu_time_offset_s,imu_time_offset_estimated,covariance_valid,state_reason\n";
 }
 
 void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& solution) {
   char numbers[512];
-  std::snprintf(numbers, sizeof(numbers), "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%s,%.4f,%.4f,%.6f,%d,%d,",
+  std::snprintf(numbers, sizeof(numbers), "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%d,%d,%s,%.4f,%.4f,%.6f,%d,%d,",
                 solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(),
                 estimator::estimatorStateName(solution.state).c_str(), solution.valid ? 1 : 0, solution.gnss_only ? 1 : 0,
                 solution.solve_time_s, solution.covariance_time_s, solution.iterations, solution.initial_cost, solution.final_cost,
                 solution.converged ? 1 : 0, solution.window_keyframes, solution.window_span_s,
                 solution.satellites_received, solution.satellites_used, solution.satellites_downweighted,
+                solution.carrier_phases_used, solution.cycle_slips_detected,
                 solution.loss_name.c_str(), solution.robust_alpha, solution.robust_scale, solution.imu_time_offset_s,
                 solution.imu_time_offset_estimated ? 1 : 0, solution.covariance_valid ? 1 : 0);
   // The reason is free text of any length: written as a quoted CSV field, quotes doubled.
@@ -61,18 +63,21 @@ void writeStatusCsv(std::ostream& stream, const std::vector<estimator::EpochSolu
 
 void writeResidualsCsvHeader(std::ostream& stream) {
   stream << "gps_week,gps_tow_s,satellite,signal,usage,elevation_deg,azimuth_deg,cn0_dbhz,residual_m,sigma_m,"
-            "whitened,robust_weight,doppler_residual_m_per_s,reason\n";
+            "whitened,robust_weight,doppler_residual_m_per_s,carrier_phase,carrier_phase_residual_m,carrier_phase_sigma_m,"
+            "carrier_phase_robust_weight,reason\n";
 }
 
 void writeResidualsCsvRows(std::ostream& stream, const estimator::EpochSolution& solution) {
   for (const estimator::SatelliteResidualReport& report : solution.residuals) {
-    char line[512];
-    std::snprintf(line, sizeof(line), "%d,%.3f,%s,%s,%d,%.2f,%.2f,%.1f,%.4f,%.4f,%.4f,%.4f,%.4f,\"%s\"\n",
+    char line[640];
+    std::snprintf(line, sizeof(line), "%d,%.3f,%s,%s,%d,%.2f,%.2f,%.1f,%.4f,%.4f,%.4f,%.4f,%.4f,%s,%.4f,%.4f,%.4f,\"%s\"\n",
                   solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(), report.satellite.toString().c_str(),
                   report.signal_code.c_str(), static_cast<int>(report.usage), geodesy::radToDeg(report.elevation_rad),
                   geodesy::radToDeg(report.azimuth_rad), report.cn0_dbhz, report.pseudorange_residual_m,
                   report.pseudorange_sigma_m, report.whitened_residual, report.robust_weight,
-                  report.doppler_residual_m_per_s, report.reason.c_str());
+                  report.doppler_residual_m_per_s, report.carrier_phase_continuity.c_str(),
+                  report.carrier_phase_residual_m, report.carrier_phase_sigma_m, report.carrier_phase_robust_weight,
+                  report.reason.c_str());
     stream << line;
   }
 }

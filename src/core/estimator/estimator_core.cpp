@@ -22,6 +22,7 @@ EstimatorCore::EstimatorCore(const EstimatorOptions& options)
       ephemerides_(options.ephemeris),
       pseudorange_loss_(options.pseudorange_loss),
       doppler_loss_(options.doppler_loss),
+      carrier_phase_loss_(options.carrier_phase.loss),
       alignment_(options.initialization, options.antenna_lever_arm_body_m),
       imu_buffer_(options.imu_to_body_rotation) {
   if (options_.time_offset_estimation.enabled) {

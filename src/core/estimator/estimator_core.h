@@ -89,6 +89,11 @@ class EstimatorCore {
   /// The unwhitened pseudorange residual of a used signal at its keyframe's state [m] (time-shifted with the
   /// online time offset).
   double pseudorangeResidualMetres(const Keyframe& keyframe, const UsedSignal& signal) const;
+  /// TDCP factors from the previous keyframe to `keyframe` (carrier_phase.enabled), for the satellites used at
+  /// both whose phase is continuous; counts them and the slips into `solution` (estimator_carrier_phase.cpp).
+  void attachCarrierPhaseLinks(const Keyframe& previous, Keyframe* keyframe, EpochSolution* solution) const;
+  /// The TDCP residuals of the newest keyframe's links at the solution, into their signals' reports.
+  void reportNewestCarrierPhases(EpochSolution* solution) const;
   void marginalizeOldest();
   /// Re-estimates the Barron shape from the whitened pseudorange residuals of the whole window.
   void updateAdaptiveShape();
@@ -99,6 +104,7 @@ class EstimatorCore {
   gnss::EphemerisStore ephemerides_;
   robust::RobustLoss pseudorange_loss_;
   robust::RobustLoss doppler_loss_;
+  robust::RobustLoss carrier_phase_loss_;
   imu::OrientationManifold orientation_manifold_;
   HeadingGaugeManifold heading_gauge_manifold_;  ///< holds the yaw of a window at rest with the heading unknown
   std::unique_ptr<robust::AlphaEstimator> alpha_estimator_;  ///< only with adaptive_shape.enabled

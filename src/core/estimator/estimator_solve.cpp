@@ -114,6 +114,7 @@ void EstimatorCore::reportNewestResiduals(EpochSolution* solution) const {
     ++solution->satellites_used;
     if (report.robust_weight < options_.downweight_threshold) ++solution->satellites_downweighted;
   }
+  reportNewestCarrierPhases(solution);
   solution->loss_name = robust::kernelName(pseudorange_loss_.options().type);
   solution->robust_scale = pseudorange_loss_.options().scale;
   solution->robust_alpha = pseudorange_loss_.options().type == robust::KernelType::kBarron

@@ -54,6 +54,7 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
   }
   std::unique_ptr<Keyframe> keyframe = predictedKeyframe(previous, epoch.time, samples);
   const int used = attachGnss(epoch, samples, std::move(prepared), keyframe.get(), &solution);
+  attachCarrierPhaseLinks(previous, keyframe.get(), &solution);
   window_.push_back(std::move(keyframe));
   status_.tracked(used >= options_.health.minimum_satellites_for_gnss_update, end_s, end_s - start_s);
   solveAndFixHeading(&solution);
@@ -293,6 +294,7 @@ void EstimatorCore::marginalizeOldest() {
   for (auto& factor : oldest.inter_system_bias_factors) factor.reset();
   oldest.clock_drift_factor.reset();
   oldest.zero_rotation_factor.reset();
+  oldest.carrier_phase_links.clear();
 }
 
 void EstimatorCore::reinitialize(StatusReason reason, const std::string& detail) {

@@ -15,6 +15,8 @@ GnssMeasurement toGnssMeasurement(const gnss::PreparedMeasurement& prepared) {
     measurement.corrected_range_rate_m_per_s = prepared.corrected_range_rate_m_per_s;
     measurement.range_rate_sigma_m_per_s = std::sqrt(prepared.range_rate_variance_m2_per_s2);
   }
+  measurement.corrected_carrier_phase_m = prepared.corrected_carrier_phase_m;
+  measurement.carrier_phase = prepared.carrier_phase;
   measurement.elevation_rad = prepared.elevation_rad;
   measurement.azimuth_rad = prepared.azimuth_rad;
   measurement.cn0_dbhz = prepared.cn0_dbhz;

@@ -99,9 +99,28 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
 }
 
 // The factors that link keyframe `index` (current) to `index - 1` (previous) and whose blocks are active:
-// IMU preintegration, clock random walks (bias, inter-system bias, drift), zero rotation.
+// IMU preintegration, clock random walks (bias, inter-system bias, drift), zero rotation, carrier-phase changes.
+void addCarrierPhaseLinks(Keyframe& current, Keyframe& previous, const WindowFactorContext& context,
+                          std::vector<WindowFactor>* factors) {
+  KeyframeBlocks& p = previous.blocks;
+  KeyframeBlocks& c = current.blocks;
+  for (CarrierPhaseLink& link : current.carrier_phase_links) {
+    double* clock_i = &p.clock_bias_m[link.clock_index];
+    double* clock_j = &c.clock_bias_m[link.clock_index];
+    if (link.body_origin_factor) {
+      factors->push_back({link.body_origin_factor.get(), context.carrier_phase,
+                          {p.position_enu_m, clock_i, c.position_enu_m, clock_j},
+                          context.carrier_phase_prior_minimum_weight});
+    } else {
+      factors->push_back({link.factor.get(), context.carrier_phase,
+                          {p.position_enu_m, p.orientation_xyzw, clock_i, c.position_enu_m, c.orientation_xyzw, clock_j},
+                          context.carrier_phase_prior_minimum_weight});
+    }
+  }
+}
+
 std::vector<WindowFactor> linkFactors(Keyframe& current, Keyframe& previous, const ClockActivity& activity,
-                                      std::size_t index) {
+                                      std::size_t index, const WindowFactorContext& context) {
   std::vector<WindowFactor> factors;
   KeyframeBlocks& p = previous.blocks;
   KeyframeBlocks& c = current.blocks;
@@ -129,6 +148,7 @@ std::vector<WindowFactor> linkFactors(Keyframe& current, Keyframe& previous, con
   if (current.zero_rotation_factor) {
     factors.push_back({current.zero_rotation_factor.get(), nullptr, {p.orientation_xyzw, c.orientation_xyzw}});
   }
+  addCarrierPhaseLinks(current, previous, context, &factors);
   return factors;
 }
 
@@ -188,7 +208,7 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
   }
   for (std::size_t k = 0; k < window.size(); ++k) {
     addToProblem(ownFactors(*window[k], context), problem);
-    if (k > 0) addToProblem(linkFactors(*window[k], *window[k - 1], activity, k), problem);
+    if (k > 0) addToProblem(linkFactors(*window[k], *window[k - 1], activity, k, context), problem);
   }
   if (context.time_offset_s) {
     if (context.time_offset_prior) problem->AddResidualBlock(context.time_offset_prior, nullptr, context.time_offset_s);
@@ -255,7 +275,7 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
   // Pseudorange factors are linearized with their robust weight at the final estimate and left out below
   // context.pseudorange_prior_minimum_weight (outliers).
   addToMarginalization(ownFactors(oldest, context), &input);
-  addToMarginalization(linkFactors(next, oldest, activity, 1), &input);
+  addToMarginalization(linkFactors(next, oldest, activity, 1, context), &input);
   return input;
 }
 

@@ -37,6 +37,9 @@ struct WindowFactorContext {
   imu::OrientationManifold* orientation_manifold = nullptr;
   /// Pseudorange factors whose relative robust weight is below this are left out of the prior.
   double pseudorange_prior_minimum_weight = 0.0;
+  /// The loss of the TDCP factors (carrier_phase.enabled), and their floor for the prior.
+  robust::RobustLoss* carrier_phase = nullptr;
+  double carrier_phase_prior_minimum_weight = 0.0;
   /// The online IMU-GNSS time offset correction block (time_offset_factors.h), or nullptr when not estimated:
   /// then the signals' time-shifted factors are used, the block is bounded to +-time_offset_bound_s, and
   /// `time_offset_prior` (its prior, until a marginalization has taken it into the prior) is added.

@@ -103,6 +103,8 @@ void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("last solve converged", statistics.have_solution && last.converged);
   status.add("satellites used", last.satellites_used);
   status.add("satellites down-weighted", last.satellites_downweighted);
+  status.add("carrier phases used (TDCP)", last.carrier_phases_used);
+  status.add("cycle slips detected", last.cycle_slips_detected);
   status.add("solve time [s]", last.solve_time_s);
   status.add("covariance time [s]", last.covariance_time_s);
   status.add("robust alpha", last.robust_alpha);
