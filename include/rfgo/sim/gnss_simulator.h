@@ -21,6 +21,7 @@
 ///    signals below the tracking threshold are not output;
 ///  - NLOS (urban_canyon.h): the reflected path from the mirror-image antenna replaces the direct one
 ///    (pseudorange and Doppler), i.e. a positive extra delay from reflection geometry.
+///  - the carrier phase with its ambiguities, cycle slips and half cycles: carrier_phase_simulation.h.
 /// Full outages (tunnels) remove every observation in their intervals.
 
 #include <cstdint>
@@ -30,6 +31,7 @@
 #include "rfgo/gnss/ephemeris.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/observation.h"
+#include "rfgo/sim/carrier_phase_simulation.h"
 #include "rfgo/sim/route.h"
 #include "rfgo/sim/urban_canyon.h"
 
@@ -73,6 +75,7 @@ struct GnssSimulationOptions {
   std::vector<gnss::Constellation> constellations{gnss::Constellation::kGps, gnss::Constellation::kGalileo,
                                                   gnss::Constellation::kBeidou};
   GnssErrorOptions errors;
+  CarrierPhaseSimulationOptions carrier_phase;
   UrbanCanyonOptions canyon;
   /// If in (0, 1): the building heights are scaled (one factor for the drive) so that this fraction of the
   /// received observations is NLOS. Negative: heights as configured.
@@ -97,6 +100,9 @@ struct SimulatedObservation {
   double range_rate_m_per_s = 0.0;     ///< of the received path, without clocks
   double doppler_hz = 0.0;
   double doppler_noise_hz = 0.0;
+  /// The carrier phase (carrier_phase.enabled), its flags and the tracking events of this epoch.
+  bool has_carrier_phase = false;
+  SimulatedCarrierPhase carrier_phase;
 };
 
 struct SimulatedEpoch {

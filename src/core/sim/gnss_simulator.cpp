@@ -247,6 +247,7 @@ GnssSimulation simulateGnss(const Route& route, const gnss::EphemerisStore& stor
 
   // Pass 2: classification and errors.
   std::map<gnss::SatelliteId, SatelliteErrors> satellite_errors;
+  CarrierPhaseTracker phase_tracker(options.carrier_phase, options.seed);
   const double zenith_troposphere_residual_m = errors.troposphere_zenith_residual_std_m * normal(error_random);
   std::size_t received = 0, nlos = 0;
   for (std::size_t k = 0; k < epoch_count; ++k) {
@@ -316,6 +317,13 @@ GnssSimulation simulateGnss(const Route& route, const gnss::EphemerisStore& stor
       const double measured_rate =
           o.range_rate_m_per_s + epoch.clock_drift_m_per_s - g.satellite_clock_drift_m_per_s;
       o.doppler_hz = gnss::dopplerFromRangeRateHz(measured_rate, g.frequency_hz) + o.doppler_noise_hz;
+      if (options.carrier_phase.enabled) {
+        const double phase_range_m = o.geometric_range_m + o.nlos_delay_m + epoch.clock_bias_m - o.satellite_clock_m -
+                                     o.ionosphere_m + o.troposphere_m + o.ephemeris_error_m;
+        o.carrier_phase = phase_tracker.observe(g.satellite, epoch.true_time_s, interval_s, o.path, phase_range_m,
+                                                g.frequency_hz, noise_scale);
+        o.has_carrier_phase = true;
+      }
       ++received;
       if (o.path == SignalPath::kNonLineOfSight) ++nlos;
       epoch.observations.push_back(o);
@@ -337,6 +345,10 @@ gnss::ObservationEpoch toObservationEpoch(const SimulatedEpoch& epoch) {
     signal.pseudorange_m = o.pseudorange_m;
     signal.doppler_hz = o.doppler_hz;
     signal.cn0_dbhz = o.cn0_dbhz;
+    if (o.has_carrier_phase) {
+      signal.carrier_phase_cycles = o.carrier_phase.phase_cycles;
+      signal.loss_of_lock_flags = o.carrier_phase.loss_of_lock_flags;
+    }
     satellite.signals.push_back(signal);
     out.satellites.push_back(satellite);
   }

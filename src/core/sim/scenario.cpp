@@ -108,7 +108,9 @@ void writeDataset(const Scenario& scenario, const Dataset& dataset, const std::s
   header.comments = {"SIMULATED by rfgo_sim, scenario " + scenario.name, "truth: ground_truth.csv, gnss_truth.csv"};
   for (const gnss::Constellation c : scenario.gnss.constellations) {
     const std::string code = simulatedSignalCode(c);
-    header.observation_types[c] = {"C" + code, "D" + code, "S" + code};
+    header.observation_types[c] = scenario.gnss.carrier_phase.enabled
+                                      ? std::vector<std::string>{"C" + code, "L" + code, "D" + code, "S" + code}
+                                      : std::vector<std::string>{"C" + code, "D" + code, "S" + code};
   }
   gnss::writeRinexObservationFile((base / (scenario.name + ".obs")).string(), header, epochs);
   gnss::RinexNavigationWriteOptions nav_options;
@@ -138,7 +140,8 @@ void writeDataset(const Scenario& scenario, const Dataset& dataset, const std::s
              << "gps_week,gps_tow_s,true_tow_s,satellite,signal,path,azimuth_deg,elevation_deg,cn0_dbhz,geometric_range_m,"
                 "receiver_clock_m,receiver_clock_drift_m_per_s,satellite_clock_m,ionosphere_model_m,ionosphere_m,"
                 "troposphere_model_m,troposphere_m,ephemeris_error_m,multipath_m,nlos_delay_m,noise_m,pseudorange_m,"
-                "range_rate_m_per_s,doppler_hz,doppler_noise_hz\n"
+                "range_rate_m_per_s,doppler_hz,doppler_noise_hz,carrier_phase_cycles,phase_multipath_m,phase_noise_m,"
+                "loss_of_lock_flags,new_lock,slip_cycles\n"
              << std::fixed;
   for (const SimulatedEpoch& epoch : dataset.gnss.epochs) {
     for (const SimulatedObservation& o : epoch.observations) {
@@ -150,7 +153,14 @@ void writeDataset(const Scenario& scenario, const Dataset& dataset, const std::s
                  << o.satellite_clock_m << "," << o.ionosphere_model_m << "," << o.ionosphere_m << ","
                  << o.troposphere_model_m << "," << o.troposphere_m << "," << o.ephemeris_error_m << "," << o.multipath_m
                  << "," << o.nlos_delay_m << "," << o.noise_m << "," << o.pseudorange_m << "," << o.range_rate_m_per_s
-                 << "," << o.doppler_hz << "," << o.doppler_noise_hz << "\n";
+                 << "," << o.doppler_hz << "," << o.doppler_noise_hz << ",";
+      if (o.has_carrier_phase) {
+        gnss_truth << o.carrier_phase.phase_cycles << "," << o.carrier_phase.multipath_m << "," << o.carrier_phase.noise_m
+                   << "," << static_cast<int>(o.carrier_phase.loss_of_lock_flags) << "," << (o.carrier_phase.new_lock ? 1 : 0)
+                   << "," << o.carrier_phase.slip_cycles << "\n";
+      } else {
+        gnss_truth << ",,,,,\n";
+      }
     }
   }
   // Summary.

@@ -115,6 +115,23 @@ void readErrors(yaml::Section s, sim::GnssErrorOptions* e) {
   s.finish();
 }
 
+void readCarrierPhase(yaml::Section s, sim::CarrierPhaseSimulationOptions* p) {
+  if (!s.present()) return;
+  optional(s, "enabled", &p->enabled);
+  optional(s, "noise_std_m", &p->noise_std_m, kNonNegative);
+  optional(s, "multipath_std_m", &p->multipath_std_m, kNonNegative);
+  optional(s, "multipath_time_s", &p->multipath_time_s, kPositive);
+  optional(s, "cycle_slip_rate_per_s", &p->cycle_slip_rate_per_s, kNonNegative);
+  optional(s, "nlos_entry_slip_probability", &p->nlos_entry_slip_probability, Range::between(0.0, 1.0));
+  optional(s, "unflagged_slip_fraction", &p->unflagged_slip_fraction, Range::between(0.0, 1.0));
+  double maximum_slip_cycles = p->maximum_slip_cycles;
+  s.readWholeNumber("maximum_slip_cycles", &maximum_slip_cycles, Range::between(1.0, 1e6));
+  p->maximum_slip_cycles = static_cast<int>(maximum_slip_cycles);
+  optional(s, "half_cycle_probability", &p->half_cycle_probability, Range::between(0.0, 1.0));
+  optional(s, "half_cycle_resolution_s", &p->half_cycle_resolution_s, kNonNegative);
+  s.finish();
+}
+
 void readCanyon(yaml::Section s, sim::UrbanCanyonOptions* c) {
   if (!s.present()) return;
   c->enabled = true;
@@ -213,6 +230,7 @@ sim::Scenario readScenario(const std::string& path) {
     }
     readErrors(gnss_section.child("errors"), &scenario.gnss.errors);
     readCanyon(gnss_section.child("canyon"), &scenario.gnss.canyon);
+    readCarrierPhase(gnss_section.child("carrier_phase"), &scenario.gnss.carrier_phase);
     scenario.gnss.canyon.seed = seed * 15485863u + scenario.gnss.canyon.seed;
     scenario.gnss.target_nlos_fraction = -1.0;
     optional(gnss_section, "target_nlos_fraction", &scenario.gnss.target_nlos_fraction, Range::between(0.0, 1.0));
