@@ -5,6 +5,9 @@
 /// 95th percentile; per-axis ENU RMSE.
 ///
 /// Errors are estimate - reference, in the local-level ENU frame at the reference point.
+/// Velocity errors (when the estimate has a velocity): against the reference's velocity, or, for a reference
+/// of positions only (SPAN CSV), the central difference of its neighbouring positions (both within
+/// max_velocity_difference_interval_s; the error of the difference is a third of the jerk times dt^2 / 2).
 /// SD is the population standard deviation of the error magnitudes; the median and the 95th percentile
 /// interpolate linearly between order statistics (the "linear" rule of numpy.percentile).
 
@@ -27,6 +30,8 @@ struct MatchOptions {
   /// e.g. 1 s to score 1 Hz solutions against a 10 Hz reference.
   double reference_step_s = 0.0;
   bool remove_mean_offset = false;          ///< subtract the mean ENU error (for references with a known datum offset)
+  /// Reference velocities from differenced positions only across neighbours this close [s].
+  double max_velocity_difference_interval_s = 1.5;
 };
 
 struct MatchedEpoch {
@@ -37,6 +42,8 @@ struct MatchedEpoch {
   Eigen::Vector3d error_enu_m = Eigen::Vector3d::Zero();
   double horizontal_error_m = 0.0;          ///< |error east, north|
   double spatial_error_m = 0.0;             ///< |error|
+  /// Estimate velocity - reference velocity in ENU [m/s], when both are known.
+  std::optional<Eigen::Vector3d> velocity_error_enu_m_per_s;
 };
 
 struct MatchResult {
@@ -65,6 +72,7 @@ struct MethodMetrics {
   double availability_percent = 0.0;   ///< matched / reference epochs in the window
   ErrorStatistics horizontal;          ///< 2D
   ErrorStatistics spatial;             ///< 3D
+  ErrorStatistics velocity;            ///< 3D velocity error magnitudes [m/s] (count 0 without velocities)
   Eigen::Vector3d rmse_enu_m = Eigen::Vector3d::Zero();  ///< per axis
   Eigen::Vector3d mean_enu_m = Eigen::Vector3d::Zero();  ///< per axis (bias)
   Eigen::Vector3d removed_offset_enu_m = Eigen::Vector3d::Zero();

@@ -5,11 +5,28 @@
 #include <limits>
 
 namespace rfgo::eval {
+namespace {
+
+// The reference velocity at point `index` [m/s, ENU at the point]: its own, or the central difference of its
+// neighbours' positions.
+std::optional<Eigen::Vector3d> referenceVelocity(const std::vector<TrajectoryPoint>& points, std::size_t index,
+                                                 const Eigen::Matrix3d& ecef_to_enu, double max_interval_s) {
+  if (points[index].velocity_enu_m_per_s) return points[index].velocity_enu_m_per_s;
+  if (index == 0 || index + 1 >= points.size()) return std::nullopt;
+  const TrajectoryPoint& before = points[index - 1];
+  const TrajectoryPoint& after = points[index + 1];
+  const double before_s = points[index].time - before.time, after_s = after.time - points[index].time;
+  if (!(before_s > 0.0 && after_s > 0.0) || before_s > max_interval_s || after_s > max_interval_s) return std::nullopt;
+  return Eigen::Vector3d(ecef_to_enu * (after.position_ecef_m - before.position_ecef_m) / (before_s + after_s));
+}
+
+}  // namespace
 
 MatchResult matchToReference(const Trajectory& estimate, const Trajectory& reference, const MatchOptions& options) {
   MatchResult result;
   const std::vector<TrajectoryPoint>& points = estimate.points;
-  for (const TrajectoryPoint& truth : reference.points) {
+  for (std::size_t index = 0; index < reference.points.size(); ++index) {
+    const TrajectoryPoint& truth = reference.points[index];
     if (options.start_time && truth.time < *options.start_time) continue;
     if (options.end_time && truth.time > *options.end_time) continue;
     if (options.reference_step_s > 0.0) {
@@ -38,8 +55,13 @@ MatchResult matchToReference(const Trajectory& estimate, const Trajectory& refer
     epoch.reference_ecef_m = truth.position_ecef_m;
     epoch.estimate_ecef_m = nearest->position_ecef_m;
     const geodesy::Geodetic at = geodesy::ecefToGeodetic(truth.position_ecef_m);
-    epoch.error_enu_m =
-        geodesy::ecefToEnuRotation(at.latitude_rad, at.longitude_rad) * (nearest->position_ecef_m - truth.position_ecef_m);
+    const Eigen::Matrix3d ecef_to_enu = geodesy::ecefToEnuRotation(at.latitude_rad, at.longitude_rad);
+    epoch.error_enu_m = ecef_to_enu * (nearest->position_ecef_m - truth.position_ecef_m);
+    if (nearest->velocity_enu_m_per_s) {
+      const std::optional<Eigen::Vector3d> velocity =
+          referenceVelocity(reference.points, index, ecef_to_enu, options.max_velocity_difference_interval_s);
+      if (velocity) epoch.velocity_error_enu_m_per_s = *nearest->velocity_enu_m_per_s - *velocity;
+    }
     result.epochs.push_back(epoch);
   }
   if (options.remove_mean_offset && !result.epochs.empty()) {
@@ -94,16 +116,18 @@ MethodMetrics computeMetrics(const std::string& method, const MatchResult& match
   metrics.availability_percent =
       match.reference_epoch_count > 0 ? 100.0 * static_cast<double>(match.epochs.size()) / match.reference_epoch_count : 0.0;
   metrics.removed_offset_enu_m = match.removed_offset_enu_m;
-  std::vector<double> horizontal, spatial;
+  std::vector<double> horizontal, spatial, velocity;
   Eigen::Vector3d sum_squared = Eigen::Vector3d::Zero(), sum = Eigen::Vector3d::Zero();
   for (const MatchedEpoch& epoch : match.epochs) {
     horizontal.push_back(epoch.horizontal_error_m);
     spatial.push_back(epoch.spatial_error_m);
+    if (epoch.velocity_error_enu_m_per_s) velocity.push_back(epoch.velocity_error_enu_m_per_s->norm());
     sum += epoch.error_enu_m;
     sum_squared += epoch.error_enu_m.cwiseAbs2();
   }
   metrics.horizontal = describeErrors(std::move(horizontal));
   metrics.spatial = describeErrors(std::move(spatial));
+  metrics.velocity = describeErrors(std::move(velocity));
   if (!match.epochs.empty()) {
     const double count = static_cast<double>(match.epochs.size());
     metrics.rmse_enu_m = (sum_squared / count).cwiseSqrt();

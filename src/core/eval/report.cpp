@@ -26,6 +26,13 @@ void printMetricsTable(std::ostream& stream, const std::vector<MethodMetrics>& m
            << row.spatial.median_m << std::setw(7) << row.spatial.percentile95_m << " |" << std::setw(7) << row.rmse_enu_m.x()
            << std::setw(7) << row.rmse_enu_m.y() << std::setw(7) << row.rmse_enu_m.z() << "\n";
   }
+  for (const MethodMetrics& row : metrics) {
+    if (row.velocity.count == 0) continue;
+    stream << std::left << std::setw(static_cast<int>(name_width)) << row.method << std::right << std::setprecision(3)
+           << "  3D velocity error [m/s]: RMSE " << row.velocity.rmse_m << ", median " << row.velocity.median_m
+           << ", p95 " << row.velocity.percentile95_m << ", max " << row.velocity.max_m << " (" << row.velocity.count
+           << " epochs)\n";
+  }
   stream.flags(flags);
 }
 
@@ -33,7 +40,8 @@ void writeMetricsCsv(std::ostream& stream, const std::vector<MethodMetrics>& met
   stream << "method,reference_epochs,matched_epochs,availability_percent,rmse_2d_m,mean_2d_m,max_2d_m,sd_2d_m,"
             "median_2d_m,p95_2d_m,rmse_3d_m,mean_3d_m,max_3d_m,sd_3d_m,median_3d_m,p95_3d_m,rmse_east_m,"
             "rmse_north_m,rmse_up_m,mean_east_m,mean_north_m,mean_up_m,removed_offset_east_m,"
-            "removed_offset_north_m,removed_offset_up_m\n";
+            "removed_offset_north_m,removed_offset_up_m,velocity_epochs,rmse_velocity_3d_m_per_s,median_velocity_3d_m_per_s,"
+            "p95_velocity_3d_m_per_s,max_velocity_3d_m_per_s\n";
   const auto flags = stream.flags();
   stream << std::fixed << std::setprecision(4);
   for (const MethodMetrics& row : metrics) {
@@ -45,7 +53,8 @@ void writeMetricsCsv(std::ostream& stream, const std::vector<MethodMetrics>& met
     for (const Eigen::Vector3d* vector : {&row.rmse_enu_m, &row.mean_enu_m, &row.removed_offset_enu_m}) {
       stream << "," << vector->x() << "," << vector->y() << "," << vector->z();
     }
-    stream << "\n";
+    stream << "," << row.velocity.count << "," << row.velocity.rmse_m << "," << row.velocity.median_m << ","
+           << row.velocity.percentile95_m << "," << row.velocity.max_m << "\n";
   }
   stream.flags(flags);
 }
