@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -120,6 +121,7 @@ void Section::failHere(const std::string& key, const std::string& message) const
 
 void Section::finish() const {
   if (!present_) return;
+  std::map<std::string, std::size_t> first_line_of;  // a repeated key: yaml-cpp would keep the first silently
   for (const auto& entry : node_) {
     const YAML::Node& key_node = entry.first;
     if (key_node.IsSequence() || key_node.IsMap()) {  // a complex key ("? - a"): no name to look up
@@ -129,6 +131,11 @@ void Section::finish() const {
     }
     const std::string key = key_node.IsNull() ? "null" : key_node.Scalar();  // "~:" and "null:" are null keys
     if (!seen_.count(key)) fail(key_node, key, "unknown key");
+    const auto [first, inserted] = first_line_of.emplace(key, lineOf(key_node));
+    if (!inserted) {
+      fail(key_node, key, "repeated key (first at line " + std::to_string(first->second) +
+                              "): only one value is used, so merge the two");
+    }
   }
 }
 

@@ -389,6 +389,14 @@ TEST(ConfigLoader, ComplexKeysAreInputErrorsWithLineColumnAndSection) {
             "test.yaml:2:5: robust: a key must be a plain scalar, got a sequence");
 }
 
+TEST(ConfigLoader, ARepeatedKeyIsAnErrorNotASilentlyIgnoredOverride) {
+  // yaml-cpp keeps the first of two equal keys: an override appended to a file would do nothing.
+  expectError("carrier_phase: {enabled: true}\nwindow_size: 10\ncarrier_phase: {enabled: false}\n", 3, "carrier_phase",
+              "repeated key (first at line 1)");
+  expectError("solver:\n  max_iterations: 5\n  max_iterations: 7\n", 3, "solver.max_iterations", "repeated key");
+  EXPECT_EQ(parseRfgoConfiguration("carrier_phase: {enabled: true}\n", "test.yaml").estimator.carrier_phase.enabled, true);
+}
+
 TEST(ConfigLoader, NonScalarValuesWhereOneValueIsExpectedAreTypeErrors) {
   expectError("window_size: [20]\n", 1, "window_size", "not an integer");
   expectError("use_doppler: {a: 1}\n", 1, "use_doppler", "not a boolean");
