@@ -7,6 +7,9 @@
 ///   SFGO, FGO-<k>, RFGO, RFGO adaptive
 ///                  the sliding window (app::runReplay) with the loss l2 / huber / cauchy / tukey / barron /
 ///                  barron with the online α; "N=10" variants change only the window size
+///   SFGO+TDCP, RFGO+TDCP
+///                  SFGO and RFGO with the time-differenced carrier-phase factors (the configuration's
+///                  carrier_phase settings, enabled); every other row runs without carrier phase, as in the paper
 ///   LC FGO         the sliding window with position/velocity factors from the SPP fix (loosely coupled)
 ///   batch SFGO / batch RFGO
 ///                  the whole trajectory in one Ceres problem (baselines/batch_factor_graph.h), initialized
@@ -36,6 +39,7 @@ struct BenchmarkMethod {
   double alpha = -0.75, scale = 1.2;        ///< Barron α and the kernel scale (whitened units)
   bool adaptive = false;                    ///< online α (sliding window)
   int window_size = 0;                      ///< 0: the configuration's
+  bool carrier_phase = false;               ///< TDCP factors (sliding window); the paper's rows have none
 };
 
 /// The data every method runs on (already restricted to the evaluation span).

@@ -145,6 +145,7 @@ estimator::EstimatorOptions methodOptions(const BenchmarkMethod& method, const e
   result.pseudorange_loss = robust::makeKernelOptions(method.loss, method.alpha, method.scale, options.pseudorange_loss.barron_scaling);
   result.adaptive_shape.enabled = method.adaptive;
   if (method.window_size > 0) result.window_size = method.window_size;
+  result.carrier_phase.enabled = method.carrier_phase;
   return result;
 }
 
@@ -166,6 +167,8 @@ std::vector<BenchmarkMethod> paperMethods(const estimator::EstimatorOptions& opt
       {"RFGO adaptive", MethodKind::kSlidingWindow, "barron", alpha, c, true},
       {"SFGO N=10", MethodKind::kSlidingWindow, "l2", 2.0, c, false, 10},
       {"RFGO N=10", MethodKind::kSlidingWindow, "barron", alpha, c, false, 10},
+      {"SFGO+TDCP", MethodKind::kSlidingWindow, "l2", 2.0, c, false, 0, true},
+      {"RFGO+TDCP", MethodKind::kSlidingWindow, "barron", alpha, c, false, 0, true},
   };
   if (with_batch) {
     methods.push_back({"batch SFGO", MethodKind::kBatch, "l2", 2.0, c});
