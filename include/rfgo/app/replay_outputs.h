@@ -42,6 +42,7 @@ void writePosFile(std::ostream& stream, const std::vector<estimator::EpochSoluti
 struct ReplaySummary {
   std::size_t outputs = 0, valid = 0;
   double solve_time_median_s = 0.0, solve_time_p99_s = 0.0;  ///< fused (RUNNING/DEGRADED) solves; NaN if none
+  std::size_t carrier_phases_used = 0, cycle_slips_detected = 0;  ///< sums over the outputs (TDCP)
 };
 ReplaySummary summarizeReplay(const ReplayResult& result);
 
@@ -63,6 +64,7 @@ class ReplayOutputWriter {
 
  private:
   std::string prefix_;
+  std::size_t carrier_phases_used_ = 0, cycle_slips_detected_ = 0;
   std::ofstream pos_, status_, csv_, residuals_, tum_;
   bool with_residuals_;
   std::unique_ptr<eval::RfgoCsvStreamWriter> csv_writer_;

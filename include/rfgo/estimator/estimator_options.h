@@ -103,7 +103,10 @@ struct AdaptiveShapeOptions {
 /// The defaults are a few millimetres of tracking noise and the centimetres of phase multipath of a car roof
 /// in a city (RTKLIB's default carrier-phase error is 3 mm + 3 mm / sin E).
 struct CarrierPhaseOptions {
-  bool enabled = false;                ///< TDCP factors in the window
+  /// TDCP factors in the window. Off by default (docs/estimator.md, "Carrier phase", has the measurements:
+  /// more accurate in the canyon, but an overconfident covariance and a worse IMU-only bridge of a long
+  /// outage). Not used with time_offset_estimation (its factors see the state unshifted).
+  bool enabled = false;
   double constant_std_m = 0.005;       ///< a [m]
   double elevation_std_m = 0.005;      ///< b [m]
   bool use_receiver_std = true;        ///< floor a by the receiver's phase standard deviation (u-blox cpStdev)

@@ -115,6 +115,8 @@ ReplaySummary summarizeReplay(const ReplayResult& result) {
   summary.outputs = result.solutions.size();
   std::vector<double> solve_times;
   for (const estimator::EpochSolution& solution : result.solutions) {
+    summary.carrier_phases_used += static_cast<std::size_t>(solution.carrier_phases_used);
+    summary.cycle_slips_detected += static_cast<std::size_t>(solution.cycle_slips_detected);
     if (!solution.valid) continue;
     ++summary.valid;
     if (fused(solution) && solution.solve_time_s > 0.0) solve_times.push_back(solution.solve_time_s);
@@ -151,6 +153,8 @@ ReplayOutputWriter::~ReplayOutputWriter() = default;
 
 void ReplayOutputWriter::write(const estimator::EpochSolution& solution) {
   ++outputs_;
+  carrier_phases_used_ += static_cast<std::size_t>(solution.carrier_phases_used);
+  cycle_slips_detected_ += static_cast<std::size_t>(solution.cycle_slips_detected);
   writeStatusCsvRow(status_, solution);
   if (with_residuals_) writeResidualsCsvRows(residuals_, solution);
   if (!solution.valid) return;
@@ -177,6 +181,8 @@ ReplaySummary ReplayOutputWriter::finish() {
   ReplaySummary summary;
   summary.outputs = outputs_;
   summary.valid = valid_;
+  summary.carrier_phases_used = carrier_phases_used_;
+  summary.cycle_slips_detected = cycle_slips_detected_;
   summary.solve_time_median_s = percentile(fused_solve_times_s_, 0.5);
   summary.solve_time_p99_s = percentile(fused_solve_times_s_, 0.99);
   return summary;

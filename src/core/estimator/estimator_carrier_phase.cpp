@@ -27,7 +27,8 @@ const UsedSignal* findSignal(const Keyframe& keyframe, const gnss::SatelliteId& 
 
 void EstimatorCore::attachCarrierPhaseLinks(const Keyframe& previous, Keyframe* keyframe, EpochSolution* solution) const {
   const CarrierPhaseOptions& options = options_.carrier_phase;
-  if (!options.enabled || options_.loosely_coupled.enabled) return;
+  // Not with the online time offset: the TDCP factors would see the state unshifted and pull the offset to 0.
+  if (!options.enabled || options_.loosely_coupled.enabled || options_.time_offset_estimation.enabled) return;
   const double interval_s = keyframe->time - previous.time;
   for (const UsedSignal& current : keyframe->signals) {
     const UsedSignal* before = findSignal(previous, current.measurement.satellite);

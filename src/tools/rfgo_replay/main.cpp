@@ -173,6 +173,13 @@ int main(int argc, char** argv) {
                  summary.outputs, result.epochs_processed, result.gap_predictions, summary.valid,
                  summary.outputs == 0 ? 0.0 : 100.0 * summary.valid / summary.outputs,
                  result.imu_samples, result.imu_report.skipped_records, solve_time);
+    if (options.carrier_phase.enabled) {
+      std::fprintf(stderr, "rfgo_replay: carrier phase: %zu TDCP factors (%.1f per output), %zu cycle slips detected%s\n",
+                   summary.carrier_phases_used,
+                   summary.outputs == 0 ? 0.0 : static_cast<double>(summary.carrier_phases_used) / summary.outputs,
+                   summary.cycle_slips_detected,
+                   options.time_offset_estimation.enabled ? " (none: not used with imu.time_offset_estimation)" : "");
+    }
     // A few bad IMU rows are warnings; more than 1 % of the rows (and more than 10) means a broken file.
     const std::size_t imu_rows = result.imu_samples + result.imu_report.skipped_records;
     if (result.imu_report.skipped_records > 10 && result.imu_report.skipped_records * 100 > imu_rows) {
