@@ -37,7 +37,9 @@ TEST(MessageConversion, ObservationEpochRoundTripsThroughTheMessage) {
     signal.pseudorange_m = 2.1e7 + prn;
     signal.doppler_hz = -1234.5 + prn;
     signal.cn0_dbhz = 40.0;
-    signal.loss_of_lock_flags = gnss::kLossOfLock;
+    signal.carrier_phase_cycles = 1.1e8 + 0.125 * prn;
+    signal.carrier_phase_std_cycles = 0.004 * prn;
+    signal.loss_of_lock_flags = prn == 3 ? gnss::kLossOfLock : gnss::kHalfCycleAmbiguity;
     satellite.signals.push_back(signal);
     epoch.satellites.push_back(satellite);
   }
@@ -70,6 +72,12 @@ TEST(MessageConversion, ObservationEpochRoundTripsThroughTheMessage) {
       EXPECT_DOUBLE_EQ(a.doppler_hz, b.doppler_hz);
     }
     EXPECT_EQ(a.loss_of_lock_flags, b.loss_of_lock_flags);
+    // The carrier phase, its standard deviation and the loss-of-lock bits reach the estimator's slip checks.
+    EXPECT_EQ(a.hasCarrierPhase(), b.hasCarrierPhase());
+    if (a.hasCarrierPhase()) {
+      EXPECT_DOUBLE_EQ(a.carrier_phase_cycles, b.carrier_phase_cycles);
+      EXPECT_NEAR(a.carrier_phase_std_cycles, b.carrier_phase_std_cycles, 1e-7);  // float32 in the message
+    }
   }
 }
 
@@ -299,11 +307,15 @@ TEST(MessageConversion, FusionStatusCarriesTheSolve) {
   solution.state_reason = "GNSS outage";
   solution.iterations = 7;
   solution.satellites_used = 11;
+  solution.carrier_phases_used = 9;
+  solution.cycle_slips_detected = 2;
   solution.robust_alpha = -0.75;
   estimator::SatelliteResidualReport residual;
   residual.satellite = {gnss::Constellation::kBeidou, 14};
   residual.elevation_rad = geodesy::degToRad(30.0);
   residual.robust_weight = 0.2;
+  residual.carrier_phase_continuity = "doppler_mismatch";
+  residual.carrier_phase_residual_m = 0.004;
   solution.residuals.push_back(residual);
   const rfgo::FusionStatus message = toFusionStatusMessage(solution, kLeapSeconds, "enu");
   EXPECT_EQ(message.state, rfgo::FusionStatus::STATE_DEGRADED);
@@ -315,6 +327,11 @@ TEST(MessageConversion, FusionStatusCarriesTheSolve) {
   EXPECT_EQ(message.residuals[0].constellation, rfgo::RawObservation::CONSTELLATION_BEIDOU);
   EXPECT_NEAR(message.residuals[0].elevation_deg, 30.0, 1e-4);
   EXPECT_DOUBLE_EQ(message.residuals[0].robust_weight, 0.2);
+  EXPECT_EQ(message.carrier_phases_used, 9);
+  EXPECT_EQ(message.cycle_slips_detected, 2);
+  EXPECT_EQ(message.residuals[0].carrier_phase_continuity, "doppler_mismatch");
+  EXPECT_DOUBLE_EQ(message.residuals[0].carrier_phase_residual_m, 0.004);
+  EXPECT_TRUE(std::isnan(message.residuals[0].carrier_phase_sigma_m));
 }
 
 }  // namespace
