@@ -13,6 +13,8 @@
 #   RFGO_TIMING_SOLVERS="dense_schur"   linear solvers to run (default: sparse_normal_cholesky dense_schur)
 #   RFGO_TIMING_WINDOWS="10 20"         window sizes (default: 10 20)
 #   RFGO_TIMING_TOOLS=DIR               other rfgo_replay builds to time in the same run (space-separated)
+#   RFGO_TIMING_VARIANT="YAML"          also run this build with YAML appended to each dataset's configuration
+#                                       (label "variant"), e.g. "carrier_phase: {enabled: true}"
 set -eo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-${RFGO_BUILD_DIR:-$repo/.build}}"
@@ -21,9 +23,19 @@ solvers="${RFGO_TIMING_SOLVERS:-sparse_normal_cholesky dense_schur}"
 windows="${RFGO_TIMING_WINDOWS:-10 20}"
 replays=("$tools")
 for extra in ${RFGO_TIMING_TOOLS:-}; do replays+=("$extra"); done
+variant="${RFGO_TIMING_VARIANT:-}"
+[[ -n "$variant" ]] && replays+=("$tools")  # the last entry: this build with the variant configuration
 data="${RFGO_DATA:-$repo/../shared/data}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+ln -s "$repo/config/sim" "$work/sim"  # the variant configurations' relative includes
+# The arguments with the variant configuration: the dataset's YAML with RFGO_TIMING_VARIANT appended.
+variantArguments() {
+  local config="${1#*--config }"; config="${config%% *}"
+  local copy="$work/variant_$(basename "$config")"
+  { cat "$config"; printf '\n%s\n' "$variant"; } >"$copy"
+  echo "${1/--config $config/--config $copy}"
+}
 
 "$tools/rfgo_sim" --scenario "$repo/config/sim/urban_canyon.yaml" --output-dir "$work/urban" >/dev/null
 datasets=("urban_canyon|--obs $work/urban/urban_canyon.obs --nav $work/urban/urban_canyon.nav --imu $work/urban/imu.csv --config $repo/config/sim_drive.yaml")
@@ -44,9 +56,13 @@ for entry in "${datasets[@]}"; do
     for window in $windows; do
       for index in "${!replays[@]}"; do
         label="build$index"; [[ $index == 0 ]] && label="this"
+        run_arguments="$arguments"
+        if [[ -n "$variant" && $index == $(( ${#replays[@]} - 1 )) ]]; then
+          label="variant"; run_arguments="$(variantArguments "$arguments")"
+        fi
         start_ns=$(date +%s%N)
         # shellcheck disable=SC2086
-        "${replays[$index]}/rfgo_replay" --quiet $arguments --window "$window" --linear-solver "$solver" \
+        "${replays[$index]}/rfgo_replay" --quiet $run_arguments --window "$window" --linear-solver "$solver" \
           -o "$work/run$index" 2>/dev/null
         wall_s=$(( $(date +%s%N) - start_ns ))
         read -r epochs median p90 p99 covariance total total_p99 iterations < <(/usr/bin/python3 \
