@@ -44,6 +44,11 @@ struct MatchedEpoch {
   double spatial_error_m = 0.0;             ///< |error|
   /// Estimate velocity - reference velocity in ENU [m/s], when both are known.
   std::optional<Eigen::Vector3d> velocity_error_enu_m_per_s;
+  /// The estimate's position covariance in ENU [m^2] (std_*; the east-north term when given), when it has one.
+  std::optional<Eigen::Matrix3d> position_covariance_enu_m2;
+  /// Normalized estimation error squared e^T P^-1 e of the horizontal (2 dof) and the 3D (3 dof) error.
+  std::optional<double> nees_2d, nees_3d;
+  std::optional<double> horizontal_protection_level_m, vertical_protection_level_m;  ///< the estimate's
 };
 
 struct MatchResult {
@@ -65,6 +70,20 @@ ErrorStatistics describeErrors(std::vector<double> errors_m);
 /// The p-th percentile (0..100) with linear interpolation; NaN for an empty list.
 double percentile(std::vector<double> values, double p);
 
+/// How well the reported covariance and protection levels describe the errors.
+struct ConsistencyStatistics {
+  std::size_t count = 0;                ///< epochs with a covariance
+  double nees_2d_mean = 0.0, nees_2d_median = 0.0, nees_3d_mean = 0.0;
+  /// Share of the epochs inside the reported 95 % ellipse (2D NEES <= 5.991, the chi-square(2) 95 % point) [%].
+  double inside_95_percent_2d = 0.0;
+  std::size_t protection_level_count = 0;  ///< epochs with protection levels
+  double hpl_median_m = 0.0, vpl_median_m = 0.0;
+  /// Misleading information: epochs whose horizontal (vertical) error exceeds the protection level.
+  std::size_t misleading_horizontal = 0, misleading_vertical = 0;
+};
+/// The NEES of each epoch (and its protection levels) into the statistics.
+ConsistencyStatistics describeConsistency(const MatchResult& match);
+
 struct MethodMetrics {
   std::string method;
   std::size_t reference_epochs = 0;
@@ -73,10 +92,13 @@ struct MethodMetrics {
   ErrorStatistics horizontal;          ///< 2D
   ErrorStatistics spatial;             ///< 3D
   ErrorStatistics velocity;            ///< 3D velocity error magnitudes [m/s] (count 0 without velocities)
+  ConsistencyStatistics consistency;   ///< NEES and protection levels (count 0 without covariances)
   Eigen::Vector3d rmse_enu_m = Eigen::Vector3d::Zero();  ///< per axis
   Eigen::Vector3d mean_enu_m = Eigen::Vector3d::Zero();  ///< per axis (bias)
   Eigen::Vector3d removed_offset_enu_m = Eigen::Vector3d::Zero();
 };
+
+
 
 MethodMetrics computeMetrics(const std::string& method, const MatchResult& match);
 

@@ -28,6 +28,9 @@ struct TrajectoryPoint {
   std::optional<Eigen::Vector3d> position_std_enu_m;         ///< 1-sigma E, N, U [m]
   std::optional<Eigen::Vector3d> velocity_std_enu_m_per_s;   ///< 1-sigma E, N, U [m/s]
   std::optional<Eigen::Vector3d> attitude_std_rad;           ///< 1-sigma roll, pitch, heading [rad]
+  std::optional<double> position_covariance_east_north_m2;   ///< E-N covariance [m^2] (with position_std_enu_m)
+  std::optional<double> horizontal_protection_level_m;       ///< [m]
+  std::optional<double> vertical_protection_level_m;         ///< [m]
   std::vector<double> extra_values;                          ///< one per Trajectory::extra_columns (NaN = absent)
 };
 

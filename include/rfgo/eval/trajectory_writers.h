@@ -19,6 +19,7 @@ namespace rfgo::eval {
 /// The optional column groups of an rfgo trajectory CSV (position and time are always written).
 struct RfgoCsvColumns {
   bool velocity = false, attitude = false, position_std = false, velocity_std = false, attitude_std = false;
+  bool integrity = false;  ///< cov_east_north_m2, hpl_m, vpl_m
   std::vector<std::string> extra;
   /// The groups that at least one point of `trajectory` has, and its extra columns.
   static RfgoCsvColumns of(const Trajectory& trajectory);

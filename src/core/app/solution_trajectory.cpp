@@ -20,6 +20,13 @@ eval::TrajectoryPoint toTrajectoryPoint(const estimator::EpochSolution& solution
   // The estimator's body and the rfgo trajectory's are both forward-left-up.
   point.attitude_enu_body = Eigen::Quaterniond(anchor_to_local * solution.orientation_body_to_enu.toRotationMatrix());
   if (solution.position_std_enu_m.allFinite()) point.position_std_enu_m = solution.position_std_enu_m;
+  if (solution.covariance_valid && std::isfinite(solution.covariance_position_velocity_orientation(0, 1))) {
+    point.position_covariance_east_north_m2 = solution.covariance_position_velocity_orientation(0, 1);
+  }
+  if (std::isfinite(solution.horizontal_protection_level_m)) {
+    point.horizontal_protection_level_m = solution.horizontal_protection_level_m;
+    point.vertical_protection_level_m = solution.vertical_protection_level_m;
+  }
   return point;
 }
 

@@ -56,5 +56,7 @@ inline const std::vector<std::string> kAttitudeColumns{"qw", "qx", "qy", "qz", "
 inline const std::vector<std::string> kPositionStdColumns{"std_east_m", "std_north_m", "std_up_m"};
 inline const std::vector<std::string> kVelocityStdColumns{"std_vel_east_m_per_s", "std_vel_north_m_per_s", "std_vel_up_m_per_s"};
 inline const std::vector<std::string> kAttitudeStdColumns{"std_roll_deg", "std_pitch_deg", "std_heading_deg"};
+/// The east-north covariance (with std_east_m, std_north_m: the whole horizontal covariance) and the protection levels.
+inline const std::vector<std::string> kIntegrityColumns{"cov_east_north_m2", "hpl_m", "vpl_m"};
 
 }  // namespace rfgo::eval::internal

@@ -20,6 +20,18 @@ std::optional<Eigen::Vector3d> referenceVelocity(const std::vector<TrajectoryPoi
   return Eigen::Vector3d(ecef_to_enu * (after.position_ecef_m - before.position_ecef_m) / (before_s + after_s));
 }
 
+// The estimate's ENU position covariance from its standard deviations and east-north covariance.
+std::optional<Eigen::Matrix3d> positionCovariance(const TrajectoryPoint& point) {
+  if (!point.position_std_enu_m) return std::nullopt;
+  const Eigen::Vector3d& sigma = *point.position_std_enu_m;
+  if (!(sigma.array() > 0.0).all()) return std::nullopt;
+  Eigen::Matrix3d covariance = sigma.cwiseAbs2().asDiagonal();
+  if (point.position_covariance_east_north_m2) {
+    covariance(0, 1) = covariance(1, 0) = *point.position_covariance_east_north_m2;
+  }
+  return covariance;
+}
+
 }  // namespace
 
 MatchResult matchToReference(const Trajectory& estimate, const Trajectory& reference, const MatchOptions& options) {
@@ -57,6 +69,9 @@ MatchResult matchToReference(const Trajectory& estimate, const Trajectory& refer
     const geodesy::Geodetic at = geodesy::ecefToGeodetic(truth.position_ecef_m);
     const Eigen::Matrix3d ecef_to_enu = geodesy::ecefToEnuRotation(at.latitude_rad, at.longitude_rad);
     epoch.error_enu_m = ecef_to_enu * (nearest->position_ecef_m - truth.position_ecef_m);
+    epoch.position_covariance_enu_m2 = positionCovariance(*nearest);
+    epoch.horizontal_protection_level_m = nearest->horizontal_protection_level_m;
+    epoch.vertical_protection_level_m = nearest->vertical_protection_level_m;
     if (nearest->velocity_enu_m_per_s) {
       const std::optional<Eigen::Vector3d> velocity =
           referenceVelocity(reference.points, index, ecef_to_enu, options.max_velocity_difference_interval_s);
@@ -74,6 +89,15 @@ MatchResult matchToReference(const Trajectory& estimate, const Trajectory& refer
   for (MatchedEpoch& epoch : result.epochs) {
     epoch.horizontal_error_m = epoch.error_enu_m.head<2>().norm();
     epoch.spatial_error_m = epoch.error_enu_m.norm();
+    if (epoch.position_covariance_enu_m2) {
+      const Eigen::Matrix3d& covariance = *epoch.position_covariance_enu_m2;
+      const Eigen::Vector2d horizontal = epoch.error_enu_m.head<2>();
+      const Eigen::Matrix2d horizontal_covariance = covariance.topLeftCorner<2, 2>();
+      if (horizontal_covariance.determinant() > 0.0) {
+        epoch.nees_2d = horizontal.dot(horizontal_covariance.ldlt().solve(horizontal));
+        epoch.nees_3d = epoch.error_enu_m.dot(covariance.ldlt().solve(epoch.error_enu_m));
+      }
+    }
   }
   return result;
 }
@@ -108,6 +132,41 @@ ErrorStatistics describeErrors(std::vector<double> errors_m) {
   return statistics;
 }
 
+ConsistencyStatistics describeConsistency(const MatchResult& match) {
+  ConsistencyStatistics statistics;
+  std::vector<double> nees_2d, hpl, vpl;
+  double sum_3d = 0.0;
+  std::size_t inside = 0;
+  for (const MatchedEpoch& epoch : match.epochs) {
+    if (epoch.nees_2d && epoch.nees_3d) {
+      nees_2d.push_back(*epoch.nees_2d);
+      sum_3d += *epoch.nees_3d;
+      inside += *epoch.nees_2d <= 5.991464547 ? 1 : 0;  // chi-square(2) at 0.95
+    }
+    if (epoch.horizontal_protection_level_m && epoch.vertical_protection_level_m) {
+      hpl.push_back(*epoch.horizontal_protection_level_m);
+      vpl.push_back(*epoch.vertical_protection_level_m);
+      statistics.misleading_horizontal += epoch.horizontal_error_m > *epoch.horizontal_protection_level_m ? 1 : 0;
+      statistics.misleading_vertical += std::abs(epoch.error_enu_m.z()) > *epoch.vertical_protection_level_m ? 1 : 0;
+    }
+  }
+  statistics.count = nees_2d.size();
+  if (!nees_2d.empty()) {
+    double sum_2d = 0.0;
+    for (const double value : nees_2d) sum_2d += value;
+    statistics.nees_2d_mean = sum_2d / static_cast<double>(nees_2d.size());
+    statistics.nees_3d_mean = sum_3d / static_cast<double>(nees_2d.size());
+    statistics.nees_2d_median = percentile(nees_2d, 50.0);
+    statistics.inside_95_percent_2d = 100.0 * static_cast<double>(inside) / static_cast<double>(nees_2d.size());
+  }
+  statistics.protection_level_count = hpl.size();
+  if (!hpl.empty()) {
+    statistics.hpl_median_m = percentile(hpl, 50.0);
+    statistics.vpl_median_m = percentile(vpl, 50.0);
+  }
+  return statistics;
+}
+
 MethodMetrics computeMetrics(const std::string& method, const MatchResult& match) {
   MethodMetrics metrics;
   metrics.method = method;
@@ -128,6 +187,7 @@ MethodMetrics computeMetrics(const std::string& method, const MatchResult& match
   metrics.horizontal = describeErrors(std::move(horizontal));
   metrics.spatial = describeErrors(std::move(spatial));
   metrics.velocity = describeErrors(std::move(velocity));
+  metrics.consistency = describeConsistency(match);
   if (!match.epochs.empty()) {
     const double count = static_cast<double>(match.epochs.size());
     metrics.rmse_enu_m = (sum_squared / count).cwiseSqrt();

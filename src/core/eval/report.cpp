@@ -33,6 +33,19 @@ void printMetricsTable(std::ostream& stream, const std::vector<MethodMetrics>& m
            << ", p95 " << row.velocity.percentile95_m << ", max " << row.velocity.max_m << " (" << row.velocity.count
            << " epochs)\n";
   }
+  for (const MethodMetrics& row : metrics) {
+    const ConsistencyStatistics& c = row.consistency;
+    if (c.count == 0) continue;
+    stream << std::left << std::setw(static_cast<int>(name_width)) << row.method << std::right << std::setprecision(2)
+           << "  NEES 2D mean " << c.nees_2d_mean << " (consistent: 2), median " << c.nees_2d_median << " (1.39), 3D mean "
+           << c.nees_3d_mean << " (3); " << std::setprecision(1) << c.inside_95_percent_2d
+           << " % inside the 95 % ellipse (" << c.count << " epochs)\n";
+    if (c.protection_level_count == 0) continue;
+    stream << std::left << std::setw(static_cast<int>(name_width)) << row.method << std::right << std::setprecision(2)
+           << "  protection levels: HPL median " << c.hpl_median_m << " m, VPL median " << c.vpl_median_m
+           << " m; misleading information (error > PL): horizontal " << c.misleading_horizontal << ", vertical "
+           << c.misleading_vertical << " of " << c.protection_level_count << " epochs\n";
+  }
   stream.flags(flags);
 }
 
@@ -41,7 +54,9 @@ void writeMetricsCsv(std::ostream& stream, const std::vector<MethodMetrics>& met
             "median_2d_m,p95_2d_m,rmse_3d_m,mean_3d_m,max_3d_m,sd_3d_m,median_3d_m,p95_3d_m,rmse_east_m,"
             "rmse_north_m,rmse_up_m,mean_east_m,mean_north_m,mean_up_m,removed_offset_east_m,"
             "removed_offset_north_m,removed_offset_up_m,velocity_epochs,rmse_velocity_3d_m_per_s,median_velocity_3d_m_per_s,"
-            "p95_velocity_3d_m_per_s,max_velocity_3d_m_per_s\n";
+            "p95_velocity_3d_m_per_s,max_velocity_3d_m_per_s,nees_epochs,nees_2d_mean,nees_2d_median,nees_3d_mean,"
+            "inside_95_percent_2d,protection_level_epochs,hpl_median_m,vpl_median_m,misleading_horizontal,"
+            "misleading_vertical\n";
   const auto flags = stream.flags();
   stream << std::fixed << std::setprecision(4);
   for (const MethodMetrics& row : metrics) {
@@ -54,7 +69,11 @@ void writeMetricsCsv(std::ostream& stream, const std::vector<MethodMetrics>& met
       stream << "," << vector->x() << "," << vector->y() << "," << vector->z();
     }
     stream << "," << row.velocity.count << "," << row.velocity.rmse_m << "," << row.velocity.median_m << ","
-           << row.velocity.percentile95_m << "," << row.velocity.max_m << "\n";
+           << row.velocity.percentile95_m << "," << row.velocity.max_m;
+    const ConsistencyStatistics& c = row.consistency;
+    stream << "," << c.count << "," << c.nees_2d_mean << "," << c.nees_2d_median << "," << c.nees_3d_mean << ","
+           << c.inside_95_percent_2d << "," << c.protection_level_count << "," << c.hpl_median_m << ","
+           << c.vpl_median_m << "," << c.misleading_horizontal << "," << c.misleading_vertical << "\n";
   }
   stream.flags(flags);
 }

@@ -53,6 +53,7 @@ using internal::kAttitudeStdColumns;
 using internal::kPositionStdColumns;
 using internal::kVelocityColumns;
 using internal::kVelocityStdColumns;
+using internal::kIntegrityColumns;
 using internal::positionColumns;
 
 }  // namespace
@@ -82,7 +83,7 @@ Trajectory readRfgoTrajectoryCsv(const std::string& path, InputReport* report) {
       static const std::vector<std::string> known = [] {
         std::vector<std::string> all = positionColumns();
         for (const auto* group : {&kVelocityColumns, &kAttitudeColumns, &kPositionStdColumns, &kVelocityStdColumns,
-                                  &kAttitudeStdColumns}) {
+                                  &kAttitudeStdColumns, &kIntegrityColumns}) {
           all.insert(all.end(), group->begin(), group->end());
         }
         all.push_back("gps_week");
@@ -162,6 +163,13 @@ Trajectory readRfgoTrajectoryCsv(const std::string& path, InputReport* report) {
     if (const Eigen::Vector3d std_deg = vector3(kAttitudeStdColumns, 0); std_deg.allFinite()) {
       point.attitude_std_rad = std_deg * (geodesy::kPi / 180.0);
     }
+    auto optional_value = [&](const std::string& name) {
+      const double number = value(name);
+      return std::isfinite(number) ? std::optional<double>(number) : std::nullopt;
+    };
+    point.position_covariance_east_north_m2 = optional_value(kIntegrityColumns[0]);
+    point.horizontal_protection_level_m = optional_value(kIntegrityColumns[1]);
+    point.vertical_protection_level_m = optional_value(kIntegrityColumns[2]);
     for (const std::string& name : trajectory.extra_columns) point.extra_values.push_back(value(name));
     if (!malformed_field.empty()) {
       reject(malformed_field, "not a finite number: '" + malformed_text + "'");

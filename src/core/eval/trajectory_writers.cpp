@@ -8,6 +8,7 @@ namespace rfgo::eval {
 
 using internal::kAttitudeColumns;
 using internal::kAttitudeStdColumns;
+using internal::kIntegrityColumns;
 using internal::kPositionStdColumns;
 using internal::kVelocityColumns;
 using internal::kVelocityStdColumns;
@@ -21,6 +22,8 @@ RfgoCsvColumns RfgoCsvColumns::of(const Trajectory& trajectory) {
     columns.position_std |= point.position_std_enu_m.has_value();
     columns.velocity_std |= point.velocity_std_enu_m_per_s.has_value();
     columns.attitude_std |= point.attitude_std_rad.has_value();
+    columns.integrity |= point.position_covariance_east_north_m2.has_value() ||
+                         point.horizontal_protection_level_m.has_value();
   }
   columns.extra = trajectory.extra_columns;
   return columns;
@@ -42,6 +45,7 @@ void RfgoCsvStreamWriter::writeHeader(const geodesy::Geodetic& origin) {
   if (columns_.position_std) header.insert(header.end(), kPositionStdColumns.begin(), kPositionStdColumns.end());
   if (columns_.velocity_std) header.insert(header.end(), kVelocityStdColumns.begin(), kVelocityStdColumns.end());
   if (columns_.attitude_std) header.insert(header.end(), kAttitudeStdColumns.begin(), kAttitudeStdColumns.end());
+  if (columns_.integrity) header.insert(header.end(), kIntegrityColumns.begin(), kIntegrityColumns.end());
   header.insert(header.end(), columns_.extra.begin(), columns_.extra.end());
   for (std::size_t i = 0; i < header.size(); ++i) stream_ << (i ? "," : "") << header[i];
   stream_ << "\n" << std::fixed;
@@ -82,6 +86,13 @@ void RfgoCsvStreamWriter::write(const TrajectoryPoint& point) {
   if (columns_.position_std) write3(point.position_std_enu_m, 4, 1.0);
   if (columns_.velocity_std) write3(point.velocity_std_enu_m_per_s, 4, 1.0);
   if (columns_.attitude_std) write3(point.attitude_std_rad, 5, 180.0 / geodesy::kPi);
+  if (columns_.integrity) {
+    for (const std::optional<double>* value : {&point.position_covariance_east_north_m2,
+                                               &point.horizontal_protection_level_m, &point.vertical_protection_level_m}) {
+      stream << ",";
+      if (*value && std::isfinite(**value)) stream << std::setprecision(5) << **value;
+    }
+  }
   for (std::size_t i = 0; i < columns_.extra.size(); ++i) {
     stream << ",";
     if (i < point.extra_values.size() && std::isfinite(point.extra_values[i])) {
