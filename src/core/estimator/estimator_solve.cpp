@@ -70,8 +70,12 @@ void EstimatorCore::solvePass(const ceres::Solver::Options& solver_options, bool
   if (!options_.covariance.enabled) return;
   const auto covariance_started = std::chrono::steady_clock::now();
   releaseHeadingGauge(window_, context, &problem);
+  const bool clustered = options_.covariance.uncertainty == CovarianceOptions::Uncertainty::kClusteredSandwich;
+  const ResidualClusters clusters = clustered ? gnssResidualClusters(window_, activity, context) : ResidualClusters{};
   newest_covariance_valid_ = newestKeyframeCovariance(&problem, parameterBlocksInWindowOrder(window_, problem),
-                                                      &window_.back()->blocks, options_.covariance, &newest_covariance_);
+                                                      &window_.back()->blocks, options_.covariance, &newest_covariance_,
+                                                      clustered ? &clusters : nullptr);
+  if (newest_covariance_valid_ && options_.covariance.satellite_bias_floor) applySatelliteBiasFloor();
   solution->covariance_time_s = secondsSince(covariance_started);
 }
 

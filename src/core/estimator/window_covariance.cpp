@@ -1,11 +1,13 @@
 #include "window_covariance.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -14,6 +16,8 @@ namespace rfgo::estimator::internal {
 namespace {
 
 using TangentCovariance = Eigen::Matrix<double, 9, 9, Eigen::RowMajor>;  // [p (3), d (3), v (3)]
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Factor = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>;
 
 /// Ceres Covariance, sparse QR of the window Jacobian (robust weights applied, as the solver saw them); rank
 /// deficiency (an unobservable direction) makes Compute fail rather than return a pseudo-inverse.
@@ -32,59 +36,106 @@ bool tangentCovarianceBySparseQr(ceres::Problem* problem, KeyframeBlocks* newest
   return estimator.GetCovarianceMatrixInTangentSpace({position, orientation, velocity}, tangent->data());
 }
 
-/// The same marginal from the normal equations: H = J^T J in the tangent space, accumulated residual block by
-/// residual block (Problem::EvaluateResidualBlock applies the manifolds and the robust losses, as the solver's
-/// last linearization), scaled to unit diagonal (H_s = S H S, S = diag(H)^-1/2), factored by a simplicial LDL^T
-/// in the window's (banded) order with the newest keyframe's [p, d, v] last, whose marginal is the inverse of
-/// the factor's trailing 9 x 9: Cov = S (L22 D2 L22^T)^-1 S.
-bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vector<double*>& blocks,
-                                        KeyframeBlocks* newest, double minimum_relative_pivot, TangentCovariance* tangent) {
-  struct Column {
-    int first = 0, size = 0;
-  };
-  std::unordered_map<const double*, Column> column_of;
-  int columns = 0;
-  // The requested blocks [p, d, v] of the newest keyframe take the last 9 columns (the rest in window order,
-  // banded): their marginal covariance is then the inverse of the trailing 9 x 9 of L D L^T.
+struct Column {
+  int first = 0, size = 0;
+};
+
+/// One row of a GNSS residual block: its cluster, its (robust-corrected) residual and Jacobian row.
+struct ClusteredRow {
+  int cluster = 0;
+  double residual = 0.0;
+  std::vector<std::pair<int, double>> jacobian;  ///< (column, value), non-zero entries
+};
+
+/// J^T J of the window in the tangent space, with the newest keyframe's [p, d, v] in the last 9 columns.
+struct WindowInformation {
+  int columns = 0, first_requested_column = 0;
+  RowMajorMatrix information;  ///< lower triangle by blocks (block row >= block column)
+  std::vector<std::pair<Column, Column>> touched;  ///< the blocks written, each once
+  std::vector<ClusteredRow> clustered_rows;        ///< rows of the residual blocks that `clusters` names
+};
+
+/// The columns: every block but the requested ones in window order (banded), then [p, d, v] of the newest.
+bool assignColumns(ceres::Problem* problem, const std::vector<double*>& blocks, KeyframeBlocks* newest,
+                   std::unordered_map<const double*, Column>* column_of, WindowInformation* window) {
   const std::array<const double*, 3> requested = {newest->position_enu_m, newest->orientation_xyzw,
                                                   newest->velocity_enu_m_per_s};
   const auto add_column = [&](double* block) {
     if (problem->IsParameterBlockConstant(block)) return;  // held fixed: no column
     const int size = problem->ParameterBlockTangentSize(block);
-    column_of[block] = {columns, size};
-    columns += size;
+    (*column_of)[block] = {window->columns, size};
+    window->columns += size;
   };
   for (double* block : blocks) {
     if (std::find(requested.begin(), requested.end(), block) == requested.end()) add_column(block);
   }
-  const int first_requested_column = columns;
+  window->first_requested_column = window->columns;
   for (const double* block : requested) {
     if (std::find(blocks.begin(), blocks.end(), block) == blocks.end()) return false;
     add_column(const_cast<double*>(block));
   }
-  if (columns - first_requested_column != 9) return false;  // a requested block is held constant
-  // J^T J, dense (a few hundred columns), one residual block at a time; only the lower triangle (block
-  // row >= block column), which is what the LDL^T reads. The touched block pairs are listed so that the
-  // sparse matrix is filled from them instead of a scan of the whole dense matrix.
-  using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  RowMajorMatrix information = RowMajorMatrix::Zero(columns, columns);
-  struct TouchedBlock {
-    Column rows, columns;
-  };
-  std::vector<TouchedBlock> touched;  // the blocks written, each once
+  return window->columns - window->first_requested_column == 9;  // else a requested block is held constant
+}
+
+/// Adds one evaluated residual block to J^T J (lower block triangle) and, when clustered, keeps its rows.
+void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const std::vector<double*>& jacobians,
+                             const std::vector<double>& residuals, int cluster, std::unordered_set<long long>* seen,
+                             WindowInformation* window) {
+  const int rows = static_cast<int>(residuals.size());
+  for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
+    if (!jacobians[i]) continue;
+    const Column row_block = parameter_columns[i];
+    for (std::size_t j = 0; j < parameter_columns.size(); ++j) {
+      if (!jacobians[j] || parameter_columns[j].first > row_block.first) continue;
+      const Column column_block = parameter_columns[j];
+      for (int r = 0; r < rows; ++r) {
+        for (int a = 0; a < row_block.size; ++a) {
+          const double value = jacobians[i][r * row_block.size + a];
+          if (value == 0.0) continue;
+          double* target = &window->information(row_block.first + a, column_block.first);
+          for (int c = 0; c < column_block.size; ++c) target[c] += value * jacobians[j][r * column_block.size + c];
+        }
+      }
+      if (seen->insert(static_cast<long long>(row_block.first) * window->columns + column_block.first).second) {
+        window->touched.push_back({row_block, column_block});
+      }
+    }
+  }
+  if (cluster < 0) return;
+  for (int r = 0; r < rows; ++r) {
+    ClusteredRow row{cluster, residuals[static_cast<std::size_t>(r)], {}};
+    for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
+      if (!jacobians[i]) continue;
+      for (int a = 0; a < parameter_columns[i].size; ++a) {
+        const double value = jacobians[i][r * parameter_columns[i].size + a];
+        if (value != 0.0) row.jacobian.emplace_back(parameter_columns[i].first + a, value);
+      }
+    }
+    window->clustered_rows.push_back(std::move(row));
+  }
+}
+
+/// J^T J of every residual block, evaluated as the solver's last linearization (manifolds and robust losses).
+bool buildInformation(ceres::Problem* problem, const std::vector<double*>& blocks, KeyframeBlocks* newest,
+                      const ResidualClusters* clusters, WindowInformation* window) {
+  std::unordered_map<const double*, Column> column_of;
+  if (!assignColumns(problem, blocks, newest, &column_of, window)) return false;
+  window->information = RowMajorMatrix::Zero(window->columns, window->columns);
   std::unordered_set<long long> seen;
   std::vector<ceres::ResidualBlockId> residual_blocks;
   problem->GetResidualBlocks(&residual_blocks);
-  std::vector<double*> parameters;
+  std::vector<double*> parameters, jacobian_pointers;
   std::vector<Column> parameter_columns;
   std::vector<std::vector<double>> jacobians;  // row-major rows x tangent size, per parameter block
-  std::vector<double*> jacobian_pointers;
+  std::vector<double> residuals;
   for (const ceres::ResidualBlockId id : residual_blocks) {
     problem->GetParameterBlocksForResidualBlock(id, &parameters);
-    const int rows = problem->GetCostFunctionForResidualBlock(id)->num_residuals();
+    const ceres::CostFunction* cost = problem->GetCostFunctionForResidualBlock(id);
+    const int rows = cost->num_residuals();
     jacobians.resize(parameters.size());
     jacobian_pointers.assign(parameters.size(), nullptr);
-    parameter_columns.resize(parameters.size());
+    parameter_columns.assign(parameters.size(), Column{});
+    residuals.assign(static_cast<std::size_t>(rows), 0.0);
     for (std::size_t i = 0; i < parameters.size(); ++i) {
       const auto found = column_of.find(parameters[i]);
       if (found == column_of.end()) {
@@ -95,68 +146,107 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
       jacobians[i].resize(static_cast<std::size_t>(rows * found->second.size));
       jacobian_pointers[i] = jacobians[i].data();
     }
-    double cost = 0.0;
-    if (!problem->EvaluateResidualBlock(id, true, &cost, nullptr, jacobian_pointers.data())) return false;
-    for (std::size_t i = 0; i < parameters.size(); ++i) {
-      if (!jacobian_pointers[i]) continue;
-      const Column row_block = parameter_columns[i];
-      for (std::size_t j = 0; j < parameters.size(); ++j) {
-        if (!jacobian_pointers[j] || parameter_columns[j].first > row_block.first) continue;
-        const Column column_block = parameter_columns[j];
-        const double* left = jacobian_pointers[i];
-        const double* right = jacobian_pointers[j];
-        for (int r = 0; r < rows; ++r) {
-          for (int a = 0; a < row_block.size; ++a) {
-            const double value = left[r * row_block.size + a];
-            if (value == 0.0) continue;
-            double* target = &information(row_block.first + a, column_block.first);
-            for (int c = 0; c < column_block.size; ++c) target[c] += value * right[r * column_block.size + c];
-          }
-        }
-        const long long key = static_cast<long long>(row_block.first) * columns + column_block.first;
-        if (!seen.insert(key).second) continue;
-        touched.push_back({row_block, column_block});
-      }
+    double block_cost = 0.0;
+    if (!problem->EvaluateResidualBlock(id, true, &block_cost, residuals.data(), jacobian_pointers.data())) return false;
+    int cluster = -1;
+    if (clusters) {
+      const auto found = clusters->find(cost);
+      if (found != clusters->end()) cluster = found->second;
     }
+    accumulateResidualBlock(parameter_columns, jacobian_pointers, residuals, cluster, &seen, window);
   }
-  const Eigen::VectorXd diagonal = information.diagonal();
+  return true;
+}
+
+/// Factors the Jacobi-scaled information H_s = S H S (S = diag(H)^-1/2) by a simplicial LDL^T.
+bool factorScaled(const WindowInformation& window, double minimum_relative_pivot, Factor* factor, Eigen::VectorXd* scale) {
+  const Eigen::VectorXd diagonal = window.information.diagonal();
   if (!diagonal.allFinite() || (diagonal.array() <= 0.0).any()) return false;  // a direction without information
-  const Eigen::VectorXd scale = diagonal.cwiseSqrt().cwiseInverse();
+  *scale = diagonal.cwiseSqrt().cwiseInverse();
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<std::size_t>(columns) * 48);
-  for (const TouchedBlock& block : touched) {
-    for (int a = 0; a < block.rows.size; ++a) {
-      const int i = block.rows.first + a;
-      for (int c = 0; c < block.columns.size; ++c) {
-        const int j = block.columns.first + c;
-        if (j > i || information(i, j) == 0.0) continue;  // the upper part of a diagonal block
-        entries.emplace_back(i, j, information(i, j) * scale(i) * scale(j));
+  entries.reserve(static_cast<std::size_t>(window.columns) * 48);
+  for (const auto& [rows, columns] : window.touched) {
+    for (int a = 0; a < rows.size; ++a) {
+      const int i = rows.first + a;
+      for (int c = 0; c < columns.size; ++c) {
+        const int j = columns.first + c;
+        if (j > i || window.information(i, j) == 0.0) continue;  // the upper part of a diagonal block
+        entries.emplace_back(i, j, window.information(i, j) * (*scale)(i) * (*scale)(j));
       }
     }
   }
-  Eigen::SparseMatrix<double> scaled(columns, columns);
+  Eigen::SparseMatrix<double> scaled(window.columns, window.columns);
   scaled.setFromTriplets(entries.begin(), entries.end());
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> factor(scaled);
-  if (factor.info() != Eigen::Success) return false;
-  const Eigen::VectorXd pivots = factor.vectorD();
-  if (!pivots.allFinite() || pivots.minCoeff() < minimum_relative_pivot) return false;
-  // (H_s^-1) of the trailing 9 columns = (L22 D2 L22^T)^-1 = L22^-T D2^-1 L22^-1 (L22 unit lower triangular).
+  factor->compute(scaled);
+  if (factor->info() != Eigen::Success) return false;
+  const Eigen::VectorXd pivots = factor->vectorD();
+  return pivots.allFinite() && pivots.minCoeff() >= minimum_relative_pivot;
+}
+
+/// The model marginal of the trailing 9 columns: (H_s^-1)_22 = (L22 D2 L22^T)^-1, unscaled.
+TangentCovariance trailingMarginal(const WindowInformation& window, const Factor& factor, const Eigen::VectorXd& scale) {
+  const int first = window.first_requested_column;
   Eigen::Matrix<double, 9, 9> trailing_l = Eigen::Matrix<double, 9, 9>::Identity();
   const Eigen::SparseMatrix<double>& strictly_lower = factor.matrixL().nestedExpression();
-  for (int column = first_requested_column; column < columns; ++column) {
+  for (int column = first; column < window.columns; ++column) {
     for (Eigen::SparseMatrix<double>::InnerIterator entry(strictly_lower, column); entry; ++entry) {
-      if (entry.row() > column) trailing_l(entry.row() - first_requested_column, column - first_requested_column) = entry.value();
+      if (entry.row() > column) trailing_l(entry.row() - first, column - first) = entry.value();
     }
   }
   const Eigen::Matrix<double, 9, 9> inverse_l =
       trailing_l.triangularView<Eigen::UnitLower>().solve(Eigen::Matrix<double, 9, 9>::Identity());
   const Eigen::Matrix<double, 9, 9> scaled_covariance =
-      inverse_l.transpose() * pivots.tail<9>().cwiseInverse().asDiagonal() * inverse_l;
+      inverse_l.transpose() * factor.vectorD().tail<9>().cwiseInverse().asDiagonal() * inverse_l;
+  TangentCovariance tangent;
   for (int i = 0; i < 9; ++i) {
-    for (int j = 0; j < 9; ++j) {
-      (*tangent)(i, j) = scale(first_requested_column + i) * scaled_covariance(i, j) * scale(first_requested_column + j);
-    }
+    for (int j = 0; j < 9; ++j) tangent(i, j) = scale(first + i) * scaled_covariance(i, j) * scale(first + j);
   }
+  return tangent;
+}
+
+/// The cluster-robust (sandwich) correction of the marginal: with X = H^-1 E (E the trailing 9 columns) and
+/// v_k = X^T j_k for each clustered row k (robust-corrected Jacobian row j_k, residual r_k),
+///   D = G / (G - 1) sum_c (sum_{k in c} r_k v_k)(...)^T - sum_k v_k v_k^T,
+/// i.e. the clustered residuals' empirical information in place of the model's; only its positive part is
+/// kept (the model's covariance is a floor). G: the number of clusters.
+TangentCovariance clusteredCorrection(const WindowInformation& window, const Factor& factor, const Eigen::VectorXd& scale) {
+  const int first = window.first_requested_column;
+  Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(window.columns, 9);
+  for (int i = 0; i < 9; ++i) unit(first + i, i) = scale(first + i);
+  const Eigen::MatrixXd x = scale.asDiagonal() * factor.solve(unit);  // H^-1 E
+  std::map<int, Eigen::Matrix<double, 9, 1>> scores;
+  Eigen::Matrix<double, 9, 9> model = Eigen::Matrix<double, 9, 9>::Zero();
+  for (const ClusteredRow& row : window.clustered_rows) {
+    Eigen::Matrix<double, 9, 1> v = Eigen::Matrix<double, 9, 1>::Zero();
+    for (const auto& [column, value] : row.jacobian) v += value * x.row(column).transpose();
+    model += v * v.transpose();
+    auto [entry, inserted] = scores.emplace(row.cluster, Eigen::Matrix<double, 9, 1>::Zero());
+    entry->second += row.residual * v;
+  }
+  const double clusters = static_cast<double>(scores.size());
+  Eigen::Matrix<double, 9, 9> empirical = Eigen::Matrix<double, 9, 9>::Zero();
+  for (const auto& [cluster, score] : scores) empirical += score * score.transpose();
+  if (clusters > 1.0) empirical *= clusters / (clusters - 1.0);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(0.5 * (empirical - model + (empirical - model).transpose()));
+  const Eigen::Matrix<double, 9, 1> positive = eigen.eigenvalues().cwiseMax(0.0);
+  return eigen.eigenvectors() * positive.asDiagonal() * eigen.eigenvectors().transpose();
+}
+
+/// The marginal from the normal equations: H = J^T J in the tangent space, accumulated residual block by
+/// residual block (Problem::EvaluateResidualBlock applies the manifolds and the robust losses, as the solver's
+/// last linearization), scaled to unit diagonal, factored by a simplicial LDL^T in the window's (banded) order
+/// with the newest keyframe's [p, d, v] last, whose marginal is the inverse of the factor's trailing 9 x 9:
+/// Cov = S (L22 D2 L22^T)^-1 S; with `clusters`, plus the cluster-robust correction.
+bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vector<double*>& blocks,
+                                        KeyframeBlocks* newest, double minimum_relative_pivot,
+                                        const ResidualClusters* clusters, TangentCovariance* tangent) {
+  WindowInformation window;
+  if (!buildInformation(problem, blocks, newest, clusters, &window)) return false;
+  Factor factor;
+  Eigen::VectorXd scale;
+  if (!factorScaled(window, minimum_relative_pivot, &factor, &scale)) return false;
+  *tangent = trailingMarginal(window, factor, scale);
+  if (clusters && !window.clustered_rows.empty()) *tangent += clusteredCorrection(window, factor, scale);
   return true;
 }
 
@@ -164,12 +254,12 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
 
 bool newestKeyframeCovariance(ceres::Problem* problem, const std::vector<double*>& blocks_in_window_order,
                               KeyframeBlocks* newest, const CovarianceOptions& options,
-                              Eigen::Matrix<double, 9, 9>* covariance) {
+                              Eigen::Matrix<double, 9, 9>* covariance, const ResidualClusters* clusters) {
   TangentCovariance tangent;
   const bool computed = options.algorithm == CovarianceOptions::Algorithm::kSparseQr
                             ? tangentCovarianceBySparseQr(problem, newest, &tangent)
                             : tangentCovarianceByNormalEquations(problem, blocks_in_window_order, newest,
-                                                                 options.minimum_relative_pivot, &tangent);
+                                                                 options.minimum_relative_pivot, clusters, &tangent);
   if (!computed || !tangent.allFinite()) return false;
   // Reorder to [p, v, d] and turn the body perturbation d into the ENU rotation vector e = R d.
   Eigen::Matrix<double, 9, 9> transform = Eigen::Matrix<double, 9, 9>::Zero();

@@ -6,12 +6,18 @@
 
 #include <Eigen/Core>
 
+#include <unordered_map>
 #include <vector>
 
 #include "rfgo/estimator/estimator_options.h"
 #include "rfgo/estimator/keyframe.h"
 
 namespace rfgo::estimator::internal {
+
+/// The residual blocks whose errors may be correlated within a group (one satellite's pseudoranges across the
+/// window, its Dopplers, its carrier-phase changes): cost function -> group. With it the normal-equation
+/// covariance adds the cluster-robust (sandwich) correction (CovarianceOptions::Uncertainty).
+using ResidualClusters = std::unordered_map<const ceres::CostFunction*, int>;
 
 /// Fills `covariance` in the EpochSolution convention: [p ENU (m), v ENU (m/s), orientation error (rad)] with
 /// the orientation error a rotation vector in the ENU frame (q_true = Exp(e) q_estimate). The problem's
@@ -22,6 +28,6 @@ namespace rfgo::estimator::internal {
 /// (the covariance is then not filled).
 bool newestKeyframeCovariance(ceres::Problem* problem, const std::vector<double*>& blocks_in_window_order,
                               KeyframeBlocks* newest, const CovarianceOptions& options,
-                              Eigen::Matrix<double, 9, 9>* covariance);
+                              Eigen::Matrix<double, 9, 9>* covariance, const ResidualClusters* clusters = nullptr);
 
 }  // namespace rfgo::estimator::internal

@@ -52,7 +52,14 @@ struct WindowFactor {
   ceres::LossFunction* loss = nullptr;
   std::vector<double*> blocks;
   double minimum_robust_weight = 0.0;  ///< for the marginalization (marginalization.h)
+  int cluster = -1;                    ///< the residual group of a GNSS factor (clusterOf), -1 for the others
 };
+
+enum class GnssFactorKind { kPseudorange = 0, kDoppler = 1, kCarrierPhase = 2 };
+// One group per satellite and kind of measurement: its errors (multipath, NLOS) are correlated over the window.
+int clusterOf(const gnss::SatelliteId& satellite, GnssFactorKind kind) {
+  return (static_cast<int>(satellite.constellation) * 1000 + satellite.prn) * 3 + static_cast<int>(kind);
+}
 
 // The factors on one keyframe alone: pseudorange and Doppler per used signal, the zero-velocity factor.
 std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorContext& context) {
@@ -64,34 +71,37 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
   }
   for (UsedSignal& signal : keyframe.signals) {
     if (keyframe.loosely_coupled) break;  // LC: the signals are reported, not fused
+    const int pseudorange_cluster = clusterOf(signal.measurement.satellite, GnssFactorKind::kPseudorange);
+    const int doppler_cluster = clusterOf(signal.measurement.satellite, GnssFactorKind::kDoppler);
     if (context.time_offset_s && signal.shifted_pseudorange_factor) {
       factors.push_back({signal.shifted_pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                          {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index], b.velocity_enu_m_per_s,
                           context.time_offset_s},
-                         context.pseudorange_prior_minimum_weight});
+                         context.pseudorange_prior_minimum_weight, pseudorange_cluster});
       if (signal.shifted_doppler_factor) {
         factors.push_back({signal.shifted_doppler_factor.get(), context.doppler,
                            {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases,
-                            b.clock_drift_m_per_s, context.time_offset_s}});
+                            b.clock_drift_m_per_s, context.time_offset_s}, 0.0, doppler_cluster});
       }
       continue;
     }
     if (signal.body_origin_pseudorange_factor) {  // zero lever arm: only the blocks the factors depend on
       factors.push_back({signal.body_origin_pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
-                         {b.position_enu_m, &b.clock_bias_m[signal.clock_index]}, context.pseudorange_prior_minimum_weight});
+                         {b.position_enu_m, &b.clock_bias_m[signal.clock_index]}, context.pseudorange_prior_minimum_weight,
+                         pseudorange_cluster});
       if (signal.body_origin_doppler_factor) {
         factors.push_back({signal.body_origin_doppler_factor.get(), context.doppler,
-                           {b.position_enu_m, b.velocity_enu_m_per_s, b.clock_drift_m_per_s}});
+                           {b.position_enu_m, b.velocity_enu_m_per_s, b.clock_drift_m_per_s}, 0.0, doppler_cluster});
       }
       continue;
     }
     factors.push_back({signal.pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                        {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index]},
-                       context.pseudorange_prior_minimum_weight});
+                       context.pseudorange_prior_minimum_weight, pseudorange_cluster});
     if (signal.doppler_factor) {
       factors.push_back({signal.doppler_factor.get(), context.doppler,
                          {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases,
-                          b.clock_drift_m_per_s}});
+                          b.clock_drift_m_per_s}, 0.0, doppler_cluster});
     }
   }
   if (keyframe.zero_velocity_factor) factors.push_back({keyframe.zero_velocity_factor.get(), nullptr, {b.velocity_enu_m_per_s}});
@@ -107,14 +117,15 @@ void addCarrierPhaseLinks(Keyframe& current, Keyframe& previous, const WindowFac
   for (CarrierPhaseLink& link : current.carrier_phase_links) {
     double* clock_i = &p.clock_bias_m[link.clock_index];
     double* clock_j = &c.clock_bias_m[link.clock_index];
+    const int cluster = clusterOf(link.factor->satellite(), GnssFactorKind::kCarrierPhase);
     if (link.body_origin_factor) {
       factors->push_back({link.body_origin_factor.get(), context.carrier_phase,
                           {p.position_enu_m, clock_i, c.position_enu_m, clock_j},
-                          context.carrier_phase_prior_minimum_weight});
+                          context.carrier_phase_prior_minimum_weight, cluster});
     } else {
       factors->push_back({link.factor.get(), context.carrier_phase,
                           {p.position_enu_m, p.orientation_xyzw, clock_i, c.position_enu_m, c.orientation_xyzw, clock_j},
-                          context.carrier_phase_prior_minimum_weight});
+                          context.carrier_phase_prior_minimum_weight, cluster});
     }
   }
 }
@@ -217,6 +228,21 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
       problem->SetParameterUpperBound(context.time_offset_s, 0, context.time_offset_bound_s);
     }
   }
+}
+
+ResidualClusters gnssResidualClusters(const Window& window, const ClockActivity& activity,
+                                      const WindowFactorContext& context) {
+  ResidualClusters clusters;
+  auto add = [&clusters](const std::vector<WindowFactor>& factors) {
+    for (const WindowFactor& factor : factors) {
+      if (factor.cluster >= 0) clusters[factor.cost] = factor.cluster;
+    }
+  };
+  for (std::size_t k = 0; k < window.size(); ++k) {
+    add(ownFactors(*window[k], context));
+    if (k > 0) add(linkFactors(*window[k], *window[k - 1], activity, k, context));
+  }
+  return clusters;
 }
 
 void releaseHeadingGauge(const Window& window, const WindowFactorContext& context, ceres::Problem* problem) {

@@ -10,6 +10,7 @@
 #include "rfgo/estimator/marginalization.h"
 #include "rfgo/imu/orientation_manifold.h"
 #include "rfgo/robust/robust_loss.h"
+#include "window_covariance.h"
 
 namespace rfgo::estimator::internal {
 
@@ -51,6 +52,11 @@ struct WindowFactorContext {
   /// is on it in the problem, so that the unobservable yaw of the whole window is held.
   ceres::Manifold* heading_gauge = nullptr;
 };
+
+/// The GNSS factors of the window by residual group (one per satellite and kind: pseudorange, Doppler, carrier
+/// phase), for the cluster-robust covariance (window_covariance.h).
+ResidualClusters gnssResidualClusters(const Window& window, const ClockActivity& activity,
+                                      const WindowFactorContext& context);
 
 /// Adds every factor of the window (and the prior) to `problem`.
 void buildProblem(const Window& window, MarginalizationPrior* prior, const ClockActivity& activity,

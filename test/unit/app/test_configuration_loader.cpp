@@ -146,7 +146,8 @@ TEST(ConfigLoader, EveryWrittenKeyIsRead) {
   const std::vector<std::string> choice_values = {"cauchy", "huber", "paper", "unit_curvature", "gps_for_all", "native",
                                                   "euler",  "midpoint", "dense_schur", "sparse_normal_cholesky",
                                                   "independent_per_constellation", "shared_with_inter_system_bias",
-                                                  "eigen_sparse", "suite_sparse", "cx_sparse", "sparse_qr", "normal_equations"};
+                                                  "eigen_sparse", "suite_sparse", "cx_sparse", "sparse_qr", "normal_equations", "model",
+                                                  "clustered_sandwich"};
   int changed_keys = 0, leaves = 0;
   std::function<void(const YAML::Node&, std::vector<std::string>)> walk = [&](const YAML::Node& node,
                                                                              std::vector<std::string> keys) {

@@ -5,8 +5,11 @@
 // solution as if they were the truth about the measurement noise).
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "rfgo/app/offline_replay.h"
@@ -107,6 +110,7 @@ TEST(CovarianceConsistency, NormalEquationsMatchCeresSparseQr) {
     ASSERT_FALSE(drive.epochs.empty());
     drive.epochs.resize(std::min<std::size_t>(drive.epochs.size(), 90));
     EstimatorOptions options = driveOptions();
+    options.covariance.uncertainty = CovarianceOptions::Uncertainty::kModel;  // what sparse QR computes
     options.covariance.algorithm = CovarianceOptions::Algorithm::kNormalEquations;
     const app::ReplayResult normal = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
     options.covariance.algorithm = CovarianceOptions::Algorithm::kSparseQr;
@@ -131,6 +135,46 @@ TEST(CovarianceConsistency, NormalEquationsMatchCeresSparseQr) {
     std::printf("%s: %d covariances compared, largest difference %.2e of the variances\n", scenario, compared, worst);
     EXPECT_GT(compared, 50) << scenario;
     EXPECT_LT(worst, 1e-6) << scenario;
+  }
+}
+
+// The cluster-robust covariance (the default) against the model's on the same windows: never smaller (it only adds
+// the clusters' excess), and in the urban canyon, where NLOS and multipath persist over the window, closer to
+// consistency: a larger share of the epochs inside the 95 % ellipse. In open sky it stays consistent.
+TEST(CovarianceConsistency, ClusteredSandwichIsNeverBelowTheModelAndMoreConsistentInTheCanyon) {
+  for (const char* scenario : {"urban_canyon", "open_sky"}) {
+    const test::SimulatedDrive drive = test::simulateDrive(scenario);
+    ASSERT_FALSE(drive.epochs.empty());
+    EstimatorOptions options = driveOptions();
+    options.covariance.uncertainty = CovarianceOptions::Uncertainty::kModel;
+    const Consistency model = evaluate(drive, options);
+    const app::ReplayResult model_run = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
+    options.covariance.uncertainty = CovarianceOptions::Uncertainty::kClusteredSandwich;
+    const Consistency clustered = evaluate(drive, options);
+    const app::ReplayResult clustered_run = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
+    print((std::string(scenario) + " model").c_str(), model);
+    print((std::string(scenario) + " clustered sandwich").c_str(), clustered);
+    ASSERT_EQ(model_run.solutions.size(), clustered_run.solutions.size());
+    int compared = 0;
+    for (std::size_t e = 0; e < model_run.solutions.size(); ++e) {
+      const EpochSolution& a = model_run.solutions[e];
+      const EpochSolution& b = clustered_run.solutions[e];
+      if (!a.covariance_valid || !b.covariance_valid) continue;
+      ++compared;
+      EXPECT_NEAR((a.position_ecef_m - b.position_ecef_m).norm(), 0.0, 1e-9) << "the covariance changed the estimate";
+      const Eigen::Matrix<double, 9, 9> excess =
+          b.covariance_position_velocity_orientation - a.covariance_position_velocity_orientation;
+      const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>>(excess).eigenvalues().minCoeff();
+      EXPECT_GE(smallest, -1e-9 * a.covariance_position_velocity_orientation.trace()) << scenario << " epoch " << e;
+    }
+    EXPECT_GT(compared, 300) << scenario;
+    if (std::string(scenario) == "urban_canyon") {
+      EXPECT_GT(clustered.fraction_within_95_percent, model.fraction_within_95_percent + 0.02);
+      EXPECT_LT(clustered.mean_nees_2d, 0.9 * model.mean_nees_2d);
+    } else {
+      EXPECT_GE(clustered.mean_nees_2d, 1.0);
+      EXPECT_LE(clustered.mean_nees_2d, 3.0);
+    }
   }
 }
 
