@@ -186,7 +186,15 @@ solver:
 covariance:
   enabled: true                             # marginal covariance of the newest keyframe's position, velocity, orientation after each solve
   algorithm: normal_equations               # normal_equations: LDL^T of the scaled information (fast); sparse_qr: Ceres Covariance (the reference); normal_equations, sparse_qr
+  uncertainty: clustered_sandwich           # model: the factors' variances, independent errors; clustered_sandwich: each satellite's residuals over the window as one possibly correlated cluster, never below the model (normal_equations only); model, clustered_sandwich
+  satellite_bias_floor: false               # raise the position covariance to what the window's persistent satellite residuals leave in one epoch
   minimum_relative_pivot: 1e-12             # normal_equations: smallest pivot of the unit-diagonal information; below it the window is rank deficient; [0, 1]
+# HPL / VPL from the covariance at an integrity risk
+protection_levels:
+  enabled: true                             # horizontal and vertical protection levels from the covariance
+  integrity_risk: 0.001                     # probability per epoch that the error exceeds a level; [0, 0.5]
+  horizontal_alert_limit_m: 40              # HAL: a larger HPL raises the alert [m]; > 0
+  vertical_alert_limit_m: 50                # VAL: a larger VPL raises the alert [m]; > 0
 # ordering of IMU samples and GNSS epochs, live and offline
 sequencer:
   imu_lead_s: 0.05                          # an epoch waits until the IMU has passed its time + this [s]; >= 0

@@ -39,6 +39,9 @@ float64[3] position_std_enu_m  # [m] 1-sigma in East, North, Up from the window'
 
 # covariance and time offset (EpochSolution)
 bool covariance_valid          # the marginal covariance of the newest keyframe was computed
+float64 horizontal_protection_level_m  # [m] HPL at the configured integrity risk (protection_levels); NaN if none
+float64 vertical_protection_level_m    # [m] VPL; NaN if none
+bool protection_level_alert    # a protection level exceeds its alert limit
 float64 imu_time_offset_s      # [s] IMU-GNSS time offset in use (configured or estimated online)
 bool imu_time_offset_estimated # imu_time_offset_s is an online estimate
 

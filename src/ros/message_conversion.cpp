@@ -398,6 +398,9 @@ rfgo::FusionStatus toFusionStatusMessage(const estimator::EpochSolution& solutio
   message.robust_scale = solution.robust_scale;
   for (int i = 0; i < 3; ++i) message.position_std_enu_m[i] = solution.position_std_enu_m(i);
   message.covariance_valid = solution.covariance_valid;
+  message.horizontal_protection_level_m = solution.horizontal_protection_level_m;
+  message.vertical_protection_level_m = solution.vertical_protection_level_m;
+  message.protection_level_alert = solution.protection_level_alert;
   message.imu_time_offset_s = solution.imu_time_offset_s;
   message.imu_time_offset_estimated = solution.imu_time_offset_estimated;
   message.imu_only = solution.valid && estimator::isPrediction(solution);

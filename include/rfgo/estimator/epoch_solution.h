@@ -113,6 +113,11 @@ struct EpochSolution {
   bool covariance_valid = false;
   Eigen::Matrix<double, 9, 9> covariance_position_velocity_orientation =
       Eigen::Matrix<double, 9, 9>::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// Horizontal and vertical protection levels [m] at the configured integrity risk (protection_levels.h);
+  /// NaN when not computed. protection_level_alert: a level exceeds its configured alert limit.
+  double horizontal_protection_level_m = std::numeric_limits<double>::quiet_NaN();
+  double vertical_protection_level_m = std::numeric_limits<double>::quiet_NaN();
+  bool protection_level_alert = false;
   /// The IMU-GNSS time offset in use (s): the configured imu.time_offset_s, or its online estimate.
   double imu_time_offset_s = 0.0;
   bool imu_time_offset_estimated = false;  ///< imu_time_offset_s is an online estimate

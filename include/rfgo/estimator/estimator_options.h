@@ -11,6 +11,7 @@
 
 #include "rfgo/estimator/clock_factors.h"
 #include "rfgo/estimator/loosely_coupled_factor.h"
+#include "rfgo/estimator/protection_levels.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/spp.h"
 #include "rfgo/imu/imu_sample.h"
@@ -61,8 +62,23 @@ struct CovarianceOptions {
     /// condition number), slower.
     kSparseQr,
   };
+  /// What the covariance assumes of the GNSS errors.
+  enum class Uncertainty {
+    /// The factors' variance models, independent errors: the inverse of the window's information.
+    kModel,
+    /// Cluster-robust (sandwich): each satellite's pseudoranges (and its Dopplers, its carrier-phase changes)
+    /// across the window are one cluster whose residuals may be correlated; the clusters' empirical
+    /// information replaces the model's where it is larger (never below the model's covariance). Accounts for
+    /// the NLOS and multipath errors that persist over the window and for the robust down-weighting
+    /// (docs/estimator.md, "Covariance"). normal_equations only: sparse_qr gives the model's.
+    kClusteredSandwich,
+  };
   /// Compute it after every solve.
   bool enabled = true;
+  Uncertainty uncertainty = Uncertainty::kClusteredSandwich;
+  /// Raise the position covariance to the error that the persistent satellite residuals of the window (their
+  /// robust-weighted means) leave in a single epoch's solution (estimator_covariance_floor.cpp).
+  bool satellite_bias_floor = false;
   Algorithm algorithm = Algorithm::kNormalEquations;
   /// normal_equations: the information is rank deficient (no covariance) when a pivot of the Jacobi-scaled
   /// (unit-diagonal) information matrix is below this, i.e. a state direction is determined to less than
@@ -236,6 +252,7 @@ struct EstimatorOptions {
   double gnss_time_offset_s = 0.0;
   TimeOffsetEstimationOptions time_offset_estimation;
   CovarianceOptions covariance;
+  ProtectionLevelOptions protection_levels;  ///< from the covariance (protection_levels.h)
 
   SolverOptions solver;
   /// How IMU samples and GNSS epochs are put in order and released, live and offline (epoch_sequencer.h).

@@ -59,9 +59,30 @@ void visit(Visitor& v, CovarianceOptions& o) {
   v.choice("algorithm", o.algorithm,
            "normal_equations: LDL^T of the scaled information (fast); sparse_qr: Ceres Covariance (the reference)",
            kAlgorithms);
+  static const schema::Choices<CovarianceOptions::Uncertainty> kUncertainties{
+      {"model", CovarianceOptions::Uncertainty::kModel},
+      {"clustered_sandwich", CovarianceOptions::Uncertainty::kClusteredSandwich}};
+  v.choice("uncertainty", o.uncertainty,
+           "model: the factors' variances, independent errors; clustered_sandwich: each satellite's residuals over "
+           "the window as one possibly correlated cluster, never below the model (normal_equations only)",
+           kUncertainties);
+  v.flag("satellite_bias_floor", o.satellite_bias_floor,
+         "raise the position covariance to what the window's persistent satellite residuals leave in one epoch");
   v.number("minimum_relative_pivot", o.minimum_relative_pivot,
            "normal_equations: smallest pivot of the unit-diagonal information; below it the window is rank deficient",
            Range::between(0.0, 1.0));
+}
+
+template <typename Visitor>
+void visit(Visitor& v, ProtectionLevelOptions& o) {
+  using schema::Range;
+  v.flag("enabled", o.enabled, "horizontal and vertical protection levels from the covariance");
+  v.number("integrity_risk", o.integrity_risk, "probability per epoch that the error exceeds a level",
+           Range::between(1e-12, 0.5));
+  v.number("horizontal_alert_limit_m", o.horizontal_alert_limit_m, "HAL: a larger HPL raises the alert [m]",
+           Range::positive());
+  v.number("vertical_alert_limit_m", o.vertical_alert_limit_m, "VAL: a larger VPL raises the alert [m]",
+           Range::positive());
 }
 
 template <typename Visitor>
@@ -250,6 +271,7 @@ void visitStateAndSolverKeys(Visitor& v, EstimatorOptions& o) {
   schema::nested(v, "clock", "receiver clock random walk", o.clock);
   schema::nested(v, "solver", "", o.solver);
   schema::nested(v, "covariance", "marginal covariance of the newest keyframe", o.covariance);
+  schema::nested(v, "protection_levels", "HPL / VPL from the covariance at an integrity risk", o.protection_levels);
   schema::nested(v, "sequencer", "ordering of IMU samples and GNSS epochs, live and offline", o.sequencer);
   schema::nested(v, "initialization", "", o.initialization);
   schema::nested(v, "health", "divergence detection and recovery", o.health);

@@ -36,12 +36,13 @@ void writeStatusCsvHeader(std::ostream& stream) {
   stream << "gps_week,gps_tow_s,state,valid,gnss_only,solve_time_s,covariance_time_s,iterations,initial_cost,final_cost,converged,"
             "window_keyframes,window_span_s,satellites_received,satellites_used,satellites_downweighted,"
             "carrier_phases_used,cycle_slips_detected,"
-            "loss,alpha,scale,imu_time_offset_s,imu_time_offset_estimated,covariance_valid,state_reason\n";
+            "loss,alpha,scale,imu_time_offset_s,imu_time_offset_estimated,covariance_valid,hpl_m,vpl_m,protection_level_alert,"
+            "state_reason\n";
 }
 
 void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& solution) {
   char numbers[512];
-  std::snprintf(numbers, sizeof(numbers), "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%d,%d,%s,%.4f,%.4f,%.6f,%d,%d,",
+  std::snprintf(numbers, sizeof(numbers), "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%d,%d,%s,%.4f,%.4f,%.6f,%d,%d,%.3f,%.3f,%d,",
                 solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(),
                 estimator::estimatorStateName(solution.state).c_str(), solution.valid ? 1 : 0, solution.gnss_only ? 1 : 0,
                 solution.solve_time_s, solution.covariance_time_s, solution.iterations, solution.initial_cost, solution.final_cost,
@@ -49,7 +50,9 @@ void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& sol
                 solution.satellites_received, solution.satellites_used, solution.satellites_downweighted,
                 solution.carrier_phases_used, solution.cycle_slips_detected,
                 solution.loss_name.c_str(), solution.robust_alpha, solution.robust_scale, solution.imu_time_offset_s,
-                solution.imu_time_offset_estimated ? 1 : 0, solution.covariance_valid ? 1 : 0);
+                solution.imu_time_offset_estimated ? 1 : 0, solution.covariance_valid ? 1 : 0,
+                solution.horizontal_protection_level_m, solution.vertical_protection_level_m,
+                solution.protection_level_alert ? 1 : 0);
   // The reason is free text of any length: written as a quoted CSV field, quotes doubled.
   std::string reason;
   for (const char c : solution.state_reason) reason += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -97,11 +100,19 @@ void writePosFileRecord(std::ostream& stream, const estimator::EpochSolution& so
   const int quality = solution.gnss_only                                         ? eval::kQualitySingle
                       : solution.state == estimator::EstimatorState::kDegraded ? eval::kQualitySbas
                                                                                  : eval::kQualityDgps;
+  // The standard-deviation columns: the window's covariance, else the fix's standard deviations; a solution
+  // without either (none so far) would write 0, which RTKLIB's tools read as unknown-or-perfect.
+  Eigen::Matrix3d covariance_enu_m2 = Eigen::Matrix3d::Zero();
+  if (solution.covariance_valid && solution.covariance_position_velocity_orientation.topLeftCorner<3, 3>().allFinite()) {
+    covariance_enu_m2 = solution.covariance_position_velocity_orientation.topLeftCorner<3, 3>();
+  } else if (solution.position_std_enu_m.allFinite()) {
+    covariance_enu_m2 = solution.position_std_enu_m.cwiseAbs2().asDiagonal();
+  }
   eval::writeRtklibPosRecord(
       stream, eval::makeRtklibPosRecord(solution.time, geodesy::radToDeg(solution.position_geodetic.latitude_rad),
                                         geodesy::radToDeg(solution.position_geodetic.longitude_rad),
                                         solution.position_geodetic.height_m, quality, solution.satellites_used,
-                                        Eigen::Matrix3d::Zero()));
+                                        covariance_enu_m2));
 }
 
 void writePosFile(std::ostream& stream, const std::vector<estimator::EpochSolution>& solutions,
@@ -141,7 +152,7 @@ ReplayOutputWriter::ReplayOutputWriter(const std::string& prefix, const std::str
   writeStatusCsvHeader(status_);
   csv_ = openForWriting(prefix + ".csv");
   eval::RfgoCsvColumns columns;
-  columns.velocity = columns.attitude = columns.position_std = true;
+  columns.velocity = columns.attitude = columns.position_std = columns.integrity = true;
   csv_writer_ = std::make_unique<eval::RfgoCsvStreamWriter>(csv_, columns, std::nullopt);
   if (residuals) {
     residuals_ = openForWriting(prefix + "_residuals.csv");

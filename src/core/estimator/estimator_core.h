@@ -94,6 +94,9 @@ class EstimatorCore {
   void attachCarrierPhaseLinks(const Keyframe& previous, Keyframe* keyframe, EpochSolution* solution) const;
   /// The TDCP residuals of the newest keyframe's links at the solution, into their signals' reports.
   void reportNewestCarrierPhases(EpochSolution* solution) const;
+  /// Raises the newest keyframe's position covariance to what the window's persistent satellite residuals
+  /// leave in a single epoch (covariance.satellite_bias_floor; estimator_covariance_floor.cpp).
+  void applySatelliteBiasFloor();
   void marginalizeOldest();
   /// Re-estimates the Barron shape from the whitened pseudorange residuals of the whole window.
   void updateAdaptiveShape();

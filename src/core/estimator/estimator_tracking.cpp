@@ -10,6 +10,7 @@
 #include "upper_median.h"
 #include "rfgo/estimator/keyframe_prediction.h"
 #include "rfgo/estimator/measurement_gate.h"
+#include "rfgo/estimator/protection_levels.h"
 
 namespace rfgo::estimator::internal {
 namespace {
@@ -160,6 +161,13 @@ void EstimatorCore::reportTrackedEpoch(EpochSolution* solution) {
     solution->covariance_valid = true;
     solution->covariance_position_velocity_orientation = newest_covariance_;
     for (int i = 0; i < 3; ++i) solution->position_std_enu_m(i) = std::sqrt(newest_covariance_(i, i));
+    if (options_.protection_levels.enabled) {
+      const ProtectionLevels levels =
+          computeProtectionLevels(newest_covariance_.topLeftCorner<3, 3>(), options_.protection_levels);
+      solution->horizontal_protection_level_m = levels.horizontal_m;
+      solution->vertical_protection_level_m = levels.vertical_m;
+      solution->protection_level_alert = levels.alert;
+    }
   }
 }
 

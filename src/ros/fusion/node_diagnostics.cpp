@@ -96,6 +96,11 @@ void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& st
     status.mergeSummary(DiagnosticStatus::WARN, "only " + std::to_string(last.satellites_used) +
                                                     " satellites used at the last epoch (fused with the IMU, weakly observed)");
   }
+  if (statistics.have_solution && last.valid && last.protection_level_alert) {
+    status.mergeSummary(DiagnosticStatus::WARN, "protection level above its alert limit (HPL " +
+                                                    std::to_string(last.horizontal_protection_level_m) + " m, VPL " +
+                                                    std::to_string(last.vertical_protection_level_m) + " m)");
+  }
   if (status.level >= DiagnosticStatus::WARN) ROS_WARN_STREAM_THROTTLE(5.0, "rfgo_node: estimator: " << status.message);
   status.add("epochs processed", statistics.processed_epochs);
   status.add("IMU-only outputs across GNSS gaps", statistics.gap_predictions);
@@ -109,6 +114,9 @@ void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("covariance time [s]", last.covariance_time_s);
   status.add("robust alpha", last.robust_alpha);
   status.add("covariance valid", last.covariance_valid);
+  status.add("horizontal protection level [m]", last.horizontal_protection_level_m);
+  status.add("vertical protection level [m]", last.vertical_protection_level_m);
+  status.add("protection level alert", last.protection_level_alert);
   status.add("IMU-GNSS time offset [s]", last.imu_time_offset_s);
   status.add("IMU-GNSS time offset estimated online", last.imu_time_offset_estimated);
   status.add("resets (service, time jumped back)", statistics.resets);
