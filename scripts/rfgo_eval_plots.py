@@ -8,6 +8,8 @@ into the same folder:
   error_2d_time.png  2D error over time for all methods
   error_2d_pdf.png   histogram and KDE of the 2D errors (Gaussian, reflected at 0, Silverman bandwidth)
   error_2d_cdf.png   empirical CDF of the 2D errors, with the median and 95th percentile marked
+  stanford_<method>.png  Stanford plot (horizontal error against the horizontal protection level, 2D histogram
+                     of the epochs) of every method with protection levels
 Usage: rfgo_eval_plots.py --input-dir DIR [--title TEXT] [--dpi N]
 """
 import argparse
@@ -96,6 +98,33 @@ def save(figure, directory, name, dpi):
     figure.savefig(path, dpi=dpi)
     plt.close(figure)
     print("wrote", path)
+
+
+def stanford_plot(name, error, level, title, directory, dpi):
+    """Horizontal error against HPL: the epochs as a 2D histogram, the diagonal, misleading information below it."""
+    valid = np.isfinite(error) & np.isfinite(level)
+    error, level = error[valid], level[valid]
+    if error.size == 0:
+        return
+    upper = max(float(np.nanpercentile(np.concatenate([error, level]), 99.5)) * 1.1, 1e-3)
+    bins = np.linspace(0.0, upper, 81)
+    figure, axis = plt.subplots(figsize=(6.8, 6.0))
+    counts, x_edges, y_edges = np.histogram2d(error, level, bins=[bins, bins])
+    counts[counts == 0] = np.nan
+    mesh = axis.pcolormesh(x_edges, y_edges, counts.T, cmap="viridis", norm=matplotlib.colors.LogNorm())
+    figure.colorbar(mesh, ax=axis, label="epochs")
+    axis.plot([0.0, upper], [0.0, upper], color="black", linewidth=1.0)
+    misleading = int(np.sum(error > level))
+    axis.text(0.97 * upper, 0.05 * upper, f"misleading information\n(error > HPL): {misleading}", ha="right", va="bottom")
+    axis.text(0.03 * upper, 0.95 * upper, f"{error.size} epochs\nmedian HPL {np.median(level):.2f} m", ha="left", va="top")
+    axis.set_xlim(0.0, upper)
+    axis.set_ylim(0.0, upper)
+    axis.set_aspect("equal")
+    axis.set_xlabel("horizontal error [m]")
+    axis.set_ylabel("horizontal protection level [m]")
+    axis.set_title(f"{title}: Stanford plot, {name}")
+    figure.tight_layout()
+    save(figure, directory, f"stanford_{name.replace(' ', '_').replace('/', '_')}.png", dpi)
 
 
 def main():
@@ -211,6 +240,12 @@ def main():
     axis.set_title(f"{args.title}: CDF of the 2D error")
     figure.tight_layout()
     save(figure, directory, "error_2d_cdf.png", args.dpi)
+
+    # 6. Stanford plots of the methods with protection levels.
+    for name in methods:
+        data = errors[name]
+        if "hpl_m" in data and np.any(np.isfinite(data["hpl_m"])):
+            stanford_plot(name, data["err_2d_m"], data["hpl_m"], args.title, directory, args.dpi)
 
 
 if __name__ == "__main__":

@@ -79,14 +79,20 @@ void writeMetricsCsv(std::ostream& stream, const std::vector<MethodMetrics>& met
 }
 
 void writeErrorsCsv(std::ostream& stream, const std::vector<std::string>& methods, const std::vector<MatchResult>& matches) {
-  stream << "method,gps_week,gps_tow_s,err_east_m,err_north_m,err_up_m,err_2d_m,err_3d_m\n";
+  stream << "method,gps_week,gps_tow_s,err_east_m,err_north_m,err_up_m,err_2d_m,err_3d_m,nees_2d,hpl_m,vpl_m\n";
   const auto flags = stream.flags();
   stream << std::fixed;
   for (std::size_t m = 0; m < methods.size() && m < matches.size(); ++m) {
     for (const MatchedEpoch& epoch : matches[m].epochs) {
       stream << methods[m] << "," << epoch.time.gpsWeek() << "," << std::setprecision(3) << epoch.time.gpsTimeOfWeek()
              << "," << std::setprecision(4) << epoch.error_enu_m.x() << "," << epoch.error_enu_m.y() << ","
-             << epoch.error_enu_m.z() << "," << epoch.horizontal_error_m << "," << epoch.spatial_error_m << "\n";
+             << epoch.error_enu_m.z() << "," << epoch.horizontal_error_m << "," << epoch.spatial_error_m;
+      for (const std::optional<double>* value :
+           {&epoch.nees_2d, &epoch.horizontal_protection_level_m, &epoch.vertical_protection_level_m}) {
+        stream << ",";
+        if (*value) stream << **value;
+      }
+      stream << "\n";
     }
   }
   stream.flags(flags);
