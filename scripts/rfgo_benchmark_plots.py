@@ -10,6 +10,7 @@ reads errors.csv, trajectories.csv, metrics.csv, satellites.csv and draws
   error_2d_cdf.png   empirical CDF of the 2D error
   satellites.png     satellites received / used / down-weighted over time (RFGO and RFGO adaptive)
   alpha.png          the Barron alpha over time of the adaptive run
+  stanford_RFGO.png, stanford_RFGO+TDCP.png  Stanford plots (rfgo_eval_plots.py) of the rows with protection levels
   rfgo_benchmark_plots.py grid --input-dir DIR [--title T]
 reads grid.csv and draws grid_search.png (objective and 2D RMSE heat maps, the choice and the paper's point).
 """
@@ -24,6 +25,8 @@ matplotlib.use("Agg")
 import matplotlib.colors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+from rfgo_eval_plots import stanford_plot  # noqa: E402  (beside this script)
 
 MAIN = ["WLS", "RTKLIB SPP", "EKF", "LC FGO", "SFGO", "RFGO", "RFGO adaptive", "batch RFGO"]
 
@@ -230,6 +233,9 @@ def report(directory, title):
         error_time_plot(directory, title, order, errors, style)
         distribution_plots(directory, title, order, errors, style)
     satellite_plots(directory, title, satellites)
+    for name in ("RFGO", "RFGO+TDCP"):
+        if name in errors and "hpl_m" in errors[name] and np.any(np.isfinite(errors[name]["hpl_m"])):
+            stanford_plot(name, errors[name]["err_2d_m"], errors[name]["hpl_m"], title, directory, 100)
 
 
 def grid_plot(directory, title):

@@ -32,6 +32,8 @@ double improvementPercent(const std::vector<MethodEvaluation>& evaluations, cons
 /// Markdown tables (also readable on a terminal).
 void printAccuracyTable(std::ostream& stream, const std::vector<MethodEvaluation>& evaluations);
 void printRuntimeTable(std::ostream& stream, const std::vector<MethodEvaluation>& evaluations);
+/// NEES, the share inside the 95 % ellipse and the protection levels of the methods that report a covariance.
+void printConsistencyTable(std::ostream& stream, const std::vector<MethodEvaluation>& evaluations);
 
 /// metrics.csv: method, availability_percent, rmse/mean/max/sd/median/p95 of the 2D error, rmse_3d_m,
 /// improvement_vs_wls/ekf/sfgo_percent, epoch_time_median_ms, epoch_time_p99_ms, epoch_time_ratio_to_ekf, total_time_s.

@@ -76,6 +76,23 @@ void printRuntimeTable(std::ostream& stream, const std::vector<MethodEvaluation>
   }
 }
 
+void printConsistencyTable(std::ostream& stream, const std::vector<MethodEvaluation>& evaluations) {
+  stream << "| method | epochs with a covariance | 2D NEES mean (2) | median (1.39) | inside the 95 % ellipse [%] | "
+            "HPL median [m] | error > HPL [%] |\n"
+         << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const MethodEvaluation& e : evaluations) {
+    const eval::ConsistencyStatistics& c = e.metrics.consistency;
+    if (c.count == 0) continue;
+    const double misleading_percent =
+        c.protection_level_count > 0 ? 100.0 * static_cast<double>(c.misleading_horizontal) / c.protection_level_count
+                                     : std::nan("");
+    stream << "| " << e.run.method.name << " | " << c.count << " | " << format("%.2f", c.nees_2d_mean) << " | "
+           << format("%.2f", c.nees_2d_median) << " | " << format("%.1f", c.inside_95_percent_2d) << " | "
+           << (c.protection_level_count > 0 ? format("%.2f", c.hpl_median_m) : std::string("–")) << " | "
+           << format("%.1f", misleading_percent) << " |\n";
+  }
+}
+
 void writeBenchmarkMetricsCsv(std::ostream& stream, const std::vector<MethodEvaluation>& evaluations) {
   const MethodEvaluation* ekf = find(evaluations, "EKF");
   const double ekf_median = ekf ? ekf->epoch_time_median_s : std::nan("");
@@ -121,6 +138,10 @@ void writeReportMarkdown(std::ostream& stream, const ReportInfo& info, const std
   printAccuracyTable(stream, evaluations);
   stream << "\nME = mean, MaxE = maximum, SD = standard deviation of the 2D error; availability = reference epochs with an "
             "estimate within the time tolerance. Improvements are of the 2D RMSE.\n\n";
+  stream << "## Consistency of the reported covariance and protection levels\n\n";
+  printConsistencyTable(stream, evaluations);
+  stream << "\nNEES = e^T P^-1 e of the 2D error with the method's horizontal covariance (2 and 1.39 when consistent); "
+            "HPL at the configured integrity risk; error > HPL = misleading information.\n\n";
   stream << "## Runtime per epoch (same run, same machine)\n\n";
   printRuntimeTable(stream, evaluations);
   stream << "\nPer-epoch time = CPU time of the (single) running thread from one processed epoch to the next (IMU "

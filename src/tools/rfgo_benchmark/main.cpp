@@ -253,6 +253,8 @@ int main(int argc, char** argv) {
     std::cout << "\n";
     app::printAccuracyTable(std::cout, evaluations);
     std::cout << "\n";
+    app::printConsistencyTable(std::cout, evaluations);
+    std::cout << "\n";
     app::printRuntimeTable(std::cout, evaluations);
 
     const fs::path directory(arguments.output_dir);
@@ -289,7 +291,7 @@ int main(int argc, char** argv) {
     if (arguments.plots) {
       plot(arguments, "report");
       for (const char* figure : {"trajectory.png", "enu_errors.png", "error_2d_time.png", "error_2d_pdf.png", "error_2d_cdf.png",
-                                 "satellites.png", "alpha.png"}) {
+                                 "satellites.png", "alpha.png", "stanford_RFGO.png", "stanford_RFGO+TDCP.png"}) {
         if (fs::exists(directory / figure)) info.figures.push_back(figure);
       }
     }
