@@ -9,6 +9,7 @@ namespace rfgo::tools {
 
 const char* kBenchmarkUsage = R"(usage: rfgo_benchmark (--obs OBS --nav NAV [--nav NAV2] --imu IMU.csv | --ubx LOG.ubx [--nav NAV] --imu IMU.csv |
                        --scenario SIM.yaml) --reference [FORMAT:]FILE --output-dir DIR [options]
+       rfgo_benchmark --merge-grid PART [--merge-grid PART ...] --output-dir DIR [--no-plots] [--title TEXT]
 
 Runs the paper's methods on one dataset (WLS, RTKLIB SPP when rnx2rtkp is installed, TC EKF and robust EKF,
 LC FGO/RFGO, SFGO, FGO-Huber/Cauchy/Tukey, RFGO fixed and adaptive, N=10 variants, batch SFGO/RFGO) and
@@ -30,6 +31,10 @@ options:
   --plot-script PATH     default: $RFGO_BENCHMARK_PLOT_SCRIPT or the source tree's scripts/rfgo_benchmark_plots.py
   --grid-search          instead: the §V-B grid search of the Barron (alpha, c), grid.csv + grid_search.png
   --grid-alpha MIN:MAX:STEP (default -4:4:0.5)   --grid-scale MIN:MAX:STEP (default 0.1:2:0.1)
+  --shard K/N            with --grid-search: only the K-th of N parts of the grid (1 <= K <= N), written to
+                         DIR/grid_shard_K_of_N.csv; one part per machine (a Slurm array, a Kubernetes Job)
+  --merge-grid PART      a part file, or a folder of them (repeat for each); writes grid.csv, grid_summary.txt
+                         and grid_search.png of the whole grid into --output-dir, as one unsharded search does
   --threads N            grid-search worker threads (default 2)
   --window N             keyframes of the sliding window (overrides the configuration's window_size)
   --quiet                no progress
@@ -53,6 +58,29 @@ void parseRange(const std::string& option, const std::string& text, double* min,
   *max = schema::flagNumber(option, parts[1]);
   *step = schema::flagNumber(option, parts[2], schema::Range::positive());
   if (*max < *min) throw std::runtime_error(option + ": MAX is below MIN in " + text);
+}
+
+void parseShard(const std::string& option, const std::string& text, std::size_t* part, std::size_t* parts) {
+  const std::vector<std::string> numbers = splitList(text, '/');
+  if (numbers.size() != 2 || text.find('/') != text.rfind('/')) throw std::runtime_error(option + " needs K/N, got " + text);
+  *parts = static_cast<std::size_t>(schema::flagInteger(option, numbers[1], schema::Range::between(1, 100000)));
+  *part = static_cast<std::size_t>(schema::flagInteger(option, numbers[0], schema::Range::between(1, 100000)));
+  if (*part > *parts) throw std::runtime_error(option + ": K must be at most N, got " + text);
+}
+
+void checkInputs(const BenchmarkArguments* a) {
+  if (!a->merge_grid_paths.empty()) {
+    if (a->grid_search) throw std::runtime_error("give --grid-search or --merge-grid, not both");
+    return;
+  }
+  if (a->shard_parts > 1 && !a->grid_search) throw std::runtime_error("--shard needs --grid-search");
+  if (!a->ubx_path.empty() && !a->observation_path.empty()) throw std::runtime_error("give --obs or --ubx, not both");
+  const bool rinex = !a->observation_path.empty() && !a->navigation_paths.empty();
+  const bool files = (rinex || !a->ubx_path.empty()) && !a->imu_path.empty();
+  if (files == !a->scenario_path.empty()) {
+    throw std::runtime_error("give either --obs/--nav/--imu, --ubx/--imu or --scenario");
+  }
+  if (a->scenario_path.empty() && a->reference.empty()) throw std::runtime_error("--reference is required with --obs or --ubx");
 }
 
 }  // namespace
@@ -92,18 +120,14 @@ bool parseBenchmarkArguments(int argc, char** argv, BenchmarkArguments* a) {
     else if (option == "--grid-search") a->grid_search = true;
     else if (option == "--grid-alpha") parseRange(option, value(), &a->grid.alpha_min, &a->grid.alpha_max, &a->grid.alpha_step);
     else if (option == "--grid-scale") parseRange(option, value(), &a->grid.scale_min, &a->grid.scale_max, &a->grid.scale_step);
+    else if (option == "--shard") parseShard(option, value(), &a->shard_part, &a->shard_parts);
+    else if (option == "--merge-grid") a->merge_grid_paths.push_back(value());
     else if (option == "--threads") a->threads = static_cast<int>(schema::flagInteger(option, value(), schema::Range::between(1, 256)));
     else if (option == "--window") a->window_size = static_cast<int>(schema::flagInteger(option, value(), schema::Range::between(2, 500)));
     else if (option == "--quiet") a->quiet = true;
     else throw std::runtime_error("unknown option " + option);
   }
-  if (!a->ubx_path.empty() && !a->observation_path.empty()) throw std::runtime_error("give --obs or --ubx, not both");
-  const bool rinex = !a->observation_path.empty() && !a->navigation_paths.empty();
-  const bool files = (rinex || !a->ubx_path.empty()) && !a->imu_path.empty();
-  if (files == !a->scenario_path.empty()) {
-    throw std::runtime_error("give either --obs/--nav/--imu, --ubx/--imu or --scenario");
-  }
-  if (a->scenario_path.empty() && a->reference.empty()) throw std::runtime_error("--reference is required with --obs or --ubx");
+  checkInputs(a);
   if (a->threads < 1) throw std::runtime_error("--threads must be at least 1");
   return true;
 }

@@ -15,6 +15,8 @@ struct BenchmarkArguments {
   std::vector<std::string> methods;       ///< only these rows (names as in the tables); empty: all
   std::string title = "rfgo benchmark", data_description, plot_script;
   robust::GridSearchOptions grid;
+  std::size_t shard_part = 1, shard_parts = 1;   ///< --shard K/N: the K-th of N parts of the grid
+  std::vector<std::string> merge_grid_paths;     ///< --merge-grid: part files, or folders holding them
   int threads = 2;                        ///< grid search workers
   int window_size = 0;                    ///< > 0: overrides window_size of the configuration
   std::string command_line;

@@ -13,6 +13,7 @@
 
 #include "benchmark_arguments.h"
 #include "rfgo/app/benchmark_grid_search.h"
+#include "rfgo/app/benchmark_grid_table.h"
 #include "rfgo/app/benchmark_methods.h"
 #include "rfgo/app/benchmark_report.h"
 #include "rfgo/common/input_report_warnings.h"
@@ -143,11 +144,28 @@ void plot(const tools::BenchmarkArguments& arguments, const std::string& mode) {
   if (std::system(command.c_str()) != 0) throw std::runtime_error("plotting failed: " + command);
 }
 
+/// grid.csv and grid_summary.txt (also on stdout) of a whole grid, then the heat map.
+int writeGridResults(const tools::BenchmarkArguments& arguments, const app::GridSearchRun& grid) {
+  const fs::path directory(arguments.output_dir);
+  std::ofstream csv(directory / "grid.csv");
+  app::writeGridCsv(csv, grid.points);
+  csv.close();
+  std::ostringstream summary;
+  app::writeGridSummary(summary, grid);
+  std::ofstream(directory / "grid_summary.txt") << summary.str();
+  std::cout << summary.str();
+  if (arguments.plots) plot(arguments, "grid");
+  return grid.selection.found ? 0 : 1;
+}
+
 int runGrid(const tools::BenchmarkArguments& arguments, const app::BenchmarkData& data, const estimator::EstimatorOptions& options,
             const eval::Trajectory* reference, const eval::MatchOptions& match) {
   const bool terminal = isatty(STDERR_FILENO) != 0;
+  const app::GridShard shard{arguments.shard_part, arguments.shard_parts};
   // Every finished point is appended to grid_partial.csv at once (a long search can be inspected while it runs).
-  std::ofstream partial(fs::path(arguments.output_dir) / "grid_partial.csv");
+  const std::string partial_name = shard.whole() ? "grid_partial.csv" : "grid_partial_" + std::to_string(shard.part) + "_of_" +
+                                                                            std::to_string(shard.parts) + ".csv";
+  std::ofstream partial(fs::path(arguments.output_dir) / partial_name);
   partial << "alpha,scale,mean_squared_residual_m2,rmse_2d_m\n";
   const auto progress = [&](std::size_t done, std::size_t total, const app::GridPointResult& p) {
     partial << p.alpha << "," << p.scale << "," << p.mean_squared_residual_m2 << "," << p.rmse_2d_m << std::endl;
@@ -155,42 +173,41 @@ int runGrid(const tools::BenchmarkArguments& arguments, const app::BenchmarkData
     std::fprintf(stderr, terminal ? "\rgrid search: %zu/%zu points" : "grid search: %zu/%zu points\n", done, total);
     if (terminal && done == total) std::fprintf(stderr, "\n");
   };
-  const app::GridSearchRun grid = app::runGridSearch(data, options, arguments.grid, reference, match, arguments.threads, progress);
-  std::ofstream csv(fs::path(arguments.output_dir) / "grid.csv");
-  csv << "alpha,scale,mean_squared_residual_m2,rmse_2d_m,availability_percent,residuals\n";
-  for (const app::GridPointResult& p : grid.points) {
-    csv << p.alpha << "," << p.scale << "," << p.mean_squared_residual_m2 << "," << p.rmse_2d_m << "," << p.availability_percent
-        << "," << p.residuals << "\n";
-  }
-  csv.close();
-  const auto at = [&](double alpha, double scale) -> const app::GridPointResult* {
-    for (const app::GridPointResult& p : grid.points) {
-      if (std::abs(p.alpha - alpha) < 1e-9 && std::abs(p.scale - scale) < 1e-9) return &p;
-    }
-    return nullptr;
-  };
-  const app::GridPointResult* best_rmse = nullptr;
-  for (const app::GridPointResult& p : grid.points) {
-    if (std::isfinite(p.rmse_2d_m) && (!best_rmse || p.rmse_2d_m < best_rmse->rmse_2d_m)) best_rmse = &p;
-  }
+  const app::GridSearchRun grid =
+      app::runGridSearch(data, options, arguments.grid, reference, match, arguments.threads, progress, shard);
   std::printf("grid search: %zu points on %d threads in %.1f s (%d failed)\n", grid.points.size(), arguments.threads,
               grid.wall_time_s, grid.selection.failed);
-  if (grid.selection.found) {
-    const app::GridPointResult* chosen = at(grid.selection.best.alpha, grid.selection.best.scale);
-    std::printf("chosen by the mean squared pseudorange residual: alpha %.2f, c %.2f: objective %.3f m^2, 2D RMSE %.2f m\n",
-                chosen->alpha, chosen->scale, chosen->mean_squared_residual_m2, chosen->rmse_2d_m);
+  std::fflush(stdout);
+  if (shard.whole()) return writeGridResults(arguments, grid);
+  const fs::path part_path = fs::path(arguments.output_dir) / app::gridShardFileName(shard);
+  std::ofstream part(part_path);
+  app::writeGridShardCsv(part, grid, shard, arguments.grid);
+  std::printf("wrote part %zu/%zu: %s (merge the parts with --merge-grid)\n", shard.part, shard.parts, part_path.c_str());
+  return 0;
+}
+
+/// --merge-grid: the part files (or the grid_shard_*.csv of each folder) into the whole grid's results.
+int mergeGrid(const tools::BenchmarkArguments& arguments) {
+  std::vector<std::string> paths;
+  for (const std::string& given : arguments.merge_grid_paths) {
+    if (!fs::is_directory(given)) {
+      paths.push_back(given);
+      continue;
+    }
+    std::vector<std::string> in_folder;
+    for (const fs::directory_entry& entry : fs::directory_iterator(given)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("grid_shard_", 0) == 0 && entry.path().extension() == ".csv") in_folder.push_back(entry.path().string());
+    }
+    if (in_folder.empty()) throw std::runtime_error("--merge-grid: no grid_shard_*.csv in " + given);
+    std::sort(in_folder.begin(), in_folder.end());
+    paths.insert(paths.end(), in_folder.begin(), in_folder.end());
   }
-  if (const app::GridPointResult* paper = at(-0.75, 1.2)) {
-    std::printf("paper's point alpha -0.75, c 1.2: objective %.3f m^2, 2D RMSE %.2f m\n", paper->mean_squared_residual_m2, paper->rmse_2d_m);
-  } else {
-    std::printf("the paper's alpha -0.75 is not on the grid; nearest points are in grid.csv\n");
-  }
-  if (best_rmse) {
-    std::printf("least 2D RMSE on the grid: alpha %.2f, c %.2f: %.2f m (objective %.3f m^2)\n", best_rmse->alpha,
-                best_rmse->scale, best_rmse->rmse_2d_m, best_rmse->mean_squared_residual_m2);
-  }
-  if (arguments.plots) plot(arguments, "grid");
-  return grid.selection.found ? 0 : 1;
+  std::vector<app::GridShardFile> parts;
+  for (const std::string& path : paths) parts.push_back(app::readGridShardCsv(path));
+  const app::GridSearchRun grid = app::mergeGridShards(parts);
+  std::printf("merged %zu parts: %zu points (%d failed)\n", parts.size(), grid.points.size(), grid.selection.failed);
+  return writeGridResults(arguments, grid);
 }
 
 }  // namespace
@@ -209,6 +226,7 @@ int main(int argc, char** argv) {
   try {
     const std::string machine = machineDescription();
     fs::create_directories(arguments.output_dir);
+    if (!arguments.merge_grid_paths.empty()) return mergeGrid(arguments);
     if (!arguments.scenario_path.empty()) simulateScenario(&arguments);
     app::RfgoConfiguration configuration =
         arguments.config_path.empty() ? app::RfgoConfiguration() : app::loadRfgoConfiguration(arguments.config_path);

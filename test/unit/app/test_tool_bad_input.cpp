@@ -256,6 +256,9 @@ TEST_F(ToolBadInput, BenchmarkFlags) {
       {"--grid-alpha 1:0:0.5", benchmark + " --grid-alpha 1:0:0.5", 2, {"--grid-alpha: MAX is below MIN in 1:0:0.5"}},
       {"--grid-scale 0.1:2:0", benchmark + " --grid-scale 0.1:2:0", 2, {"--grid-scale: must be > 0, got 0"}},
       {"--start-tow 5x", benchmark + " --start-tow 5x", 2, {"--start-tow: '5x' is not a number"}},
+      {"--shard 3/2", benchmark + " --grid-search --shard 3/2", 2, {"--shard: K must be at most N, got 3/2"}},
+      {"--shard 1", benchmark + " --grid-search --shard 1", 2, {"--shard needs K/N, got 1"}},
+      {"--shard without --grid-search", benchmark + " --shard 1/2", 2, {"--shard needs --grid-search"}},
       {"--ubx with --obs", "rfgo_benchmark --ubx a.ubx --obs a.obs --nav a.nav --imu imu.csv --reference span:r.csv", 2,
        {"give --obs or --ubx, not both"}},
   });
