@@ -1,18 +1,32 @@
 <launch>
-  <!-- Replays a dataset bag (rfgo_make_bag, e.g. from rfgo_sim) to rfgo_node on simulated time and records
-       the outputs. -->
+  <!-- Replays a bag to rfgo_node on simulated time and records the outputs: a dataset bag (rfgo_make_bag, e.g. from
+       rfgo_sim) as it is, or any bag with an IMU and raw GNSS topics (rfgo_bag_info BAG prints this line for it).
+       With ublox_rawx_topic set, the bag's ublox_msgs RXM-RAWX / RXM-SFRBX (the ublox driver's) go through
+       rfgo_ublox_node's topic mode into gnss/epoch and the ephemeris topics. -->
   <arg name="bag"/>
   <arg name="config_file" default="$(find rfgo)/config/sim_drive.yaml"/>
   <arg name="rate" default="5.0"/>
   <arg name="record" default=""/>
   <arg name="rviz" default="false"/>
   <arg name="rviz_config" default="$(find rfgo)/rviz/rfgo.rviz"/>
+  <arg name="imu_topic" default="imu"/>
+  <arg name="gnss_topic" default="gnss/epoch"/>
+  <arg name="ublox_rawx_topic" default=""/>
+  <arg name="ublox_sfrbx_topic" default="/ublox/rxmsfrb"/>
   <param name="use_sim_time" value="true"/>
   <include file="$(find rfgo)/launch/rfgo_node.launch">
     <arg name="config_file" value="$(arg config_file)"/>
+    <arg name="imu_topic" value="$(arg imu_topic)"/>
+    <arg name="gnss_topic" value="$(arg gnss_topic)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="rviz_config" value="$(arg rviz_config)"/>
   </include>
+  <node unless="$(eval ublox_rawx_topic == '')" pkg="rfgo" type="rfgo_ublox_node" name="rfgo_ublox_node"
+        output="screen" required="true">
+    <param name="source" value="ublox_msgs"/>
+    <param name="rawx_topic" value="$(arg ublox_rawx_topic)"/>
+    <param name="sfrbx_topic" value="$(arg ublox_sfrbx_topic)"/>
+  </node>
   <node pkg="rosbag" type="play" name="player" args="--clock --delay 2 --rate $(arg rate) $(arg bag)" required="true"/>
   <node unless="$(eval record == '')" pkg="rosbag" type="record" name="recorder"
         args="-O $(arg record) /fix /odometry /odometry/imu /path /fusion_status /tf /diagnostics"/>
