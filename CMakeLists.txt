@@ -31,7 +31,7 @@ endif()
 set(RFGO_WARNING_FLAGS -Wall -Wextra)
 
 option(RFGO_WITH_ROS "Build the ROS node, adapters, ROS tools and rostests (needs catkin)" ON)
-set(RFGO_ROS_TOOLS rfgo_make_bag rfgo_bag_to_trajectory rfgo_gnss_comm_adapter rfgo_ublox_node)   # src/tools/<name>/ that link rfgo_ros
+set(RFGO_ROS_TOOLS rfgo_make_bag rfgo_bag_to_trajectory rfgo_gnss_comm_adapter rfgo_ublox_node rfgo_bag_info)   # src/tools/<name>/ that link rfgo_ros
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
@@ -42,7 +42,16 @@ if(RFGO_WITH_ROS)
   set(RFGO_MESSAGE_DEPENDENCIES std_msgs geometry_msgs)
   find_package(catkin REQUIRED COMPONENTS
     roscpp std_msgs sensor_msgs nav_msgs geometry_msgs diagnostic_msgs diagnostic_updater
-    tf2 tf2_ros rosbag std_srvs message_generation)
+    tf2 tf2_ros rosbag std_srvs topic_tools message_generation)
+
+  # ublox_msgs RXM-RAWX / RXM-SFRBX, wire-identical to the ublox driver's (ublox_msgs/), built in the same devel
+  # space. Turn off when the driver's own ublox_msgs is in the workspace.
+  option(RFGO_BUILD_UBLOX_MSGS "Build rfgo's copy of the ublox_msgs raw-data messages" ON)
+  if(RFGO_BUILD_UBLOX_MSGS)
+    add_subdirectory(ublox_msgs)
+  else()
+    find_package(ublox_msgs REQUIRED)
+  endif()
 
   # ---------------------------------------------------------------- messages (the public interface)
   file(GLOB RFGO_MESSAGE_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/msg CONFIGURE_DEPENDS msg/*.msg)
@@ -53,7 +62,7 @@ if(RFGO_WITH_ROS)
     INCLUDE_DIRS include
     LIBRARIES rfgo_core rfgo_ros
     CATKIN_DEPENDS roscpp std_msgs sensor_msgs nav_msgs geometry_msgs diagnostic_msgs
-                   diagnostic_updater tf2 tf2_ros rosbag std_srvs message_runtime
+                   diagnostic_updater tf2 tf2_ros rosbag std_srvs topic_tools message_runtime
     DEPENDS EIGEN3 CERES)
   set(RFGO_RUNTIME_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
   set(RFGO_BIN_DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -93,7 +102,7 @@ if(RFGO_WITH_ROS)
   target_include_directories(rfgo_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
   target_link_libraries(rfgo_ros PUBLIC rfgo_core ${catkin_LIBRARIES})
   target_compile_options(rfgo_ros PRIVATE ${RFGO_WARNING_FLAGS})
-  add_dependencies(rfgo_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+  add_dependencies(rfgo_ros ${PROJECT_NAME}_generate_messages_cpp ublox_msgs_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
   add_executable(rfgo_node ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/fusion/rfgo_node_main.cpp)
   target_link_libraries(rfgo_node rfgo_ros)

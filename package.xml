@@ -25,6 +25,7 @@
   <depend>tf2_ros</depend>
   <depend>rosbag</depend>
   <depend>std_srvs</depend>
+  <depend>topic_tools</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
 
@@ -36,7 +37,6 @@
 
   <!-- tests, benchmarks and plots -->
   <test_depend>rostest</test_depend>
-  <test_depend>topic_tools</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>google-benchmark</test_depend>
   <test_depend>rtklib</test_depend>

@@ -66,3 +66,15 @@ target_include_directories(test_ros_ublox_configuration PRIVATE ${catkin_INCLUDE
 target_compile_definitions(test_ros_ublox_configuration PRIVATE RFGO_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}")
 add_dependencies(test_ros_ublox_configuration rfgo_ublox_node)
 rfgo_add_ros_gtest(test_ros_precomputed_conversion test_precomputed_conversion.cpp)  # PrecomputedEpoch <-> core
+
+# ublox_msgs input: the walk's rover.ubx as a bag of the ublox driver's RXM-RAWX / RXM-SFRBX into rfgo_ublox_node.
+add_rostest_gtest(test_ros_ublox_msgs_walk ublox_msgs_walk.test test_ublox_msgs_walk.cpp)
+target_link_libraries(test_ros_ublox_msgs_walk rfgo_ros ${catkin_LIBRARIES})
+target_include_directories(test_ros_ublox_msgs_walk PRIVATE ${catkin_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/../unit)
+target_compile_definitions(test_ros_ublox_msgs_walk PRIVATE RFGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RFGO_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}")
+add_dependencies(test_ros_ublox_msgs_walk rfgo_ublox_node)
+
+# rfgo_bag_info: the usable topics of a bag and the launch line.
+rfgo_add_ros_gtest(test_ros_bag_info test_bag_info.cpp)
+add_dependencies(test_ros_bag_info rfgo_bag_info)
