@@ -6,7 +6,8 @@
 /// GnssOutputPublisher (gnss/epoch; latched, periodically repeated ephemerides and ionosphere).
 ///
 /// Parameters (private):
-///   source                serial:///dev/ttyACM0 | tcp://host:port | file:///path.ubx (required)
+///   source                serial:///dev/ttyACM0 | tcp://host:port | file:///path.ubx (required); the value
+///                         ublox_msgs selects the topic mode instead (ublox_msgs_input.h)
 ///   baud_rate             serial baud rate (115200)
 ///   file_rate             file: 1 = recorded speed by the RAWX time tags, k = k times, 0 = as fast as possible (1)
 ///   configure_receiver    send the RAWX/SFRBX/NAV-PVT configuration and check its ACK/NAK (false)
