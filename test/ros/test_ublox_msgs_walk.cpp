@@ -16,6 +16,7 @@
 
 #include "rfgo/GlonassEphemeris.h"
 #include "rfgo/GnssEpoch.h"
+#include "rfgo/IonosphereParameters.h"
 #include "rfgo/KeplerEphemeris.h"
 #include "rfgo/app/configuration_loader.h"
 #include "rfgo/app/offline_replay.h"
@@ -97,19 +98,19 @@ TEST(UbloxMsgs, RefusesWrongClassAndWrongLengthNamingTopicAndField) {
   ros::NodeHandle node;
   RosoutWatch rosout(node);
   {  // An SFRBX on the RAWX topic: the wrong class.
-    ros::Publisher wrong = node.advertise<ublox_msgs::RxmSFRBX>("/ublox/rxmraw", 1, true);
+    ros::Publisher wrong = node.advertise<ublox_msgs::RxmSFRBX>("/bad/rxmraw", 1, true);
     ublox_msgs::RxmSFRBX message;
     wrong.publish(message);
-    EXPECT_TRUE(rosout.waitFor({"/ublox/rxmraw", "datatype", "expected ublox_msgs/RxmRAWX", "got ublox_msgs/RxmSFRBX"}))
+    EXPECT_TRUE(rosout.waitFor({"/bad/rxmraw", "datatype", "expected ublox_msgs/RxmRAWX", "got ublox_msgs/RxmSFRBX"}))
         << rosout.text();
     wrong.shutdown();
   }
-  ros::Publisher sfrbx = node.advertise<ublox_msgs::RxmSFRBX>("/ublox/rxmsfrb", 1, true);
+  ros::Publisher sfrbx = node.advertise<ublox_msgs::RxmSFRBX>("/bad/rxmsfrb", 1, true);
   ublox_msgs::RxmSFRBX short_subframe;
   short_subframe.numWords = 10;
   short_subframe.dwrd = {1, 2, 3};
   sfrbx.publish(short_subframe);
-  EXPECT_TRUE(rosout.waitFor({"/ublox/rxmsfrb", "numWords", "says 10 data words, dwrd holds 3"})) << rosout.text();
+  EXPECT_TRUE(rosout.waitFor({"/bad/rxmsfrb", "numWords", "says 10 data words, dwrd holds 3"})) << rosout.text();
 }
 
 TEST(UbloxMsgs, WalkBagThroughTheNodeEqualsTheOfflineReplay) {
@@ -162,6 +163,11 @@ TEST(UbloxMsgs, WalkBagThroughTheNodeEqualsTheOfflineReplay) {
     std::lock_guard<std::mutex> lock(output.mutex);
     if (toGlonassEphemeris(*m, "/gnss/glonass_ephemeris", &ephemeris, &report)) output.navigation.glonass.push_back(ephemeris);
   };
+  const auto ionosphere_callback = [&](const rfgo::IonosphereParameters::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(output.mutex);
+    output.navigation.ionosphere = toIonosphereCoefficients(*m);
+  };
+  auto ionosphere = node.subscribe<rfgo::IonosphereParameters>("/gnss/ionosphere", 100, ionosphere_callback);
   auto epochs = node.subscribe<rfgo::GnssEpoch>("/gnss/epoch", 5000, epoch_callback);
   auto kepler = node.subscribe<rfgo::KeplerEphemeris>("/gnss/kepler_ephemeris", 5000, kepler_callback);
   auto glonass = node.subscribe<rfgo::GlonassEphemeris>("/gnss/glonass_ephemeris", 5000, glonass_callback);

@@ -53,16 +53,21 @@ ublox_msgs::RxmRAWX_Meas readBlock(const std::vector<std::uint8_t>& payload, std
   return block;
 }
 
+/// True when the count field agrees with its array; else reports it naming the topic and the field.
+bool countAgrees(std::size_t said, std::size_t held, const std::string& topic, const std::string& field,
+                 const std::string& what, InputReport* report) {
+  if (said == held) return true;
+  report->add({topic, 0, field, "says " + std::to_string(said) + " " + what + ", " + (field == "numMeas" ? "meas" : "dwrd") +
+                                    " holds " + std::to_string(held) + "; message skipped"});
+  ++report->skipped_records;
+  return false;
+}
+
 }  // namespace
 
 bool toUbxFrameBytes(const ublox_msgs::RxmRAWX& message, const std::string& topic, std::vector<std::uint8_t>* frame,
                      InputReport* report) {
-  if (message.numMeas != message.meas.size()) {
-    report->add({topic, 0, "numMeas", "says " + std::to_string(message.numMeas) + " measurement blocks, meas holds " +
-                                          std::to_string(message.meas.size()) + "; message skipped"});
-    ++report->skipped_records;
-    return false;
-  }
+  if (!countAgrees(message.numMeas, message.meas.size(), topic, "numMeas", "measurement blocks", report)) return false;
   std::vector<std::uint8_t> payload;
   payload.reserve(kRawxHeaderBytes + kRawxBlockBytes * message.meas.size());
   append(&payload, message.rcvTOW);
@@ -78,12 +83,7 @@ bool toUbxFrameBytes(const ublox_msgs::RxmRAWX& message, const std::string& topi
 
 bool toUbxFrameBytes(const ublox_msgs::RxmSFRBX& message, const std::string& topic, std::vector<std::uint8_t>* frame,
                      InputReport* report) {
-  if (message.numWords != message.dwrd.size()) {
-    report->add({topic, 0, "numWords", "says " + std::to_string(message.numWords) + " data words, dwrd holds " +
-                                           std::to_string(message.dwrd.size()) + "; message skipped"});
-    ++report->skipped_records;
-    return false;
-  }
+  if (!countAgrees(message.numWords, message.dwrd.size(), topic, "numWords", "data words", report)) return false;
   std::vector<std::uint8_t> payload{message.gnssId, message.svId,    message.reserved0, message.freqId,
                                     message.numWords, message.chn, message.version,   message.reserved1};
   for (std::uint32_t word : message.dwrd) append(&payload, word);

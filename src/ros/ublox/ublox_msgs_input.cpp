@@ -19,7 +19,12 @@ UbloxMessagesInput::UbloxMessagesInput(ros::NodeHandle& node, ros::NodeHandle& p
 
 void UbloxMessagesInput::warn(const InputIssue& issue) {
   ++rejected_messages_;
-  ROS_WARN_STREAM_THROTTLE(5.0, "rfgo_ublox_node: " << issue.toString() << " (" << rejected_messages_ << " refused so far)");
+  // Throttled per topic and field, so that one kind of fault does not hide another.
+  const ros::WallTime now = ros::WallTime::now();
+  ros::WallTime& last = last_warning_[issue.source + "|" + issue.field];
+  if (!last.isZero() && (now - last).toSec() < kWarningPeriodS) return;
+  last = now;
+  ROS_WARN_STREAM("rfgo_ublox_node: " << issue.toString() << " (" << rejected_messages_ << " refused so far)");
 }
 
 bool UbloxMessagesInput::checkType(const topic_tools::ShapeShifter& message, const std::string& topic,
@@ -30,34 +35,27 @@ bool UbloxMessagesInput::checkType(const topic_tools::ShapeShifter& message, con
   return false;
 }
 
-void UbloxMessagesInput::onRawx(const topic_tools::ShapeShifter::ConstPtr& message) {
+template <typename Message>
+void UbloxMessagesInput::handle(const topic_tools::ShapeShifter& message, const std::string& topic, std::size_t* count) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!checkType(*message, rawx_topic_, ros::message_traits::DataType<ublox_msgs::RxmRAWX>::value(),
-                 ros::message_traits::MD5Sum<ublox_msgs::RxmRAWX>::value())) {
+  if (!checkType(message, topic, ros::message_traits::DataType<Message>::value(), ros::message_traits::MD5Sum<Message>::value())) {
     return;
   }
   InputReport report;
   std::vector<std::uint8_t> frame;
-  if (toUbxFrameBytes(*message->instantiate<ublox_msgs::RxmRAWX>(), rawx_topic_, &frame, &report)) {
-    ++rawx_messages_;
+  if (toUbxFrameBytes(*message.instantiate<Message>(), topic, &frame, &report)) {
+    ++*count;
     decodeFrame(frame);
   }
   for (const InputIssue& issue : report.issues) warn(issue);
 }
 
+void UbloxMessagesInput::onRawx(const topic_tools::ShapeShifter::ConstPtr& message) {
+  handle<ublox_msgs::RxmRAWX>(*message, rawx_topic_, &rawx_messages_);
+}
+
 void UbloxMessagesInput::onSfrbx(const topic_tools::ShapeShifter::ConstPtr& message) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!checkType(*message, sfrbx_topic_, ros::message_traits::DataType<ublox_msgs::RxmSFRBX>::value(),
-                 ros::message_traits::MD5Sum<ublox_msgs::RxmSFRBX>::value())) {
-    return;
-  }
-  InputReport report;
-  std::vector<std::uint8_t> frame;
-  if (toUbxFrameBytes(*message->instantiate<ublox_msgs::RxmSFRBX>(), sfrbx_topic_, &frame, &report)) {
-    ++sfrbx_messages_;
-    decodeFrame(frame);
-  }
-  for (const InputIssue& issue : report.issues) warn(issue);
+  handle<ublox_msgs::RxmSFRBX>(*message, sfrbx_topic_, &sfrbx_messages_);
 }
 
 void UbloxMessagesInput::decodeFrame(const std::vector<std::uint8_t>& frame) {

@@ -13,6 +13,7 @@
 #include <topic_tools/shape_shifter.h>
 
 #include <cstdint>
+#include <map>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ class UbloxMessagesInput {
  private:
   void onRawx(const topic_tools::ShapeShifter::ConstPtr& message);
   void onSfrbx(const topic_tools::ShapeShifter::ConstPtr& message);
+  /// Checks the type of one message on `topic`, converts it to its UBX frame and decodes it; counts it in `count`.
+  template <typename Message>
+  void handle(const topic_tools::ShapeShifter& message, const std::string& topic, std::size_t* count);
   /// True when the message on `topic` has the expected datatype and MD5; else warns and counts.
   bool checkType(const topic_tools::ShapeShifter& message, const std::string& topic, const std::string& datatype,
                  const std::string& md5);
@@ -46,6 +50,8 @@ class UbloxMessagesInput {
 
   std::mutex mutex_;  ///< guards the decoder and the counters (callbacks vs diagnostics)
   gnss::ubx::UbxStreamDecoder decoder_;
+  static constexpr double kWarningPeriodS = 5.0;   ///< one warning per topic and field per period
+  std::map<std::string, ros::WallTime> last_warning_;   ///< by "topic|field"
   std::size_t rawx_messages_ = 0, sfrbx_messages_ = 0, rejected_messages_ = 0, malformed_payloads_ = 0;
 };
 
