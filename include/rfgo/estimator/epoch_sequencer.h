@@ -29,6 +29,11 @@
 ///   the IMU.
 /// - Epoch stamps: an epoch more than `maximum_epoch_imu_mismatch_s` from the newest IMU time is rejected
 ///   while the IMU is live (samples arrived within the last two epoch intervals) (counted), so one mis-stamped epoch cannot make every later epoch "late".
+/// - Position fixes (position_fix.h, a receiver without raw measurements): queued, released and gap-filled
+///   exactly like epochs, and processed with SlidingWindowEstimator::processPositionFix(). Raw epochs win: a
+///   fix is ignored (counted in ignoredPositionFixes(), not fused) when an epoch has arrived whose time is
+///   within PositionFixOptions::raw_epoch_precedence_s of the fix's, whichever of the two came first (an
+///   arriving epoch takes such fixes out of the queue). With position_fix.enabled false every fix is ignored.
 /// - End of input (flush()): everything pending is released in order, without waiting.
 /// - reset(): back to the state after construction, keeping the navigation data.
 
@@ -36,11 +41,13 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <tuple>
 #include <vector>
 
 #include "rfgo/estimator/epoch_solution.h"
 #include "rfgo/estimator/estimator_options.h"
+#include "rfgo/estimator/position_fix.h"
 #include "rfgo/estimator/sliding_window_estimator.h"
 #include "rfgo/gnss/ephemeris.h"
 #include "rfgo/gnss/observation.h"
@@ -84,6 +91,9 @@ class EpochSequencer {
   /// (not newer than the last processed epoch), as a duplicate of a pending one, or as mis-stamped (too far
   /// from the IMU time).
   bool addEpoch(const gnss::ObservationEpoch& epoch, double now_s);
+  /// One position fix (its time is the GNSS time: the GNSS offset is applied here as for epochs). Returns false
+  /// when it is ignored (raw epochs win, or position fixes are off) or dropped as an epoch would be.
+  bool addPositionFix(const PositionFix& fix, double now_s);
   /// Back to the state after construction (estimator, pending epochs, IMU), keeping the navigation data.
   void reset();
 
@@ -103,6 +113,10 @@ class EpochSequencer {
   std::size_t droppedImuSamples() const { return dropped_imu_samples_; }
   /// Epochs rejected as too far from the IMU time (part of droppedEpochs()).
   std::size_t misstampedEpochs() const { return misstamped_epochs_; }
+  /// Position fixes ignored because raw epochs came (or position_fix.enabled is false); not in droppedEpochs().
+  std::size_t ignoredPositionFixes() const { return ignored_position_fixes_; }
+  /// Position fixes processed (part of processedEpochs()).
+  std::size_t processedPositionFixes() const { return processed_position_fixes_; }
   /// IMU samples rejected as an isolated time jump; confirmed jumps forward and backward (resets).
   std::size_t rejectedImuJumpSamples() const { return rejected_imu_jump_samples_; }
   std::size_t imuJumpsForward() const { return imu_jumps_forward_; }
@@ -116,9 +130,14 @@ class EpochSequencer {
 
  private:
   struct PendingEpoch {
-    gnss::ObservationEpoch epoch;
+    gnss::ObservationEpoch epoch;  ///< for a position fix: only its time
     double arrived_s = 0.0;  ///< caller's clock at arrival
+    std::optional<PositionFix> position_fix;  ///< set: a position fix, not an epoch
   };
+  /// The checks and the queue insertion shared by epochs and fixes (time already shifted).
+  bool enqueue(PendingEpoch pending);
+  /// Whether a raw epoch has arrived within raw_epoch_precedence_s of `time`.
+  bool rawEpochNear(const gnss::GnssTime& time) const;
   void forwardImu(double up_to_s);
   void run(double now_s, bool flushing, std::vector<EpochSolution>* outputs);
   void process(std::vector<EpochSolution>* outputs);
@@ -152,6 +171,9 @@ class EpochSequencer {
   std::size_t processed_epochs_ = 0, predictions_ = 0, dropped_epochs_ = 0, dropped_imu_samples_ = 0;
   /// IMU samples since the last epoch arrived and in the interval before: the IMU is live when either is > 0.
   std::size_t imu_samples_since_epoch_ = 0, imu_samples_previous_interval_ = 0;
+  bool have_raw_epoch_ = false;
+  gnss::GnssTime newest_raw_epoch_time_;  ///< the newest raw epoch that arrived (GNSS time)
+  std::size_t ignored_position_fixes_ = 0, processed_position_fixes_ = 0;
   std::size_t misstamped_epochs_ = 0, rejected_imu_jump_samples_ = 0, imu_jumps_forward_ = 0, imu_jumps_backward_ = 0;
 };
 

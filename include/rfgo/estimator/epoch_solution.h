@@ -91,6 +91,8 @@ struct EpochSolution {
   /// The position is the single-point fix of this epoch, not a fused state (while ALIGNING or
   /// REINITIALIZING); orientation and biases are then not estimated.
   bool gnss_only = false;
+  /// From a position fix (position_fix.h, NavSatFix) instead of raw measurements: satellites_used is 0.
+  bool from_position_fix = false;
   EstimatorState state = EstimatorState::kWaitingForEphemeris;
   StatusReason status_reason = StatusReason::kNone;
   std::string state_reason;           ///< statusReasonText(status_reason) and the details

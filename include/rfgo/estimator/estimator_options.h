@@ -11,6 +11,7 @@
 
 #include "rfgo/estimator/clock_factors.h"
 #include "rfgo/estimator/loosely_coupled_factor.h"
+#include "rfgo/estimator/position_fix.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/spp.h"
 #include "rfgo/imu/imu_sample.h"
@@ -245,6 +246,8 @@ struct EstimatorOptions {
   CarrierPhaseOptions carrier_phase;  ///< TDCP factors; off by default
   /// Loosely coupled variant (SPP position/velocity factors instead of pseudoranges); off by default.
   LooselyCoupledOptions loosely_coupled;
+  /// Position fixes (NavSatFix) of a receiver without raw measurements, fused loosely coupled (position_fix.h).
+  PositionFixOptions position_fix;
 };
 
 }  // namespace rfgo::estimator

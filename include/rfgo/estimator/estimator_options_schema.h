@@ -205,6 +205,24 @@ void visit(Visitor& v, CarrierPhaseOptions& o) {
            Range::between(0.0, 1.0));
 }
 
+template <typename Visitor>
+void visit(Visitor& v, PositionFixOptions& o) {
+  using schema::Range;
+  v.flag("enabled", o.enabled, "fuse position fixes (NavSatFix) when no raw epochs come; false: ignore them");
+  v.number("default_horizontal_std_m", o.default_horizontal_std_m,
+           "East/North sigma of a fix whose covariance type is unknown [m]", Range::positive());
+  v.number("default_vertical_std_m", o.default_vertical_std_m, "Up sigma of such a fix [m]", Range::positive());
+  v.number("position_sigma_floor_m", o.position_sigma_floor_m, "floor on every position sigma of a fix [m]",
+           Range::positive());
+  schema::nested(v, "loss", "robust loss on the squared whitened 3-D fix residual", o.loss);
+  v.number("raw_epoch_precedence_s", o.raw_epoch_precedence_s,
+           "a fix within this of a raw epoch's time is ignored: raw epochs win [s]", Range::atLeast(0.0));
+  v.number("heading_baseline_s", o.heading_baseline_s,
+           "alignment while moving: heading from the fixes' displacement over this span [s]", Range::positive());
+  v.number("heading_speed_sigmas", o.heading_speed_sigmas,
+           "... once its speed exceeds the yaw speed and this many of its sigmas", Range::positive());
+}
+
 /// The first keys of the estimator in the file: the window, the robust losses and the GNSS and IMU
 /// measurement models (window_size, use_doppler, robust, gnss, imu).
 template <typename Visitor>
@@ -244,7 +262,7 @@ void visitWindowAndMeasurementKeys(Visitor& v, EstimatorOptions& o) {
 }
 
 /// The other keys of the estimator: the clock model, the solver, the covariance, the sequencer, the
-/// initialization, the health checks and the loosely coupled variant (clock ... loosely_coupled).
+/// initialization, the health checks, the loosely coupled variant and position fixes (clock ... position_fix).
 template <typename Visitor>
 void visitStateAndSolverKeys(Visitor& v, EstimatorOptions& o) {
   schema::nested(v, "clock", "receiver clock random walk", o.clock);
@@ -254,6 +272,8 @@ void visitStateAndSolverKeys(Visitor& v, EstimatorOptions& o) {
   schema::nested(v, "initialization", "", o.initialization);
   schema::nested(v, "health", "divergence detection and recovery", o.health);
   schema::nested(v, "loosely_coupled", "LC variant (paper's LC equation), for comparisons", o.loosely_coupled);
+  schema::nested(v, "position_fix", "position fixes (NavSatFix) of a receiver without raw data, loosely coupled",
+                 o.position_fix);
 }
 
 /// Every key of the estimator, in the order of the file. The file's top level (app::RfgoConfiguration)

@@ -30,6 +30,18 @@ namespace rfgo::estimator {
 /// specific force below static_accelerometer_std_m_per_s2. Needs at least 10 samples.
 bool imuShowsRest(const std::vector<imu::ImuSample>& samples, const InitializationOptions& options);
 
+/// What an alignment starts from.
+enum class AlignmentFixKind {
+  /// A single-point fix of raw measurements: satellites counted, Doppler velocity, vehicle acceleration from
+  /// two consecutive velocities.
+  kSinglePoint,
+  /// A fix made of a receiver's position fix (position_fix.h): no satellite count, the velocity from the
+  /// displacement of the fixes (or zero at rest) with its covariance. Its difference is too noisy for the
+  /// acceleration: roll and pitch come from the specific force alone (an accelerating vehicle tilts them by
+  /// about a / g), and the velocity and yaw priors take the fix velocity's sigma.
+  kPositionFix,
+};
+
 /// The aligned first keyframe and the 1-sigma of its prior.
 struct AlignmentResult {
   KeyframeBlocks blocks;
@@ -58,7 +70,8 @@ class InitialAlignment {
   /// is not good enough, the vehicle is too slow for yaw, or there is no IMU data yet.
   /// `frame` is the ENU anchor; when it is not yet set it is anchored at this fix.
   std::optional<AlignmentResult> tryAlign(const gnss::SppSolution& fix, std::optional<geodesy::LocalEnuFrame>* frame,
-                                          StatusReason* reason, std::string* detail);
+                                          StatusReason* reason, std::string* detail,
+                                          AlignmentFixKind kind = AlignmentFixKind::kSinglePoint);
 
   /// Forgets the accumulated velocity history (after a re-initialization).
   void reset();

@@ -98,6 +98,9 @@ struct Keyframe {
   /// pseudorange and Doppler factors of `signals` in the problem (null when the epoch has no fix).
   bool loosely_coupled = false;
   std::unique_ptr<PositionVelocityFactor> position_velocity_factor;
+  /// The keyframe of a position fix (position_fix.h): `position_velocity_factor` is the fix's position
+  /// factor (velocity rows off) with the position_fix loss; there are no signals and no receiver clocks.
+  bool from_position_fix = false;
 
   /// Whether the receiver clock of a constellation (its clock index) has a pseudorange factor at this keyframe.
   bool observes(gnss::Constellation clock) const {

@@ -36,7 +36,8 @@ class PositionVelocityFactor final : public ceres::SizedCostFunction<6, 3, 4, 3>
   /// `fix` must be valid. Its covariances are rotated from ECEF into the axes of `frame`.
   PositionVelocityFactor(const gnss::SppSolution& fix, const geodesy::LocalEnuFrame& frame,
                          const Eigen::Vector3d& lever_arm_body_m, const LooselyCoupledOptions& options);
-  /// The same from values already in the frame (for tests): covariance of [p; v] (6 × 6, positive definite).
+  /// The same from values already in the frame (a position fix, position_fix.h; tests): covariance of [p; v]
+  /// (6 × 6, positive definite; without velocity only its position block counts).
   PositionVelocityFactor(const Eigen::Vector3d& position_enu_m, const Eigen::Vector3d& velocity_enu_m_per_s,
                          const Eigen::Matrix<double, 6, 6>& covariance, bool has_velocity,
                          const Eigen::Vector3d& lever_arm_body_m);

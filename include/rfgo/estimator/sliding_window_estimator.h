@@ -22,6 +22,7 @@
 #include "rfgo/estimator/estimator_options.h"
 #include "rfgo/estimator/imu_prediction.h"
 #include "rfgo/estimator/initial_alignment.h"
+#include "rfgo/estimator/position_fix.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/observation.h"
 
@@ -52,6 +53,11 @@ class SlidingWindowEstimator {
 
   /// Processes one GNSS epoch.
   EpochSolution processEpoch(const gnss::ObservationEpoch& epoch);
+  /// Processes one position fix of a receiver without raw measurements (position_fix.h): aligned and tracked
+  /// like an epoch, with one robust position factor (loosely coupled) instead of the pseudoranges. The
+  /// solution says so: while aligning it is the fix itself (gnss_only), satellites_used is 0, and the state
+  /// reason names the position fix.
+  EpochSolution processPositionFix(const PositionFix& fix);
 
   /// The state at `time` propagated with the IMU from the newest keyframe, without adding a keyframe, with
   /// its covariance propagated from the keyframe's: for output between GNSS epochs and through GNSS outages

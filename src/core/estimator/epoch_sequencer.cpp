@@ -83,6 +83,7 @@ void EpochSequencer::reset() {
   have_output_ = have_processed_ = false;
   recent_spacings_s_.clear();
   gap_wait_running_ = false;
+  have_raw_epoch_ = false;
 }
 
 ImuVerdict EpochSequencer::addImu(const imu::ImuSample& sample) {
@@ -148,30 +149,59 @@ void EpochSequencer::forwardImu(double up_to_s) {
 }
 
 bool EpochSequencer::addEpoch(const gnss::ObservationEpoch& stamped_epoch, double now_s) {
-  gnss::ObservationEpoch epoch = stamped_epoch;
-  epoch.time += gnss_time_offset_s_;
+  PendingEpoch pending{stamped_epoch, now_s, std::nullopt};
+  pending.epoch.time += gnss_time_offset_s_;
+  // Raw epochs win: fixes near this epoch leave the queue.
+  if (!have_raw_epoch_ || pending.epoch.time > newest_raw_epoch_time_) newest_raw_epoch_time_ = pending.epoch.time;
+  have_raw_epoch_ = true;
+  const auto before = pending_.size();
+  pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
+                                [this](const PendingEpoch& p) { return p.position_fix && rawEpochNear(p.epoch.time); }),
+                 pending_.end());
+  ignored_position_fixes_ += before - pending_.size();
+  return enqueue(std::move(pending));
+}
+
+bool EpochSequencer::addPositionFix(const PositionFix& stamped_fix, double now_s) {
+  PendingEpoch pending{gnss::ObservationEpoch(), now_s, stamped_fix};
+  pending.position_fix->time += gnss_time_offset_s_;
+  pending.epoch.time = pending.position_fix->time;
+  if (!estimator_options_.position_fix.enabled || rawEpochNear(pending.epoch.time)) {
+    ++ignored_position_fixes_;
+    return false;
+  }
+  return enqueue(std::move(pending));
+}
+
+bool EpochSequencer::rawEpochNear(const gnss::GnssTime& time) const {
+  return have_raw_epoch_ &&
+         std::abs(time - newest_raw_epoch_time_) <= estimator_options_.position_fix.raw_epoch_precedence_s;
+}
+
+bool EpochSequencer::enqueue(PendingEpoch pending) {
+  const gnss::GnssTime time = pending.epoch.time;
   // Only while the IMU is live (samples since the epoch before the previous one): a replay whose IMU log
   // ended early still gets its epochs.
   const bool imu_live = imu_samples_since_epoch_ + imu_samples_previous_interval_ > 0;
   imu_samples_previous_interval_ = imu_samples_since_epoch_;
   imu_samples_since_epoch_ = 0;
   const double newest_imu_s = newestImuTime();
-  if (imu_live && newest_imu_s > -1e299 && std::abs(epoch.time.gpsSeconds() - newest_imu_s) > options_.maximum_epoch_imu_mismatch_s) {
+  if (imu_live && newest_imu_s > -1e299 && std::abs(time.gpsSeconds() - newest_imu_s) > options_.maximum_epoch_imu_mismatch_s) {
     ++misstamped_epochs_;
     ++dropped_epochs_;
     return false;
   }
-  if (have_processed_ && epoch.time <= last_processed_time_) {
+  if (have_processed_ && time <= last_processed_time_) {
     ++dropped_epochs_;
     return false;
   }
-  const auto later = std::upper_bound(pending_.begin(), pending_.end(), epoch.time,
+  const auto later = std::upper_bound(pending_.begin(), pending_.end(), time,
                                       [](const gnss::GnssTime& t, const PendingEpoch& p) { return t < p.epoch.time; });
-  if (later != pending_.begin() && std::prev(later)->epoch.time == epoch.time) {
+  if (later != pending_.begin() && std::prev(later)->epoch.time == time) {
     ++dropped_epochs_;
     return false;
   }
-  pending_.insert(later, PendingEpoch{epoch, now_s});
+  pending_.insert(later, std::move(pending));
   return true;
 }
 
@@ -228,12 +258,18 @@ void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>
 
 void EpochSequencer::process(std::vector<EpochSolution>* outputs) {
   const gnss::ObservationEpoch epoch = std::move(pending_.front().epoch);
+  const std::optional<PositionFix> position_fix = std::move(pending_.front().position_fix);
   pending_.pop_front();
   if (have_processed_) {
     recent_spacings_s_.push_back(epoch.time - last_processed_time_);
     if (recent_spacings_s_.size() > kSpacingHistory) recent_spacings_s_.pop_front();
   }
-  outputs->push_back(estimator_->processEpoch(epoch));
+  if (position_fix) {
+    outputs->push_back(estimator_->processPositionFix(*position_fix));
+    ++processed_position_fixes_;
+  } else {
+    outputs->push_back(estimator_->processEpoch(epoch));
+  }
   ++processed_epochs_;
   have_processed_ = true;
   last_processed_time_ = epoch.time;

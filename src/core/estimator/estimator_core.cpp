@@ -23,6 +23,8 @@ EstimatorCore::EstimatorCore(const EstimatorOptions& options)
       pseudorange_loss_(options.pseudorange_loss),
       doppler_loss_(options.doppler_loss),
       carrier_phase_loss_(options.carrier_phase.loss),
+      position_fix_loss_(options.position_fix.loss),
+      position_fix_motion_(options.position_fix.heading_baseline_s),
       alignment_(options.initialization, options.antenna_lever_arm_body_m),
       imu_buffer_(options.imu_to_body_rotation) {
   if (options_.time_offset_estimation.enabled) {
@@ -113,9 +115,13 @@ EpochSolution EstimatorCore::align(const gnss::ObservationEpoch& epoch, std::vec
   if (!options_.initialization.robust_fix) alignment_spp.irls_kernel = gnss::SppRobustKernel::kNone;
   const gnss::SppSolution fix =
       gnss::solveSppFromSatellites(std::move(prepared), epoch.time, ephemerides_.ionosphere(), alignment_spp, initial);
+  return alignWithFix(fix, AlignmentFixKind::kSinglePoint, std::move(solution));
+}
+
+EpochSolution EstimatorCore::alignWithFix(const gnss::SppSolution& fix, AlignmentFixKind kind, EpochSolution solution) {
   StatusReason reason = StatusReason::kNone;
   std::string detail;
-  const std::optional<AlignmentResult> aligned = alignment_.tryAlign(fix, &frame_, &reason, &detail);
+  const std::optional<AlignmentResult> aligned = alignment_.tryAlign(fix, &frame_, &reason, &detail, kind);
   if (!aligned) {
     status_.notAligned(reason, detail);
     status_.report(&solution);
@@ -125,7 +131,7 @@ EpochSolution EstimatorCore::align(const gnss::ObservationEpoch& epoch, std::vec
   window_.clear();
   prior_.reset();
   auto keyframe = std::make_unique<Keyframe>();
-  keyframe->time = epoch.time;
+  keyframe->time = fix.time;
   keyframe->blocks = aligned->blocks;
   if (aligned->at_rest) {
     keyframe->zero_velocity_factor =
@@ -136,9 +142,11 @@ EpochSolution EstimatorCore::align(const gnss::ObservationEpoch& epoch, std::vec
   gravity_enu_ = imu::gravityVectorEnu(options_.gravity_m_per_s2 > 0.0
                                            ? options_.gravity_m_per_s2
                                            : imu::defaultGravityMagnitude(frame_->originGeodetic()));
+  const std::string source = kind == AlignmentFixKind::kPositionFix
+                                 ? std::string("position fix, loosely coupled")
+                                 : std::to_string(fix.satellites_used) + " satellites";
   status_.aligned(aligned->heading_unknown,
-                  std::to_string(fix.satellites_used) + " satellites" +
-                      (aligned->heading_unknown ? ", at rest: heading unknown until the vehicle moves" : ""));
+                  source + (aligned->heading_unknown ? ", at rest: heading unknown until the vehicle moves" : ""));
   status_.report(&solution);
   solution.satellites_used = fix.satellites_used;
   fillSolution(*window_.back(), &solution);

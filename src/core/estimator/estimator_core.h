@@ -1,6 +1,7 @@
 #pragma once
 // Internal: the state behind SlidingWindowEstimator.
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -10,6 +11,7 @@
 #include "rfgo/estimator/imu_prediction.h"
 #include "rfgo/estimator/initial_alignment.h"
 #include "rfgo/estimator/marginalization.h"
+#include "rfgo/estimator/position_fix.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/measurement_model.h"
 #include "rfgo/gnss/observation.h"
@@ -18,6 +20,7 @@
 #include "rfgo/robust/alpha_estimator.h"
 #include "rfgo/robust/robust_loss.h"
 #include "estimator_state_machine.h"
+#include "position_fix_motion.h"
 #include "window_problem.h"
 
 namespace rfgo::estimator::internal {
@@ -30,6 +33,9 @@ class EstimatorCore {
   const gnss::EphemerisStore& ephemeridesView() const { return ephemerides_; }
   void addImuSample(const imu::ImuSample& sensor_sample);
   EpochSolution processEpoch(const gnss::ObservationEpoch& epoch);
+  /// One position fix (position_fix.h), through the same alignment, tracking and health checks as an
+  /// epoch (estimator_position_fix.cpp).
+  EpochSolution processPositionFix(const PositionFix& fix);
   /// The state at `time` propagated from the newest keyframe (imu_prediction.h: one propagator, one outage rule).
   EpochSolution predictAt(const gnss::GnssTime& time, double nominal_interval_s, bool epoch_missing) const;
   /// The newest keyframe for a predictor; empty while not tracking.
@@ -41,8 +47,27 @@ class EstimatorCore {
  private:
   EpochSolution align(const gnss::ObservationEpoch& epoch, std::vector<gnss::PreparedMeasurement> prepared,
                       EpochSolution solution);
+  /// The alignment step from a fix (a single-point fix of an epoch, or one made of a position fix).
+  EpochSolution alignWithFix(const gnss::SppSolution& fix, AlignmentFixKind kind, EpochSolution solution);
   EpochSolution track(const gnss::ObservationEpoch& epoch, std::vector<gnss::PreparedMeasurement> prepared,
                       EpochSolution solution);
+  /// Attaches a new keyframe's GNSS factors (IMU samples of the interval, the keyframe, the solution's
+  /// reports); returns whether it got a GNSS update (else the epoch counts as an outage).
+  using GnssAttachment = std::function<bool(const std::vector<imu::ImuSample>&, Keyframe*, EpochSolution*)>;
+  /// Aligns again after an IMU gap at the same input.
+  using Realignment = std::function<EpochSolution(EpochSolution)>;
+  /// The tracking step shared by epochs and position fixes: a keyframe at `time` predicted with the IMU,
+  /// its GNSS factors from `attach`, the solve, the health checks and the marginalization.
+  EpochSolution trackKeyframe(const gnss::GnssTime& time, const GnssAttachment& attach, const Realignment& realign,
+                              EpochSolution solution);
+  /// processPositionFix() before the solution is marked from_position_fix.
+  EpochSolution processPositionFixStep(const PositionFix& fix);
+  /// The single-point-like fix of a position fix for the alignment: the velocity is zero when the IMU shows
+  /// rest, the displacement of the fixes over position_fix.heading_baseline_s when it shows the heading, and
+  /// absent otherwise (estimator_position_fix.cpp).
+  gnss::SppSolution alignmentFixOf(const PositionFix& fix) const;
+  /// The position factor of a position fix on `keyframe`.
+  void attachPositionFix(const PositionFix& fix, Keyframe* keyframe) const;
   // The steps of track() (estimator_tracking.cpp).
   /// Whether `samples` cover the interval to the epoch without a gap the estimator may not bridge; the
   /// largest gap in `largest_gap_s` [s].
@@ -105,6 +130,8 @@ class EstimatorCore {
   robust::RobustLoss pseudorange_loss_;
   robust::RobustLoss doppler_loss_;
   robust::RobustLoss carrier_phase_loss_;
+  robust::RobustLoss position_fix_loss_;
+  PositionFixMotion position_fix_motion_;  ///< recent position fixes, for the heading of an alignment without raw epochs
   imu::OrientationManifold orientation_manifold_;
   HeadingGaugeManifold heading_gauge_manifold_;  ///< holds the yaw of a window at rest with the heading unknown
   std::unique_ptr<robust::AlphaEstimator> alpha_estimator_;  ///< only with adaptive_shape.enabled

@@ -8,6 +8,7 @@ namespace rfgo::estimator::internal {
 WindowFactorContext EstimatorCore::factorContext(double pseudorange_prior_minimum_weight) {
   WindowFactorContext context{&pseudorange_loss_, &doppler_loss_, &orientation_manifold_, pseudorange_prior_minimum_weight};
   context.carrier_phase = &carrier_phase_loss_;
+  context.position_fix = &position_fix_loss_;
   context.carrier_phase_prior_minimum_weight = options_.carrier_phase.marginalization_minimum_robust_weight;
   if (options_.time_offset_estimation.enabled) {
     context.time_offset_s = time_offset_correction_s_;

@@ -39,9 +39,21 @@ UsedSignal makeUsedSignal(const GatedMeasurement& accepted, const geodesy::Local
 }  // namespace
 EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vector<gnss::PreparedMeasurement> prepared,
                                    EpochSolution solution) {
+  // The prepared measurements go to the factors or, after an IMU gap, to the new alignment.
+  auto attach = [&](const std::vector<imu::ImuSample>& samples, Keyframe* keyframe, EpochSolution* reported) {
+    const int used = attachGnss(epoch, samples, std::move(prepared), keyframe, reported);
+    attachCarrierPhaseLinks(*window_.back(), keyframe, reported);
+    return used >= options_.health.minimum_satellites_for_gnss_update;
+  };
+  auto realign = [&](EpochSolution unaligned) { return align(epoch, std::move(prepared), std::move(unaligned)); };
+  return trackKeyframe(epoch.time, attach, realign, std::move(solution));
+}
+
+EpochSolution EstimatorCore::trackKeyframe(const gnss::GnssTime& time, const GnssAttachment& attach,
+                                           const Realignment& realign, EpochSolution solution) {
   const Keyframe& previous = *window_.back();
   const double start_s = previous.time.gpsSeconds();
-  const double end_s = epoch.time.gpsSeconds();
+  const double end_s = time.gpsSeconds();
   if (!(end_s > start_s)) {
     describeSolution(status_.state(), StatusReason::kEpochNotAfterPrevious, "", &solution);
     return solution;
@@ -50,13 +62,12 @@ EpochSolution EstimatorCore::track(const gnss::ObservationEpoch& epoch, std::vec
   double largest_gap_s = 0.0;
   if (!imuCoversInterval(samples, start_s, end_s, &largest_gap_s)) {
     reinitialize(StatusReason::kReinitializedImuGap, "of " + std::to_string(largest_gap_s) + " s before the epoch");
-    return align(epoch, std::move(prepared), std::move(solution));
+    return realign(std::move(solution));
   }
-  std::unique_ptr<Keyframe> keyframe = predictedKeyframe(previous, epoch.time, samples);
-  const int used = attachGnss(epoch, samples, std::move(prepared), keyframe.get(), &solution);
-  attachCarrierPhaseLinks(previous, keyframe.get(), &solution);
+  std::unique_ptr<Keyframe> keyframe = predictedKeyframe(previous, time, samples);
+  const bool gnss_update = attach(samples, keyframe.get(), &solution);
   window_.push_back(std::move(keyframe));
-  status_.tracked(used >= options_.health.minimum_satellites_for_gnss_update, end_s, end_s - start_s);
+  status_.tracked(gnss_update, end_s, end_s - start_s);
   solveAndFixHeading(&solution);
   // A solve that did not converge is never reported as RUNNING: DEGRADED with the solver's reason.
   if (!solve_failure_.empty()) status_.solveNotConverged(solve_failure_);

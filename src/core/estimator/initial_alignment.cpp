@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rfgo::estimator {
@@ -54,15 +55,17 @@ void InitialAlignment::reset() {
 
 std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolution& fix,
                                                           std::optional<geodesy::LocalEnuFrame>* frame,
-                                                          StatusReason* reason, std::string* detail) {
+                                                          StatusReason* reason, std::string* detail,
+                                                          AlignmentFixKind kind) {
   const double time_s = fix.time.gpsSeconds();
+  const bool position_fix = kind == AlignmentFixKind::kPositionFix;
   if (!fix.valid) {
     *reason = StatusReason::kAligningNoFix;
     *detail = fix.failure_reason;
     have_previous_velocity_ = false;
     return std::nullopt;
   }
-  if (fix.satellites_used < options_.minimum_satellites) {
+  if (!position_fix && fix.satellites_used < options_.minimum_satellites) {
     *reason = StatusReason::kAligningTooFewSatellites;
     *detail = std::to_string(fix.satellites_used) + " satellites, need " +
               std::to_string(options_.minimum_satellites);
@@ -89,7 +92,7 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
   const geodesy::LocalEnuFrame& enu = frame->value();
   const Eigen::Vector3d velocity_enu = enu.rotateEcefToEnu(fix.velocity_ecef_m_per_s);
   // The vehicle acceleration (from two Doppler velocities) separates gravity from the specific force.
-  const bool acceleration_known =
+  const bool acceleration_known = !position_fix &&
       have_previous_velocity_ && time_s - previous_time_s_ > 0.05 && time_s - previous_time_s_ < 5.0;
   const Eigen::Vector3d acceleration_enu =
       acceleration_known ? Eigen::Vector3d((velocity_enu - previous_velocity_enu_) / (time_s - previous_time_s_))
@@ -102,7 +105,7 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
     *detail = window.empty() ? "no IMU samples in the averaging window before the epoch" : "";
     return std::nullopt;
   }
-  if (!acceleration_known) {
+  if (!acceleration_known && !position_fix) {
     *reason = StatusReason::kAligningMeasuringAcceleration;
     return std::nullopt;
   }
@@ -156,11 +159,15 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
     result.blocks.clock_bias_m[s] = std::isfinite(clock) ? clock : 0.0;
   }
   result.blocks.clock_drift_m_per_s[0] = fix.clock_drift_m_per_s;
-  result.velocity_std_m_per_s.setConstant(options_.velocity_std_m_per_s);
+  // A position fix's velocity (a displacement) is far less certain than a Doppler velocity.
+  const double velocity_std = position_fix ? std::max(options_.velocity_std_m_per_s,
+                                                      std::sqrt(fix.velocity_covariance_ecef_m2_per_s2.trace() / 3.0))
+                                           : options_.velocity_std_m_per_s;
+  result.velocity_std_m_per_s.setConstant(velocity_std);
   result.heading_unknown = !moving;
   result.at_rest = imu_at_rest && speed < options_.static_speed_threshold_m_per_s;
   result.attitude_std_rad << options_.roll_pitch_std_rad, options_.roll_pitch_std_rad,
-      moving ? options_.yaw_std_floor_rad + options_.velocity_std_m_per_s / speed : geodesy::kPi;
+      moving ? options_.yaw_std_floor_rad + velocity_std / speed : geodesy::kPi;
   return result;
 }
 

@@ -32,6 +32,7 @@ void SlidingWindowEstimator::setIonosphere(const gnss::IonosphereCoefficients& c
 }
 void SlidingWindowEstimator::addImuSample(const imu::ImuSample& sensor_sample) { core_->addImuSample(sensor_sample); }
 EpochSolution SlidingWindowEstimator::processEpoch(const gnss::ObservationEpoch& epoch) { return core_->processEpoch(epoch); }
+EpochSolution SlidingWindowEstimator::processPositionFix(const PositionFix& fix) { return core_->processPositionFix(fix); }
 EpochSolution SlidingWindowEstimator::predict(const gnss::GnssTime& time, double nominal_interval_s,
                                               bool epoch_missing) const {
   return core_->predictAt(time, nominal_interval_s, epoch_missing);

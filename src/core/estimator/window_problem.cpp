@@ -59,7 +59,8 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
   std::vector<WindowFactor> factors;
   KeyframeBlocks& b = keyframe.blocks;
   if (keyframe.position_velocity_factor) {
-    factors.push_back({keyframe.position_velocity_factor.get(), context.pseudorange,
+    factors.push_back({keyframe.position_velocity_factor.get(),
+                       keyframe.from_position_fix ? context.position_fix : context.pseudorange,
                        {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s}, context.pseudorange_prior_minimum_weight});
   }
   for (UsedSignal& signal : keyframe.signals) {

@@ -34,6 +34,8 @@ ClockActivity computeClockActivity(const Window& window, const MarginalizationPr
 struct WindowFactorContext {
   robust::RobustLoss* pseudorange = nullptr;
   robust::RobustLoss* doppler = nullptr;
+  /// The loss of the position-fix factors (position_fix.h); the LC fix factors of raw epochs use `pseudorange`.
+  robust::RobustLoss* position_fix = nullptr;
   imu::OrientationManifold* orientation_manifold = nullptr;
   /// Pseudorange factors whose relative robust weight is below this are left out of the prior.
   double pseudorange_prior_minimum_weight = 0.0;
