@@ -12,6 +12,8 @@
   <arg name="imu_topic" default="imu"/>
   <arg name="gnss_topic" default="gnss/epoch"/>
   <arg name="ublox_rawx_topic" default=""/>
+  <!-- a bag with NavSatFix fixes and no raw GNSS: its fix topic, played into rfgo_node's gnss/navsatfix -->
+  <arg name="navsatfix_topic" default=""/>
   <arg name="ublox_sfrbx_topic" default="/ublox/rxmsfrb"/>
   <param name="use_sim_time" value="true"/>
   <include file="$(find rfgo)/launch/rfgo_node.launch">
@@ -27,7 +29,8 @@
     <param name="rawx_topic" value="$(arg ublox_rawx_topic)"/>
     <param name="sfrbx_topic" value="$(arg ublox_sfrbx_topic)"/>
   </node>
-  <node pkg="rosbag" type="play" name="player" args="--clock --delay 2 --rate $(arg rate) $(arg bag)" required="true"/>
+  <node pkg="rosbag" type="play" name="player" required="true"
+        args="$(eval '--clock --delay 2 --rate ' + str(arg('rate')) + ' ' + arg('bag') + ('' if arg('navsatfix_topic') == '' else ' ' + arg('navsatfix_topic') + ':=/gnss/navsatfix'))"/>
   <node unless="$(eval record == '')" pkg="rosbag" type="record" name="recorder"
         args="-O $(arg record) /fix /odometry /odometry/imu /path /fusion_status /tf /diagnostics"/>
 </launch>

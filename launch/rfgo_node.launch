@@ -4,6 +4,8 @@
   <arg name="config_file" default="$(find rfgo)/config/rfgo.yaml"/>
   <arg name="imu_topic" default="imu"/>
   <arg name="gnss_topic" default="gnss/epoch"/>
+  <!-- sensor_msgs/NavSatFix of a receiver without raw output, fused loosely coupled when no raw epochs come -->
+  <arg name="navsatfix_topic" default="gnss/navsatfix"/>
   <arg name="map_frame" default="map"/>
   <arg name="odom_frame" default="odom"/>
   <arg name="base_link_frame" default="base_link"/>
@@ -20,6 +22,7 @@
     <remap from="imu" to="$(arg imu_topic)"/>
     <remap from="gnss/epoch" to="$(arg gnss_topic)"/>
     <param name="config_file" value="$(arg config_file)"/>
+    <param name="navsatfix_topic" value="$(arg navsatfix_topic)"/>
     <param name="map_frame" value="$(arg map_frame)"/>
     <param name="odom_frame" value="$(arg odom_frame)"/>
     <param name="base_link_frame" value="$(arg base_link_frame)"/>

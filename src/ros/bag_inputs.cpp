@@ -56,7 +56,7 @@ std::string describeBagInputRole(BagInputRole role) {
     case BagInputRole::kUbloxRawx: return "u-blox raw measurements, via rfgo_ublox_node (tightly coupled)";
     case BagInputRole::kUbloxSfrbx: return "u-blox navigation subframes, via rfgo_ublox_node";
     case BagInputRole::kGnssComm: return "GVINS-format GNSS, via rfgo_gnss_comm_adapter (tightly coupled)";
-    case BagInputRole::kNavSatFix: return "GNSS fixes (listed only: rfgo_node needs raw measurements)";
+    case BagInputRole::kNavSatFix: return "GNSS fixes (loosely coupled, when the bag has no raw GNSS)";
     case BagInputRole::kReference: return "reference solution, for rfgo_bag_to_trajectory";
   }
   return "";
@@ -84,12 +84,15 @@ std::string replayLaunchLine(const std::string& bag_path, const std::vector<BagI
   const std::string epoch = busiestTopic(topics, BagInputRole::kGnssEpoch);
   const std::string rawx = busiestTopic(topics, BagInputRole::kUbloxRawx);
   const std::string sfrbx = busiestTopic(topics, BagInputRole::kUbloxSfrbx);
-  if (imu.empty() || (epoch.empty() && rawx.empty())) return "";
+  const std::string navsatfix = busiestTopic(topics, BagInputRole::kNavSatFix);
+  if (imu.empty() || (epoch.empty() && rawx.empty() && navsatfix.empty())) return "";
   std::string line = "roslaunch rfgo replay_bag.launch bag:=" + bag_path + " imu_topic:=" + imu;
   if (!epoch.empty()) {
     line += " gnss_topic:=" + epoch;
   } else if (!rawx.empty()) {
     line += " ublox_rawx_topic:=" + rawx + (sfrbx.empty() ? "" : " ublox_sfrbx_topic:=" + sfrbx);
+  } else {
+    line += " navsatfix_topic:=" + navsatfix;  // raw measurements win; fixes only without them
   }
   return line;
 }

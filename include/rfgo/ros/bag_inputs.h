@@ -2,8 +2,8 @@
 /// @file bag_inputs.h
 /// What in a bag rfgo can use, by message type: IMU, rfgo's own GNSS topics, u-blox raw data recorded by the
 /// ublox driver (ublox_msgs RXM-RAWX / RXM-SFRBX), GVINS-format gnss_comm topics and references; and the roslaunch
-/// line that plays them into rfgo_node (launch/replay_bag.launch). sensor_msgs/NavSatFix topics are listed, but
-/// rfgo_node fuses raw measurements only, so they are not part of the launch line.
+/// line that plays them into rfgo_node (launch/replay_bag.launch). A sensor_msgs/NavSatFix topic is part of the
+/// line only when the bag has no raw GNSS (rfgo_node fuses its fixes loosely coupled; raw measurements win).
 
 #include <cstddef>
 #include <string>
@@ -23,7 +23,7 @@ enum class BagInputRole {
   kUbloxRawx,         ///< ublox_msgs/RxmRAWX (through rfgo_ublox_node's topic mode)
   kUbloxSfrbx,        ///< ublox_msgs/RxmSFRBX (through rfgo_ublox_node's topic mode)
   kGnssComm,          ///< gnss_comm/* (through rfgo_gnss_comm_adapter)
-  kNavSatFix,         ///< sensor_msgs/NavSatFix (listed; not fused)
+  kNavSatFix,         ///< sensor_msgs/NavSatFix (loosely coupled, without raw GNSS)
   kReference,         ///< a reference solution (novatel_msgs/INSPVAX) for rfgo_bag_to_trajectory
 };
 

@@ -17,7 +17,14 @@ FusionNode::FusionNode(ros::NodeHandle& node, ros::NodeHandle& private_node)
       gnss_monitor_(node.resolveName("gnss/epoch"), parameters_.gnss_stale_after_s,
                     configuration_.node.input_warn_clear_after_s),
       ephemeris_monitor_(node.resolveName("gnss/kepler_ephemeris"), 0.0, configuration_.node.input_warn_clear_after_s),
+      navsatfix_monitor_(parameters_.navsatfix_topic.empty() ? std::string("(not subscribed)")
+                                                             : node.resolveName(parameters_.navsatfix_topic),
+                         parameters_.gnss_stale_after_s, configuration_.node.input_warn_clear_after_s),
       tf_listener_(tf_buffer_) {
+  if (!parameters_.navsatfix_topic.empty() && node.resolveName(parameters_.navsatfix_topic) == node.resolveName("fix")) {
+    throw InputError({private_node.resolveName("navsatfix_topic"), 0, "navsatfix_topic",
+                      "'" + parameters_.navsatfix_topic + "' is rfgo_node's own output fix topic: remap one of them"});
+  }
   estimator::EstimatorOptions& options = configuration_.estimator;
   options = withNodeSequencing(options, parameters_);
   lookUpSensorFrames(&options);
@@ -43,6 +50,9 @@ FusionNode::FusionNode(ros::NodeHandle& node, ros::NodeHandle& private_node)
   ionosphere_subscriber_ = node.subscribe("gnss/ionosphere", 10, &FusionNode::onIonosphere, this);
   reset_service_ = private_node.advertiseService("reset", &FusionNode::onResetService, this);
   precomputed_subscriber_ = node.subscribe("gnss/precomputed_epoch", 50, &FusionNode::onPrecomputedEpoch, this);
+  if (!parameters_.navsatfix_topic.empty()) {
+    navsatfix_subscriber_ = node.subscribe(parameters_.navsatfix_topic, 50, &FusionNode::onNavSatFix, this);
+  }
   diagnostics_timer_ = node.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_.force_update(); });
 }
 
@@ -87,6 +97,7 @@ void FusionNode::onReset(const std::string& why) {
   publisher_->reset();
   imu_monitor_.restart();
   gnss_monitor_.restart();
+  navsatfix_monitor_.restart();
 }
 
 void FusionNode::onEpochOutput(const estimator::EpochSolution& solution, double latency_s) {

@@ -47,17 +47,33 @@ void FusionNode::reportInputs(diagnostic_updater::DiagnosticStatusWrapper& statu
   report_growth(gnss_monitor_, "time", "more than sequencer.maximum_epoch_imu_mismatch_s from the IMU time",
                 statistics.epochs_misstamped, &last_misstamped_epochs_, "rejected");
   // A silent input is an issue of its own kind (counted, warned about, shown).
-  for (InputMonitor* monitor : {&imu_monitor_, &gnss_monitor_}) {
+  for (InputMonitor* monitor : {&imu_monitor_, &gnss_monitor_, &navsatfix_monitor_}) {
     if (monitor->stale(now_s)) {
       reportIssue(*monitor, "(stream)", "silent for " + std::to_string(static_cast<int>(monitor->silentFor(now_s))) + " s",
                   now_s);
     }
   }
 
+  // Fixes left out because raw epochs came are not faults: counted and shown, logged (throttled) as information.
+  if (statistics.position_fixes_ignored > last_ignored_position_fixes_) {
+    ROS_INFO_STREAM_THROTTLE(30.0, "rfgo_node: " << navsatfix_monitor_.topic() << ": "
+                                   << statistics.position_fixes_ignored - last_ignored_position_fixes_
+                                   << " fixes ignored: raw epochs win (position_fix.raw_epoch_precedence_s)");
+    last_ignored_position_fixes_ = statistics.position_fixes_ignored;
+  }
   status.summary(DiagnosticStatus::OK, "inputs nominal");
   imu_monitor_.report(now_s, status);
-  gnss_monitor_.report(now_s, status);
-  ephemeris_monitor_.report(now_s, status);
+  // A receiver gives raw epochs or NavSatFix fixes: the input it does not use is not missing.
+  const bool navsatfix_used = navsatfix_monitor_.acceptedCount() + navsatfix_monitor_.issueCount() > 0;
+  if (!navsatfix_used || gnss_monitor_.acceptedCount() + gnss_monitor_.issueCount() > 0) {
+    gnss_monitor_.report(now_s, status);
+    ephemeris_monitor_.report(now_s, status);
+  }
+  if (navsatfix_used) {
+    navsatfix_monitor_.report(now_s, status);
+    status.add(navsatfix_monitor_.topic() + " fixes fused", statistics.position_fixes_processed);
+    status.add(navsatfix_monitor_.topic() + " fixes ignored (raw epochs win)", statistics.position_fixes_ignored);
+  }
 }
 
 void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -92,7 +108,7 @@ void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& st
       status.summary(DiagnosticStatus::WARN, name + ": " + reason);
       break;
   }
-  if (statistics.have_solution && last.valid && !last.gnss_only && last.satellites_used < 4) {
+  if (statistics.have_solution && last.valid && !last.gnss_only && !last.from_position_fix && last.satellites_used < 4) {
     status.mergeSummary(DiagnosticStatus::WARN, "only " + std::to_string(last.satellites_used) +
                                                     " satellites used at the last epoch (fused with the IMU, weakly observed)");
   }

@@ -6,6 +6,7 @@
 
 #include "rfgo/ros/precomputed_conversion.h"
 #include "rfgo/ros/message_conversion.h"
+#include "rfgo/ros/navsatfix_input.h"
 
 namespace rfgo::ros_adapter {
 
@@ -65,6 +66,22 @@ void FusionNode::onPrecomputedEpoch(const rfgo::PrecomputedEpoch::ConstPtr& mess
     return;
   }
   gnss_monitor_.recordAccepted(now_s);
+}
+
+void FusionNode::onNavSatFix(const sensor_msgs::NavSatFix::ConstPtr& message) {
+  const double now_s = wallNow();
+  InputReport report;
+  estimator::PositionFix fix;
+  if (!toPositionFix(*message, navsatfix_monitor_.topic(), leap_seconds_, configuration_.estimator.position_fix, &fix,
+                     &report)) {
+    reportIssues(navsatfix_monitor_, report, now_s);
+    return;
+  }
+  if (!solver_->pushPositionFix(fix, now_s)) {
+    reportIssue(navsatfix_monitor_, "(queue)", "solver queue full (node.epoch_queue_size): fix dropped", now_s);
+    return;
+  }
+  navsatfix_monitor_.recordAccepted(now_s);
 }
 
 void FusionNode::onKepler(const rfgo::KeplerEphemeris::ConstPtr& message) {

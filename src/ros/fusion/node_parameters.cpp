@@ -28,6 +28,7 @@ NodeParameters loadNodeParameters(const ros::NodeHandle& private_node) {
   if (private_node.getParam("imu_wait_s", seconds)) parameters.imu_wait_s = seconds;
   if (private_node.getParam("imu_lead_s", seconds)) parameters.imu_lead_s = seconds;
   private_node.param("hardware_id", parameters.hardware_id, parameters.hardware_id);
+  private_node.param("navsatfix_topic", parameters.navsatfix_topic, parameters.navsatfix_topic);
   return parameters;
 }
 

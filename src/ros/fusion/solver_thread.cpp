@@ -81,6 +81,11 @@ bool SolverThread::pushEpoch(const gnss::ObservationEpoch& epoch, double arrival
               &statistics_.epoch_queue_drops);
 }
 
+bool SolverThread::pushPositionFix(const estimator::PositionFix& fix, double arrival_wall_s) {
+  return push(PositionFixInput{fix, arrival_wall_s}, &queued_epochs_, static_cast<std::size_t>(node_options_.epoch_queue_size),
+              &statistics_.epoch_queue_drops);
+}
+
 bool SolverThread::pushEphemeris(const gnss::KeplerEphemeris& ephemeris) {
   return push(ephemeris, &queued_navigation_, static_cast<std::size_t>(node_options_.navigation_queue_size),
               &statistics_.navigation_queue_drops);
@@ -132,6 +137,8 @@ void SolverThread::run() {
           handle(*imu_input);
         } else if (auto* epoch_input = std::get_if<EpochInput>(&input)) {
           handle(*epoch_input);
+        } else if (auto* fix_input = std::get_if<PositionFixInput>(&input)) {
+          handle(*fix_input);
         } else if (auto* kepler = std::get_if<gnss::KeplerEphemeris>(&input)) {
           sequencer_.addEphemeris(*kepler);
         } else if (auto* glonass = std::get_if<gnss::GlonassEphemeris>(&input)) {
@@ -168,10 +175,16 @@ void SolverThread::handle(ImuInput& input) {
 
 void SolverThread::handle(EpochInput& input) {
   if (first_epoch_wall_s_ < 0.0) first_epoch_wall_s_ = input.arrival_wall_s;
-  if (sequencer_.addEpoch(input.epoch, input.arrival_wall_s)) {
-    arrivals_.emplace_back(input.epoch.time, input.arrival_wall_s);
-    while (arrivals_.size() > 1000) arrivals_.pop_front();
-  }
+  if (sequencer_.addEpoch(input.epoch, input.arrival_wall_s)) recordArrival(input.epoch.time, input.arrival_wall_s);
+}
+
+void SolverThread::handle(PositionFixInput& input) {
+  if (sequencer_.addPositionFix(input.fix, input.arrival_wall_s)) recordArrival(input.fix.time, input.arrival_wall_s);
+}
+
+void SolverThread::recordArrival(const gnss::GnssTime& time, double arrival_wall_s) {
+  arrivals_.emplace_back(time, arrival_wall_s);
+  while (arrivals_.size() > 1000) arrivals_.pop_front();
 }
 
 void SolverThread::releaseReady() {
@@ -227,6 +240,8 @@ void SolverThread::updateStatistics() {
   s.pending_epochs = sequencer_.pendingEpochs();
   s.epochs_misstamped = sequencer_.misstampedEpochs();
   s.epochs_late_or_duplicate = sequencer_.droppedEpochs();
+  s.position_fixes_processed = sequencer_.processedPositionFixes();
+  s.position_fixes_ignored = sequencer_.ignoredPositionFixes();
   s.imu_out_of_order = imu_verdict_counts_[static_cast<int>(ImuVerdict::kDroppedOutOfOrder)];
   s.imu_duplicates = imu_verdict_counts_[static_cast<int>(ImuVerdict::kDroppedDuplicate)];
   s.imu_jump_samples_rejected = sequencer_.rejectedImuJumpSamples();

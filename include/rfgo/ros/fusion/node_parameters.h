@@ -36,6 +36,10 @@ struct NodeParameters {
   /// (the epoch sequencer's IMU lead and wall-time wait limit [s], estimator/epoch_sequencer.h).
   std::optional<double> imu_lead_s, imu_wait_s;
   std::string hardware_id = "rfgo";       ///< ~hardware_id for diagnostics
+  /// ~navsatfix_topic: sensor_msgs/NavSatFix of a receiver without raw measurements, fused loosely coupled
+  /// (YAML section position_fix) when no raw epochs come; relative to the node's namespace, remappable; empty:
+  /// not subscribed.
+  std::string navsatfix_topic = "gnss/navsatfix";
 };
 
 /// Reads the private parameters (defaults above for absent ones). Throws rfgo::InputError for a

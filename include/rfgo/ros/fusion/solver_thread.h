@@ -38,6 +38,8 @@ struct SolverStatistics {
   estimator::EstimatorState state = estimator::EstimatorState::kWaitingForEphemeris;
   std::size_t processed_epochs = 0, gap_predictions = 0, pending_epochs = 0;
   std::size_t epochs_late_or_duplicate = 0, epochs_misstamped = 0;
+  /// Position fixes (NavSatFix): fused, and ignored because raw epochs came (or position_fix.enabled is false).
+  std::size_t position_fixes_processed = 0, position_fixes_ignored = 0;
   std::size_t imu_out_of_order = 0, imu_duplicates = 0, imu_jump_samples_rejected = 0;
   std::size_t imu_jumps_forward = 0, imu_jumps_backward = 0, imu_rejected_by_estimator = 0;
   std::size_t imu_queue_drops = 0, epoch_queue_drops = 0, navigation_queue_drops = 0;
@@ -74,6 +76,8 @@ class SolverThread {
   /// gives its IMU-rate output (when there is one) before pushImu() returns.
   bool pushImu(const imu::ImuSample& sample, double arrival_wall_s);
   bool pushEpoch(const gnss::ObservationEpoch& epoch, double arrival_wall_s);
+  /// A position fix (NavSatFix); shares the epoch queue (node.epoch_queue_size).
+  bool pushPositionFix(const estimator::PositionFix& fix, double arrival_wall_s);
   bool pushEphemeris(const gnss::KeplerEphemeris& ephemeris);
   bool pushEphemeris(const gnss::GlonassEphemeris& ephemeris);
   bool pushIonosphere(const gnss::IonosphereCoefficients& coefficients);
@@ -85,12 +89,16 @@ class SolverThread {
  private:
   struct ImuInput { imu::ImuSample sample; double arrival_wall_s; };
   struct EpochInput { gnss::ObservationEpoch epoch; double arrival_wall_s; };
-  using Input = std::variant<ImuInput, EpochInput, gnss::KeplerEphemeris, gnss::GlonassEphemeris,
+  struct PositionFixInput { estimator::PositionFix fix; double arrival_wall_s; };
+  using Input = std::variant<ImuInput, EpochInput, PositionFixInput, gnss::KeplerEphemeris, gnss::GlonassEphemeris,
                              gnss::IonosphereCoefficients>;
   bool push(Input input, std::size_t* queued, std::size_t capacity, std::size_t* drops);
   void run();
   void handle(ImuInput& input);
   void handle(EpochInput& input);
+  void handle(PositionFixInput& input);
+  /// An accepted epoch or fix: its arrival for the latency figure.
+  void recordArrival(const gnss::GnssTime& time, double arrival_wall_s);
   void releaseReady();
   /// After epochs were processed: the newest keyframe to the IMU-rate predictor.
   void handOverSnapshot();
