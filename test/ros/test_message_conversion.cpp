@@ -9,6 +9,7 @@
 #include "rfgo/gnss/satellite_orbit.h"
 #include "rfgo/ros/gnss_comm_conversion.h"
 #include "rfgo/ros/message_conversion.h"
+#include "rfgo/ros/navsatfix_input.h"
 #include "rfgo/ros/precomputed_conversion.h"
 #include "test_support.h"
 
@@ -315,6 +316,68 @@ TEST(MessageConversion, FusionStatusCarriesTheSolve) {
   EXPECT_EQ(message.residuals[0].constellation, rfgo::RawObservation::CONSTELLATION_BEIDOU);
   EXPECT_NEAR(message.residuals[0].elevation_deg, 30.0, 1e-4);
   EXPECT_DOUBLE_EQ(message.residuals[0].robust_weight, 0.2);
+}
+
+sensor_msgs::NavSatFix goodNavSatFix() {
+  sensor_msgs::NavSatFix message;
+  message.header.stamp = ros::Time(1700000000, 0);
+  message.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  message.latitude = 22.3;
+  message.longitude = 114.17;
+  message.altitude = 12.0;
+  message.position_covariance = {4.0, 0.0, 0.0, 0.0, 4.0, 0.0, 0.0, 0.0, 9.0};
+  message.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_DIAGONAL_KNOWN;
+  return message;
+}
+
+/// The field of the one issue a refused NavSatFix gives (empty when it is accepted).
+std::string refusedNavSatFixField(const sensor_msgs::NavSatFix& message) {
+  InputReport report;
+  estimator::PositionFix fix;
+  if (toPositionFix(message, "/gnss/navsatfix", kLeapSeconds, estimator::PositionFixOptions(), &fix, &report)) return "";
+  EXPECT_EQ(report.issues.size(), 1u);
+  EXPECT_EQ(report.skipped_records, 1u);
+  return report.issues.empty() ? "?" : report.issues.front().field;
+}
+
+TEST(MessageConversion, NavSatFixBecomesAPositionFix) {
+  InputReport report;
+  estimator::PositionFix fix;
+  ASSERT_TRUE(toPositionFix(goodNavSatFix(), "/gnss/navsatfix", kLeapSeconds, estimator::PositionFixOptions(), &fix, &report));
+  EXPECT_EQ(fix.time, fromRosTime(ros::Time(1700000000, 0), kLeapSeconds));
+  const geodesy::Geodetic geodetic = geodesy::ecefToGeodetic(fix.position_ecef_m);
+  EXPECT_NEAR(geodesy::radToDeg(geodetic.latitude_rad), 22.3, 1e-9);
+  EXPECT_NEAR(geodetic.height_m, 12.0, 1e-6);
+  EXPECT_DOUBLE_EQ(fix.covariance_enu_m2(2, 2), 9.0);
+  sensor_msgs::NavSatFix unknown = goodNavSatFix();
+  unknown.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
+  unknown.position_covariance.fill(0.0);  // what drivers without a covariance send
+  estimator::PositionFixOptions options;
+  options.default_horizontal_std_m = 6.0;
+  ASSERT_TRUE(toPositionFix(unknown, "/gnss/navsatfix", kLeapSeconds, options, &fix, &report));
+  EXPECT_TRUE(fix.covariance_from_default);
+  EXPECT_DOUBLE_EQ(fix.covariance_enu_m2(0, 0), 36.0);
+}
+
+TEST(MessageConversion, BadNavSatFixIsRefusedByField) {
+  sensor_msgs::NavSatFix message = goodNavSatFix();
+  message.latitude = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(refusedNavSatFixField(message), "latitude");
+  message = goodNavSatFix();
+  message.status.status = sensor_msgs::NavSatStatus::STATUS_NO_FIX;
+  EXPECT_EQ(refusedNavSatFixField(message), "status");
+  message = goodNavSatFix();
+  message.position_covariance[4] = -2.0;
+  EXPECT_EQ(refusedNavSatFixField(message), "position_covariance[4]");
+  message = goodNavSatFix();
+  message.position_covariance[0] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(refusedNavSatFixField(message), "position_covariance[0]");
+  message = goodNavSatFix();
+  message.header.stamp = ros::Time();
+  EXPECT_EQ(refusedNavSatFixField(message), "header.stamp");
+  message = goodNavSatFix();
+  message.status.status = sensor_msgs::NavSatStatus::STATUS_SBAS_FIX;  // any fix status is a fix
+  EXPECT_EQ(refusedNavSatFixField(message), "");
 }
 
 }  // namespace
