@@ -85,8 +85,15 @@ TEST(BagInfo, PrefersRfgoEpochsAndSaysWhenNothingCanBeReplayed) {
     writeSome<sensor_msgs::NavSatFix>(&bag, "/fix", 2);
   }
   const ToolRun fix_only = bagInfo(directory / "fix_only.bag");
-  EXPECT_EQ(fix_only.exit_code, 3) << fix_only.output;
-  EXPECT_NE(fix_only.output.find("nothing to replay"), std::string::npos) << fix_only.output;
+  ASSERT_EQ(fix_only.exit_code, 0) << fix_only.output;
+  EXPECT_NE(fix_only.output.find("imu_topic:=/imu navsatfix_topic:=/fix\n"), std::string::npos) << fix_only.output;
+  {
+    rosbag::Bag bag((directory / "imu_only.bag").string(), rosbag::bagmode::Write);
+    writeSome<sensor_msgs::Imu>(&bag, "/imu", 10);
+  }
+  const ToolRun imu_only = bagInfo(directory / "imu_only.bag");
+  EXPECT_EQ(imu_only.exit_code, 3) << imu_only.output;
+  EXPECT_NE(imu_only.output.find("nothing to replay"), std::string::npos) << imu_only.output;
   std::ofstream(directory / "not_a.bag") << "hello";
   const ToolRun broken = bagInfo(directory / "not_a.bag");
   EXPECT_EQ(broken.exit_code, 1) << broken.output;

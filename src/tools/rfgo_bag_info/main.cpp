@@ -13,7 +13,7 @@ namespace {
 constexpr const char* kUsage = R"(usage: rfgo_bag_info BAG
 
 Lists the topics of BAG that rfgo can use (IMU, rfgo GNSS epochs and navigation data, ublox_msgs RXM-RAWX /
-RXM-SFRBX, gnss_comm, references; sensor_msgs/NavSatFix is listed but not fused) with their message counts, and
+RXM-SFRBX, gnss_comm, references; sensor_msgs/NavSatFix, used only without raw GNSS) with their message counts, and
 prints the roslaunch line that plays them into rfgo_node. Exits 1 when the bag cannot be read, 3 when it holds no
 IMU together with raw GNSS input.
 )";
@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   }
   const std::string line = rfgo::ros_adapter::replayLaunchLine(path, topics);
   if (line.empty()) {
-    std::printf("no IMU together with raw GNSS input (rfgo GnssEpoch or ublox_msgs RXM-RAWX): nothing to replay\n");
+    std::printf("no IMU together with GNSS input (rfgo GnssEpoch, ublox_msgs RXM-RAWX or sensor_msgs/NavSatFix): "
+                "nothing to replay\n");
     return 3;
   }
   std::printf("play into rfgo_node:\n  %s\n", line.c_str());
