@@ -78,3 +78,11 @@ add_dependencies(test_ros_ublox_msgs_walk rfgo_ublox_node)
 # rfgo_bag_info: the usable topics of a bag and the launch line.
 rfgo_add_ros_gtest(test_ros_bag_info test_bag_info.cpp)
 add_dependencies(test_ros_bag_info rfgo_bag_info)
+
+# NavSatFix input: the urban_canyon drive as SPP NavSatFix fixes into one rfgo_node, raw into another; bad fixes.
+add_rostest_gtest(test_ros_navsatfix_drive navsatfix_drive.test test_navsatfix_drive.cpp)
+target_link_libraries(test_ros_navsatfix_drive rfgo_ros ${catkin_LIBRARIES})
+target_include_directories(test_ros_navsatfix_drive PRIVATE ${catkin_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/../unit)
+target_compile_definitions(test_ros_navsatfix_drive PRIVATE RFGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RFGO_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}")
+add_dependencies(test_ros_navsatfix_drive rfgo_node rfgo_sim)
