@@ -235,6 +235,21 @@ loosely_coupled:
   enabled: false                            # loosely coupled: SPP position/velocity factors instead of pseudorange/Doppler factors
   position_sigma_floor_m: 0.5               # floor on the fix's position sigmas [m]; > 0
   velocity_sigma_floor_m_per_s: 0.05        # floor on the fix's velocity sigmas [m/s]; > 0
+# position fixes (NavSatFix) of a receiver without raw data, loosely coupled
+position_fix:
+  enabled: true                             # fuse position fixes (NavSatFix) when no raw epochs come; false: ignore them
+  default_horizontal_std_m: 5               # East/North sigma of a fix whose covariance type is unknown [m]; > 0
+  default_vertical_std_m: 8                 # Up sigma of such a fix [m]; > 0
+  position_sigma_floor_m: 0.05              # floor on every position sigma of a fix [m]; > 0
+  # robust loss on the squared whitened 3-D fix residual
+  loss:
+    loss: cauchy                            # kernel; l2, huber, cauchy, tukey, geman_mcclure, welsch, pseudo_huber, barron
+    alpha: 2                                # Barron shape (2 = L2, 0 = Cauchy, -2 = Geman-McClure, -.inf = Welsch); other kernels ignore it; <= 2 or -.inf
+    scale: 3                                # threshold / Barron c, in sigmas of the whitened residual; > 0
+    barron_scaling: unit_curvature          # Barron only: unit_curvature (rho'(0) = 1, inliers keep 1/sigma^2) or paper (cost = the paper's zeta); unit_curvature, paper
+  raw_epoch_precedence_s: 5                 # a fix within this of a raw epoch's time is ignored: raw epochs win [s]; >= 0
+  heading_baseline_s: 3                     # alignment while moving: heading from the fixes' displacement over this span [s]; > 0
+  heading_speed_sigmas: 3                   # ... once its speed exceeds the yaw speed and this many of its sigmas; > 0
 # rfgo_node: outputs, queues, monitoring (frames are ROS parameters)
 node:
   imu_output_decimation: 1                  # odometry/imu every this many IMU samples (1: IMU rate); >= 1
