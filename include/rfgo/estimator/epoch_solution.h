@@ -55,6 +55,7 @@ enum class StatusReason : std::uint8_t {
   kNoStateToPropagate,           ///< predict() before alignment
   kNoImuForPrediction,           ///< predict() without IMU data up to the requested time
   kSolveNotConverged,            ///< the window's solve did not converge (no convergence, failure, non-finite): DEGRADED
+  kAlignedFromPositionFix,       ///< aligned at this input, a position fix (position_fix.h), loosely coupled
 };
 /// The reason's text, e.g. "GNSS outage: IMU-only propagation".
 std::string statusReasonText(StatusReason reason);

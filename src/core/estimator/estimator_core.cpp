@@ -142,11 +142,12 @@ EpochSolution EstimatorCore::alignWithFix(const gnss::SppSolution& fix, Alignmen
   gravity_enu_ = imu::gravityVectorEnu(options_.gravity_m_per_s2 > 0.0
                                            ? options_.gravity_m_per_s2
                                            : imu::defaultGravityMagnitude(frame_->originGeodetic()));
-  const std::string source = kind == AlignmentFixKind::kPositionFix
-                                 ? std::string("position fix, loosely coupled")
-                                 : std::to_string(fix.satellites_used) + " satellites";
+  const bool position_fix = kind == AlignmentFixKind::kPositionFix;
+  const std::string source = position_fix ? std::string("no satellites counted")
+                                          : std::to_string(fix.satellites_used) + " satellites";
   status_.aligned(aligned->heading_unknown,
-                  source + (aligned->heading_unknown ? ", at rest: heading unknown until the vehicle moves" : ""));
+                  source + (aligned->heading_unknown ? ", at rest: heading unknown until the vehicle moves" : ""),
+                  position_fix);
   status_.report(&solution);
   solution.satellites_used = fix.satellites_used;
   fillSolution(*window_.back(), &solution);

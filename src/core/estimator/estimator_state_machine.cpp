@@ -30,6 +30,7 @@ std::string statusReasonText(StatusReason reason) {
     case StatusReason::kNoStateToPropagate: return "no state to propagate";
     case StatusReason::kNoImuForPrediction: return "no IMU data up to the requested time";
     case StatusReason::kSolveNotConverged: return "solve did not converge";
+    case StatusReason::kAlignedFromPositionFix: return "aligned from a position fix (loosely coupled)";
   }
   return "unknown";
 }
@@ -80,11 +81,12 @@ void EstimatorStateMachine::notAligned(StatusReason reason, std::string detail) 
   enter(EstimatorState::kAligning, reason, std::move(detail));
 }
 
-void EstimatorStateMachine::aligned(bool heading_unknown, std::string detail) {
+void EstimatorStateMachine::aligned(bool heading_unknown, std::string detail, bool from_position_fix) {
   heading_unknown_ = heading_unknown;
   divergent_epochs_ = 0;
   outage_start_s_ = -1.0;
-  enter(EstimatorState::kRunning, StatusReason::kAligned, std::move(detail));
+  enter(EstimatorState::kRunning, from_position_fix ? StatusReason::kAlignedFromPositionFix : StatusReason::kAligned,
+        std::move(detail));
 }
 
 void EstimatorStateMachine::tracked(bool gnss_update, double epoch_s, double interval_s) {

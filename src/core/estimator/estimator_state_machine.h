@@ -33,8 +33,8 @@ class EstimatorStateMachine {
   /// ALIGNING / REINITIALIZING: not aligned at this epoch. While REINITIALIZING the reason stays the
   /// re-initialization's and the alignment's reason is added to the text.
   void notAligned(StatusReason reason, std::string detail);
-  /// ALIGNING / REINITIALIZING -> RUNNING.
-  void aligned(bool heading_unknown, std::string detail);
+  /// ALIGNING / REINITIALIZING -> RUNNING (from a single-point fix, or from a position fix).
+  void aligned(bool heading_unknown, std::string detail, bool from_position_fix = false);
   /// RUNNING <-> DEGRADED after an epoch was added: DEGRADED while fewer satellites than needed are used.
   void tracked(bool gnss_update, double epoch_s, double interval_s);
   /// RUNNING -> DEGRADED (or DEGRADED with this reason): the solve did not converge (detail: the solver's

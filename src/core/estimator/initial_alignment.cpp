@@ -27,6 +27,8 @@ namespace {
 // Samples are kept this much longer than the averaging window: the sequencer delivers the IMU up to a lead
 // (or a gap) past the epoch before the epoch itself.
 constexpr double kKeptBeyondAveragingS = 5.0;
+// Tilt sigma of an alignment that cannot separate the vehicle acceleration from gravity: 2 m/s^2 / g [rad].
+constexpr double kUnknownAccelerationTiltStdRad = 0.2;
 }  // namespace
 
 void InitialAlignment::addImuSample(const imu::ImuSample& body_sample) {
@@ -166,7 +168,10 @@ std::optional<AlignmentResult> InitialAlignment::tryAlign(const gnss::SppSolutio
   result.velocity_std_m_per_s.setConstant(velocity_std);
   result.heading_unknown = !moving;
   result.at_rest = imu_at_rest && speed < options_.static_speed_threshold_m_per_s;
-  result.attitude_std_rad << options_.roll_pitch_std_rad, options_.roll_pitch_std_rad,
+  // Without the vehicle acceleration (a position fix while moving) the tilt is off by about a / g.
+  const double tilt_std = position_fix && !imu_at_rest ? std::max(options_.roll_pitch_std_rad, kUnknownAccelerationTiltStdRad)
+                                                       : options_.roll_pitch_std_rad;
+  result.attitude_std_rad << tilt_std, tilt_std,
       moving ? options_.yaw_std_floor_rad + velocity_std / speed : geodesy::kPi;
   return result;
 }

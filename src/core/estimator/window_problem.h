@@ -34,8 +34,6 @@ ClockActivity computeClockActivity(const Window& window, const MarginalizationPr
 struct WindowFactorContext {
   robust::RobustLoss* pseudorange = nullptr;
   robust::RobustLoss* doppler = nullptr;
-  /// The loss of the position-fix factors (position_fix.h); the LC fix factors of raw epochs use `pseudorange`.
-  robust::RobustLoss* position_fix = nullptr;
   imu::OrientationManifold* orientation_manifold = nullptr;
   /// Pseudorange factors whose relative robust weight is below this are left out of the prior.
   double pseudorange_prior_minimum_weight = 0.0;
@@ -52,6 +50,8 @@ struct WindowFactorContext {
   /// keyframe of the window is at a standstill (has a zero-velocity factor), the oldest keyframe's orientation
   /// is on it in the problem, so that the unobservable yaw of the whole window is held.
   ceres::Manifold* heading_gauge = nullptr;
+  /// The loss of the position-fix factors (position_fix.h); the LC fix factors of raw epochs use `pseudorange`.
+  robust::RobustLoss* position_fix = nullptr;
 };
 
 /// Adds every factor of the window (and the prior) to `problem`.
