@@ -107,16 +107,7 @@ DatasetBagSummary writeDatasetBag(const std::string& observation_path, const std
   rosbag::Bag bag;
   bag.open(bag_path, rosbag::bagmode::Write);
   for (const imu::ImuSample& sample : samples) {
-    sensor_msgs::Imu message;
-    message.header.stamp = toRosTime(gnss::GnssTime::fromGpsSeconds(sample.time_s), leap_seconds);
-    message.header.frame_id = options.imu_frame;
-    message.orientation_covariance[0] = -1.0;  // no orientation
-    message.linear_acceleration.x = sample.specific_force_m_per_s2.x();
-    message.linear_acceleration.y = sample.specific_force_m_per_s2.y();
-    message.linear_acceleration.z = sample.specific_force_m_per_s2.z();
-    message.angular_velocity.x = sample.angular_rate_rad_per_s.x();
-    message.angular_velocity.y = sample.angular_rate_rad_per_s.y();
-    message.angular_velocity.z = sample.angular_rate_rad_per_s.z();
+    const sensor_msgs::Imu message = toImuMessage(sample, leap_seconds, options.imu_frame);
     bag.write(options.imu_topic, message.header.stamp, message);
     ++summary.imu_messages;
   }

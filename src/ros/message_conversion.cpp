@@ -354,6 +354,21 @@ rfgo::IonosphereParameters toIonosphereMessage(const gnss::IonosphereCoefficient
   return message;
 }
 
+sensor_msgs::Imu toImuMessage(const imu::ImuSample& sample, const gnss::LeapSecondTable& leap_seconds,
+                              const std::string& frame_id) {
+  sensor_msgs::Imu message;
+  message.header.stamp = toRosTime(gnss::GnssTime::fromGpsSeconds(sample.time_s), leap_seconds);
+  message.header.frame_id = frame_id;
+  message.orientation_covariance[0] = -1.0;  // no orientation
+  message.linear_acceleration.x = sample.specific_force_m_per_s2.x();
+  message.linear_acceleration.y = sample.specific_force_m_per_s2.y();
+  message.linear_acceleration.z = sample.specific_force_m_per_s2.z();
+  message.angular_velocity.x = sample.angular_rate_rad_per_s.x();
+  message.angular_velocity.y = sample.angular_rate_rad_per_s.y();
+  message.angular_velocity.z = sample.angular_rate_rad_per_s.z();
+  return message;
+}
+
 bool toImuSample(const sensor_msgs::Imu& message, const std::string& topic, const gnss::LeapSecondTable& leap_seconds,
                  imu::ImuSample* sample, InputReport* report) {
   const auto& a = message.linear_acceleration;

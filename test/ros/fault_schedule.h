@@ -142,15 +142,7 @@ class Injector {
 
  private:
   sensor_msgs::Imu toMessage(const rfgo::imu::ImuSample& sample) const {
-    sensor_msgs::Imu message;
-    message.header.stamp = rfgo::ros_adapter::toRosTime(rfgo::gnss::GnssTime::fromGpsSeconds(sample.time_s), leap_seconds_);
-    message.linear_acceleration.x = sample.specific_force_m_per_s2.x();
-    message.linear_acceleration.y = sample.specific_force_m_per_s2.y();
-    message.linear_acceleration.z = sample.specific_force_m_per_s2.z();
-    message.angular_velocity.x = sample.angular_rate_rad_per_s.x();
-    message.angular_velocity.y = sample.angular_rate_rad_per_s.y();
-    message.angular_velocity.z = sample.angular_rate_rad_per_s.z();
-    return message;
+    return rfgo::ros_adapter::toImuMessage(sample, leap_seconds_);
   }
 
   std::vector<Fault> faults_;

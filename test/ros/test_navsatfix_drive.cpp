@@ -20,6 +20,7 @@
 #include "rfgo/gnss/spp.h"
 #include "rfgo/imu/imu_csv.h"
 #include "rfgo/ros/message_conversion.h"
+#include "simulated_drive_inputs.h"
 #include "test_support.h"
 
 namespace {
@@ -70,14 +71,9 @@ struct FixErrors {
 };
 
 TEST(NavSatFixDrive, LooselyCoupledBeatsItsFixesBesideTheTightlyCoupledRun) {
-  const test::SimulatedDataset simulated = test::simulate("urban_canyon");
-  ASSERT_TRUE(simulated.ok()) << simulated.describe();
-  const gnss::RinexObservationFile observations = gnss::readRinexObservationFile(simulated.observation_file.string());
-  const gnss::RinexNavigationReadResult navigation = gnss::readRinexNavigation(simulated.navigation_file.string());
-  InputReport report;
-  const std::vector<imu::ImuSample> samples = imu::readImuCsv(simulated.imu_file.string(), &report);
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(simulated.truth_file.string(), &report);
-  test::removeSimulatedDataset(simulated);
+  const test::SimulatedDriveInputs drive = test::loadSimulatedDrive("urban_canyon");
+  const auto& [failure, observations, navigation, samples, truth] = drive;
+  ASSERT_TRUE(failure.empty()) << failure;
   ASSERT_FALSE(samples.empty());
   const gnss::LeapSecondTable leap_seconds;
 
@@ -154,15 +150,7 @@ TEST(NavSatFixDrive, LooselyCoupledBeatsItsFixesBesideTheTightlyCoupledRun) {
            ros_adapter::fromRosTime(spp_messages[next_fix].header.stamp, leap_seconds).gpsSeconds() + 0.05 <= sample.time_s) {
       navsatfix_publisher.publish(spp_messages[next_fix++]);
     }
-    sensor_msgs::Imu message;
-    message.header.stamp = ros_adapter::toRosTime(gnss::GnssTime::fromGpsSeconds(sample.time_s), leap_seconds);
-    message.linear_acceleration.x = sample.specific_force_m_per_s2.x();
-    message.linear_acceleration.y = sample.specific_force_m_per_s2.y();
-    message.linear_acceleration.z = sample.specific_force_m_per_s2.z();
-    message.angular_velocity.x = sample.angular_rate_rad_per_s.x();
-    message.angular_velocity.y = sample.angular_rate_rad_per_s.y();
-    message.angular_velocity.z = sample.angular_rate_rad_per_s.z();
-    imu_publisher.publish(message);
+    imu_publisher.publish(ros_adapter::toImuMessage(sample, leap_seconds));
     if (sample.time_s >= next_pause_s) {
       next_pause_s += 1.0;
       ros::spinOnce();

@@ -23,6 +23,7 @@
 #include "rfgo/gnss/rinex_obs_reader.h"
 #include "rfgo/imu/imu_csv.h"
 #include "rfgo/ros/message_conversion.h"
+#include "simulated_drive_inputs.h"
 #include "test_support.h"
 
 namespace {
@@ -65,14 +66,9 @@ double rfgoNodeCpuSeconds() {
 constexpr double kObserveAfterWallS = 3.0;
 
 TEST(NodeFaults, SurvivesEachFaultWarnsAndRecovers) {
-  const test::SimulatedDataset simulated = test::simulate("open_sky");
-  ASSERT_TRUE(simulated.ok()) << simulated.describe();
-  const gnss::RinexObservationFile observations = gnss::readRinexObservationFile(simulated.observation_file.string());
-  const gnss::RinexNavigationReadResult navigation = gnss::readRinexNavigation(simulated.navigation_file.string());
-  InputReport report;
-  const std::vector<imu::ImuSample> samples = imu::readImuCsv(simulated.imu_file.string(), &report);
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(simulated.truth_file.string(), &report);
-  test::removeSimulatedDataset(simulated);
+  const test::SimulatedDriveInputs drive = test::loadSimulatedDrive("open_sky");
+  const auto& [failure, observations, navigation, samples, truth] = drive;
+  ASSERT_TRUE(failure.empty()) << failure;
   ASSERT_FALSE(samples.empty());
   const double start_s = samples.front().time_s;
   const std::vector<Fault> faults = test_faults::schedule();

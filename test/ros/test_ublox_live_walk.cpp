@@ -205,17 +205,7 @@ TEST(UbloxLiveWalk, FixesThroughThePseudoTerminalEqualTheOfflineReplay) {
       bytes_written += bytes.size();
     } else {
       const imu::ImuSample& sample = samples[next_sample++];
-      sensor_msgs::Imu message;
-      message.header.stamp = toRosTime(gnss::GnssTime::fromGpsSeconds(sample.time_s), leap_seconds);
-      message.header.frame_id = "imu";
-      message.orientation_covariance[0] = -1.0;
-      message.linear_acceleration.x = sample.specific_force_m_per_s2.x();
-      message.linear_acceleration.y = sample.specific_force_m_per_s2.y();
-      message.linear_acceleration.z = sample.specific_force_m_per_s2.z();
-      message.angular_velocity.x = sample.angular_rate_rad_per_s.x();
-      message.angular_velocity.y = sample.angular_rate_rad_per_s.y();
-      message.angular_velocity.z = sample.angular_rate_rad_per_s.z();
-      imu_publisher.publish(message);
+      imu_publisher.publish(toImuMessage(sample, leap_seconds, "imu"));
     }
   }
   // Let the last epochs through (the node releases an epoch without IMU after imu_wait_s).

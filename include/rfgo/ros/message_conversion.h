@@ -42,6 +42,10 @@ rfgo::GlonassEphemeris toGlonassEphemerisMessage(const gnss::GlonassEphemeris& e
 gnss::IonosphereCoefficients toIonosphereCoefficients(const rfgo::IonosphereParameters& message);
 rfgo::IonosphereParameters toIonosphereMessage(const gnss::IonosphereCoefficients& coefficients);
 
+/// ImuSample (GPST time) -> sensor_msgs/Imu stamped in ROS time, without orientation (orientation_covariance[0] = -1).
+sensor_msgs::Imu toImuMessage(const imu::ImuSample& sample, const gnss::LeapSecondTable& leap_seconds,
+                              const std::string& frame_id = "");
+
 /// sensor_msgs/Imu -> ImuSample with GPST time (ROS stamp converted with the leap seconds); false (and
 /// reported) for a zero stamp or non-finite values.
 bool toImuSample(const sensor_msgs::Imu& message, const std::string& topic, const gnss::LeapSecondTable& leap_seconds,
