@@ -55,6 +55,7 @@ enum class StatusReason : std::uint8_t {
   kNoStateToPropagate,           ///< predict() before alignment
   kNoImuForPrediction,           ///< predict() without IMU data up to the requested time
   kSolveNotConverged,            ///< the window's solve did not converge (no convergence, failure, non-finite): DEGRADED
+  kAlignedFromPositionFix,       ///< aligned at this input, a position fix (position_fix.h), loosely coupled
 };
 /// The reason's text, e.g. "GNSS outage: IMU-only propagation".
 std::string statusReasonText(StatusReason reason);
@@ -91,6 +92,8 @@ struct EpochSolution {
   /// The position is the single-point fix of this epoch, not a fused state (while ALIGNING or
   /// REINITIALIZING); orientation and biases are then not estimated.
   bool gnss_only = false;
+  /// From a position fix (position_fix.h, NavSatFix) instead of raw measurements: satellites_used is 0.
+  bool from_position_fix = false;
   EstimatorState state = EstimatorState::kWaitingForEphemeris;
   StatusReason status_reason = StatusReason::kNone;
   std::string state_reason;           ///< statusReasonText(status_reason) and the details

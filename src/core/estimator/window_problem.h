@@ -51,6 +51,8 @@ struct WindowFactorContext {
   /// keyframe of the window is at a standstill (has a zero-velocity factor), the oldest keyframe's orientation
   /// is on it in the problem, so that the unobservable yaw of the whole window is held.
   ceres::Manifold* heading_gauge = nullptr;
+  /// The loss of the position-fix factors (position_fix.h); the LC fix factors of raw epochs use `pseudorange`.
+  robust::RobustLoss* position_fix = nullptr;
 };
 
 /// The GNSS factors of the window by residual group (one per satellite and kind: pseudorange, Doppler, carrier
