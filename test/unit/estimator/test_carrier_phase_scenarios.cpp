@@ -3,40 +3,30 @@
 // without slips, and slips the loss-of-lock bit does not flag, which the Doppler check must catch.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
+#include <vector>
 
 #include "rfgo/app/configuration_loader.h"
 #include "rfgo/app/offline_replay.h"
 #include "rfgo/app/solution_trajectory.h"
 #include "rfgo/eval/error_metrics.h"
 #include "rfgo/eval/trajectory_io.h"
+#include "scenario_variant.h"
 #include "test_support.h"
 
 namespace rfgo::estimator {
 namespace {
 namespace fs = std::filesystem;
 
-// config/sim/urban_canyon.yaml under another name, with the given `gnss.carrier_phase` flow mapping.
-fs::path urbanCanyonWith(const std::string& name, const std::string& carrier_phase) {
-  const fs::path source = fs::path(RFGO_SOURCE_DIR) / "config" / "sim" / "urban_canyon.yaml";
-  std::ifstream input(source);
-  std::stringstream text;
-  std::string line;
-  while (std::getline(input, line)) {
-    if (line == "name: urban_canyon") line = "name: " + name;
-    const std::string noise_key = "  noise_yaml: ";
-    if (line.rfind(noise_key, 0) == 0) line = noise_key + (source.parent_path() / line.substr(noise_key.size())).string();
-    text << line << "\n";
-    if (line == "gnss:") text << "  carrier_phase: " << carrier_phase << "\n";
-  }
-  const fs::path file = test::scratchDirectory("carrier_phase_scenarios") / (name + ".yaml");
-  std::ofstream(file) << text.str();
-  return file;
+// config/sim/urban_canyon.yaml under another name, with the given `gnss.carrier_phase` keys.
+test::SimulatedDataset urbanCanyonWith(const std::string& name, const std::map<std::string, double>& carrier_phase) {
+  return test::simulateVariant("urban_canyon", name, [&carrier_phase](YAML::Node& scenario) {
+    for (const auto& [key, value] : carrier_phase) scenario["gnss"]["carrier_phase"][key] = value;
+  }).first;
 }
 
 struct ScenarioRun {
@@ -65,24 +55,14 @@ ScenarioRun replay(const test::SimulatedDataset& dataset, bool carrier_phase) {
 
 // The unflagged slips of at least `minimum_cycles` in gnss_truth.csv: (receiver tow in ms, satellite).
 std::vector<std::pair<long long, std::string>> unflaggedSlips(const fs::path& gnss_truth, int minimum_cycles) {
-  std::ifstream input(gnss_truth);
-  std::string line;
-  std::map<std::string, std::size_t> column;
   std::vector<std::pair<long long, std::string>> slips;
-  while (std::getline(input, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream row(line);
-    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
-    if (column.empty()) {
-      for (std::size_t i = 0; i < fields.size(); ++i) column[fields[i]] = i;
-      continue;
-    }
-    if (fields.size() <= column.at("slip_cycles") || fields[column.at("slip_cycles")].empty()) continue;
-    const int slip = std::stoi(fields[column.at("slip_cycles")]);
-    const int flags = std::stoi(fields[column.at("loss_of_lock_flags")]);
+  for (const std::map<std::string, std::string>& row : test::readCsvRecords(gnss_truth)) {
+    const auto slip_field = row.find("slip_cycles");
+    if (slip_field == row.end() || slip_field->second.empty()) continue;
+    const int slip = std::stoi(slip_field->second);
+    const int flags = std::stoi(row.at("loss_of_lock_flags"));
     if (std::abs(slip) >= minimum_cycles && (flags & 1) == 0) {
-      slips.emplace_back(std::llround(std::stod(fields[column.at("gps_tow_s")]) * 1000.0), fields[column.at("satellite")]);
+      slips.emplace_back(std::llround(std::stod(row.at("gps_tow_s")) * 1000.0), row.at("satellite"));
     }
   }
   return slips;
@@ -91,13 +71,12 @@ std::vector<std::pair<long long, std::string>> unflaggedSlips(const fs::path& gn
 TEST(CarrierPhaseScenarios, SlipsInTheUrbanCanyonAreDetectedAndCostLittle) {
   // Slip-free: no slip, no half cycle. Slips: one per satellite per 30 s, half of the NLOS entries, a quarter of
   // them without the loss-of-lock bit; half-cycle ambiguities on 30 % of the locks.
-  const test::SimulatedDataset clean = test::simulate(
-      urbanCanyonWith("urban_canyon_no_slips",
-                      "{cycle_slip_rate_per_s: 0, nlos_entry_slip_probability: 0, half_cycle_probability: 0}").string());
-  const test::SimulatedDataset slipping = test::simulate(
-      urbanCanyonWith("urban_canyon_slips",
-                      "{cycle_slip_rate_per_s: 0.0333, nlos_entry_slip_probability: 0.5, unflagged_slip_fraction: 0.25, "
-                      "half_cycle_probability: 0.3}").string());
+  const test::SimulatedDataset clean = urbanCanyonWith(
+      "urban_canyon_no_slips", {{"cycle_slip_rate_per_s", 0.0}, {"nlos_entry_slip_probability", 0.0},
+                                {"half_cycle_probability", 0.0}});
+  const test::SimulatedDataset slipping = urbanCanyonWith(
+      "urban_canyon_slips", {{"cycle_slip_rate_per_s", 0.0333}, {"nlos_entry_slip_probability", 0.5},
+                             {"unflagged_slip_fraction", 0.25}, {"half_cycle_probability", 0.3}});
   ASSERT_TRUE(clean.ok()) << clean.describe();
   ASSERT_TRUE(slipping.ok()) << slipping.describe();
   const ScenarioRun without = replay(slipping, false);

@@ -28,6 +28,7 @@
 #include "rfgo/gnss/rinex_obs_reader.h"
 #include "rfgo/gnss/spp.h"
 #include "rfgo/imu/imu_csv.h"
+#include "scenario_variant.h"
 #include "test_support.h"
 
 namespace rfgo::sim {
@@ -36,7 +37,8 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kDeg = geodesy::kPi / 180.0;
 
-fs::path scenarioFile(const std::string& name) { return fs::path(RFGO_SOURCE_DIR) / "config" / "sim" / (name + ".yaml"); }
+using test::scenarioFile;
+using test::simulateVariant;
 
 /// A named scenario simulated (once per process: test::simulate); a test failure when rfgo_sim fails.
 test::SimulatedDataset simulated(const std::string& name) {
@@ -45,44 +47,14 @@ test::SimulatedDataset simulated(const std::string& name) {
   return dataset;
 }
 
-/// Simulates a modified copy of a named scenario (name `variant`); returns the dataset and the YAML.
-std::pair<test::SimulatedDataset, YAML::Node> simulateVariant(const std::string& base, const std::string& variant,
-                                                              const std::function<void(YAML::Node&)>& modify) {
-  const fs::path directory = test::scratchDirectory(variant);
-  YAML::Node scenario = YAML::LoadFile(scenarioFile(base).string());
-  scenario["name"] = variant;
-  scenario["imu"]["noise_yaml"] = (fs::path(RFGO_SOURCE_DIR) / "config" / "sim" / "imu_noise_mems.yaml").string();
-  modify(scenario);
-  {
-    std::ofstream file(directory / (variant + ".yaml"));
-    file << scenario;
-  }
-  test::SimulatedDataset dataset = test::simulate((directory / (variant + ".yaml")).string());
-  EXPECT_TRUE(dataset.ok()) << dataset.describe();
-  return {dataset, scenario};
-}
-
 /// gnss_truth.csv rows keyed by (receiver tow in ms, satellite).
 struct TruthRow {
   std::string path;
   double pseudorange_m, doppler_hz, cn0_dbhz, geometric_range_m, receiver_clock_m, nlos_delay_m, elevation_deg;
 };
 std::map<std::pair<long long, std::string>, TruthRow> readGnssTruth(const fs::path& path) {
-  std::ifstream file(path);
-  std::string line;
-  std::vector<std::string> header;
   std::map<std::pair<long long, std::string>, TruthRow> rows;
-  while (std::getline(file, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream stream(line);
-    for (std::string field; std::getline(stream, field, ',');) fields.push_back(field);
-    if (header.empty()) {
-      header = fields;
-      continue;
-    }
-    std::map<std::string, std::string> value;
-    for (std::size_t i = 0; i < fields.size(); ++i) value[header[i]] = fields[i];
+  for (std::map<std::string, std::string>& value : test::readCsvRecords(path)) {
     TruthRow row{value["path"], std::stod(value["pseudorange_m"]), std::stod(value["doppler_hz"]), std::stod(value["cn0_dbhz"]),
                  std::stod(value["geometric_range_m"]), std::stod(value["receiver_clock_m"]), std::stod(value["nlos_delay_m"]),
                  std::stod(value["elevation_deg"])};
