@@ -61,8 +61,8 @@ void EstimatorCore::attachCarrierPhaseLinks(const Keyframe& previous, Keyframe* 
 void EstimatorCore::reportNewestCarrierPhases(EpochSolution* solution) const {
   if (window_.size() < 2) return;
   const Keyframe& newest = *window_.back();
-  KeyframeBlocks previous = window_[window_.size() - 2]->blocks;
-  KeyframeBlocks current = newest.blocks;
+  const KeyframeBlocks& previous = window_[window_.size() - 2]->blocks;
+  const KeyframeBlocks& current = newest.blocks;
   for (const CarrierPhaseLink& link : newest.carrier_phase_links) {
     SatelliteResidualReport& report = solution->residuals.at(link.report_index);
     report.carrier_phase_residual_m = link.factor->residualMetres(

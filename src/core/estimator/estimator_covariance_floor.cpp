@@ -27,6 +27,7 @@ struct SatelliteTrack {
   double weighted_residual_m = 0.0, weight = 0.0;  ///< sum of w r, sum of w over the window
   double weighted_variance_m2 = 0.0;               ///< sum of w sigma^2
   int epochs = 0;
+  double newest_weight = 0.0;                      ///< w at the newest keyframe
 };
 
 }  // namespace
@@ -45,6 +46,7 @@ void EstimatorCore::applySatelliteBiasFloor() {
       track.weight += weight;
       track.weighted_variance_m2 += weight * signal.measurement.pseudorange_sigma_m * signal.measurement.pseudorange_sigma_m;
       ++track.epochs;
+      if (keyframe == window_.back()) track.newest_weight = weight;
     }
   }
   const Keyframe& newest = *window_.back();
@@ -67,8 +69,7 @@ void EstimatorCore::applySatelliteBiasFloor() {
     const SatelliteTrack& track = tracks.at(signal.measurement.satellite);
     const double mean_residual_m = track.weight > 0.0 ? track.weighted_residual_m / track.weight : 0.0;
     const double noise_in_mean_m2 = track.weight > 0.0 ? track.weighted_variance_m2 / track.weight / track.epochs : 0.0;
-    const double whitened = pseudorangeResidualMetres(newest, signal) / signal.measurement.pseudorange_sigma_m;
-    const double weight = robust::relativeWeight(pseudorange_loss_, whitened * whitened);
+    const double weight = track.newest_weight;
     weights(i) = weight / (signal.measurement.pseudorange_sigma_m * signal.measurement.pseudorange_sigma_m);
     persistent_sum += weight * (mean_residual_m * mean_residual_m - noise_in_mean_m2);
     weight_sum += weight;

@@ -62,7 +62,10 @@ void EstimatorCore::solvePass(const ceres::Solver::Options& solver_options, bool
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
-  buildProblem(window_, prior_.get(), activity, context, &problem);
+  const bool clustered_covariance = last_pass && options_.covariance.enabled &&
+                                    options_.covariance.uncertainty == CovarianceOptions::Uncertainty::kClusteredSandwich;
+  ResidualClusters clusters;
+  buildProblem(window_, prior_.get(), activity, context, &problem, clustered_covariance ? &clusters : nullptr);
   ceres::Solve(solver_options, &problem, summary);
   if (!last_pass) return;
   // The covariance at the solution, from the same problem (before any re-propagation moves the factors).
@@ -70,11 +73,9 @@ void EstimatorCore::solvePass(const ceres::Solver::Options& solver_options, bool
   if (!options_.covariance.enabled) return;
   const auto covariance_started = std::chrono::steady_clock::now();
   releaseHeadingGauge(window_, context, &problem);
-  const bool clustered = options_.covariance.uncertainty == CovarianceOptions::Uncertainty::kClusteredSandwich;
-  const ResidualClusters clusters = clustered ? gnssResidualClusters(window_, activity, context) : ResidualClusters{};
   newest_covariance_valid_ = newestKeyframeCovariance(&problem, parameterBlocksInWindowOrder(window_, problem),
                                                       &window_.back()->blocks, options_.covariance, &newest_covariance_,
-                                                      clustered ? &clusters : nullptr);
+                                                      clustered_covariance ? &clusters : nullptr);
   if (newest_covariance_valid_ && options_.covariance.satellite_bias_floor) applySatelliteBiasFloor();
   solution->covariance_time_s = secondsSince(covariance_started);
 }

@@ -164,8 +164,11 @@ std::vector<WindowFactor> linkFactors(Keyframe& current, Keyframe& previous, con
   return factors;
 }
 
-void addToProblem(const std::vector<WindowFactor>& factors, ceres::Problem* problem) {
-  for (const WindowFactor& factor : factors) problem->AddResidualBlock(factor.cost, factor.loss, factor.blocks);
+void addToProblem(const std::vector<WindowFactor>& factors, ceres::Problem* problem, ResidualClusters* clusters) {
+  for (const WindowFactor& factor : factors) {
+    problem->AddResidualBlock(factor.cost, factor.loss, factor.blocks);
+    if (clusters && factor.cluster >= 0) (*clusters)[factor.cost] = factor.cluster;
+  }
 }
 
 void addToMarginalization(const std::vector<WindowFactor>& factors, MarginalizationInput* input) {
@@ -204,7 +207,7 @@ ClockActivity computeClockActivity(const Window& window, const MarginalizationPr
 }
 
 void buildProblem(const Window& window, MarginalizationPrior* prior, const ClockActivity& activity,
-                  const WindowFactorContext& context, ceres::Problem* problem) {
+                  const WindowFactorContext& context, ceres::Problem* problem, ResidualClusters* clusters) {
   const bool hold_heading = holdsHeading(window, context);
   for (std::size_t k = 0; k < window.size(); ++k) {
     for (const StateBlock& block : stateBlocks(window[k]->blocks)) {
@@ -219,8 +222,8 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
     problem->AddResidualBlock(prior, nullptr, blocks);
   }
   for (std::size_t k = 0; k < window.size(); ++k) {
-    addToProblem(ownFactors(*window[k], context), problem);
-    if (k > 0) addToProblem(linkFactors(*window[k], *window[k - 1], activity, k, context), problem);
+    addToProblem(ownFactors(*window[k], context), problem, clusters);
+    if (k > 0) addToProblem(linkFactors(*window[k], *window[k - 1], activity, k, context), problem, clusters);
   }
   if (context.time_offset_s) {
     if (context.time_offset_prior) problem->AddResidualBlock(context.time_offset_prior, nullptr, context.time_offset_s);
@@ -229,21 +232,6 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
       problem->SetParameterUpperBound(context.time_offset_s, 0, context.time_offset_bound_s);
     }
   }
-}
-
-ResidualClusters gnssResidualClusters(const Window& window, const ClockActivity& activity,
-                                      const WindowFactorContext& context) {
-  ResidualClusters clusters;
-  auto add = [&clusters](const std::vector<WindowFactor>& factors) {
-    for (const WindowFactor& factor : factors) {
-      if (factor.cluster >= 0) clusters[factor.cost] = factor.cluster;
-    }
-  };
-  for (std::size_t k = 0; k < window.size(); ++k) {
-    add(ownFactors(*window[k], context));
-    if (k > 0) add(linkFactors(*window[k], *window[k - 1], activity, k, context));
-  }
-  return clusters;
 }
 
 void releaseHeadingGauge(const Window& window, const WindowFactorContext& context, ceres::Problem* problem) {

@@ -55,14 +55,11 @@ struct WindowFactorContext {
   robust::RobustLoss* position_fix = nullptr;
 };
 
-/// The GNSS factors of the window by residual group (one per satellite and kind: pseudorange, Doppler, carrier
-/// phase), for the cluster-robust covariance (window_covariance.h).
-ResidualClusters gnssResidualClusters(const Window& window, const ClockActivity& activity,
-                                      const WindowFactorContext& context);
-
-/// Adds every factor of the window (and the prior) to `problem`.
+/// Adds every factor of the window (and the prior) to `problem`; with `clusters`, also the GNSS factors by
+/// residual group (one per satellite and kind: pseudorange, Doppler, carrier phase), for the cluster-robust
+/// covariance (window_covariance.h).
 void buildProblem(const Window& window, MarginalizationPrior* prior, const ClockActivity& activity,
-                  const WindowFactorContext& context, ceres::Problem* problem);
+                  const WindowFactorContext& context, ceres::Problem* problem, ResidualClusters* clusters = nullptr);
 
 /// Puts the oldest keyframe's orientation back on the full orientation manifold if buildProblem held its heading:
 /// the covariance is computed without the gauge (the yaw stays as uncertain as its prior says).
