@@ -1,0 +1,44 @@
+#pragma once
+/// @file time_offset_acquisition.h
+/// The search of the IMU-GNSS time offset over a range (estimator_options.h: TimeOffsetAcquisitionOptions).
+/// For a correction d of the offset in use (GNSS time = IMU time + d), every GNSS interval [t0, t1]
+/// (calibration_record.h) is compared with the IMU means over [t0 - d, t1 - d]:
+///   course rate of the GNSS velocities  vs  the mean angular rate about the sensor's vertical (gravity),
+///   |horizontal GNSS acceleration|      vs  |the mean specific force off the vertical|,
+/// both independent of the IMU mounting. The cost J(d) is the sum of the squared residuals over their
+/// variances (velocity sigmas and the floors); the minimum on the grid is refined by a parabola, whose
+/// curvature gives the sigma: sigma^2 = 2 / J'' times the reduced chi-square (at least 1) and the overlap
+/// of the intervals (interval_s over the spacing of their starts).
+
+#include <string>
+
+#include "rfgo/estimator/calibration_record.h"
+#include "rfgo/estimator/estimator_options.h"
+
+namespace rfgo::estimator {
+
+/// What one search concluded.
+enum class TimeOffsetSearchVerdict {
+  kFound,       ///< a unique, sharp minimum: correction_s and std_s hold
+  kUncertain,   ///< a unique minimum, but its sigma is above acquisition_std_s (more motion needed)
+  kNoMotion,    ///< fewer than minimum_moving_intervals intervals above the speed threshold
+  kFlat,        ///< the best correction explains less than minimum_explained_fraction of the signal
+  kAmbiguous,   ///< another local minimum costs nearly as little
+};
+const char* timeOffsetSearchVerdictName(TimeOffsetSearchVerdict verdict);
+
+struct TimeOffsetSearchResult {
+  TimeOffsetSearchVerdict verdict = TimeOffsetSearchVerdict::kNoMotion;
+  double correction_s = 0.0;        ///< best correction of the offset in use [s]
+  double std_s = 0.0;               ///< its 1-sigma [s]
+  double explained_fraction = 0.0;  ///< 1 - J(best) / J(no IMU signal)
+  /// (J(best other local minimum) - J(best)) / the chi-square scale, as sigma; infinity without one
+  double ambiguity_sigmas = 0.0;
+  int moving_intervals = 0;
+  int residuals = 0;                ///< terms of J
+};
+
+/// Searches the correction over +-options.search_range_s.
+TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const TimeOffsetAcquisitionOptions& options);
+
+}  // namespace rfgo::estimator

@@ -1,0 +1,137 @@
+#include "rfgo/estimator/time_offset_acquisition.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace rfgo::estimator {
+
+const char* timeOffsetSearchVerdictName(TimeOffsetSearchVerdict verdict) {
+  switch (verdict) {
+    case TimeOffsetSearchVerdict::kFound: return "found";
+    case TimeOffsetSearchVerdict::kUncertain: return "not yet sharp";
+    case TimeOffsetSearchVerdict::kNoMotion: return "no motion";
+    case TimeOffsetSearchVerdict::kFlat: return "flat correlation";
+    case TimeOffsetSearchVerdict::kAmbiguous: return "ambiguous correlation";
+  }
+  return "?";
+}
+
+namespace {
+
+/// One GNSS interval as the search compares it.
+struct IntervalTerm {
+  GnssMotionInterval interval;
+  Eigen::Vector3d sensor_up;
+  bool moving = false;
+  double course_rate_rad_per_s = 0.0, course_rate_std = 0.0;
+  double acceleration_m_per_s2 = 0.0, acceleration_std = 0.0;
+};
+
+std::vector<IntervalTerm> intervalTerms(const CalibrationRecord& record, const TimeOffsetAcquisitionOptions& options) {
+  std::vector<IntervalTerm> terms;
+  for (const GnssMotionInterval& interval : record.intervals(options.interval_s)) {
+    IntervalTerm term;
+    term.interval = interval;
+    if (!record.sensorUp(0.5 * (interval.start_s + interval.end_s), options.gravity_half_window_s, &term.sensor_up)) continue;
+    const double velocity_difference_std = std::sqrt(2.0) * interval.velocity_std_m_per_s / interval.duration_s();
+    term.acceleration_m_per_s2 = interval.horizontalAcceleration().norm();
+    term.acceleration_std = std::hypot(velocity_difference_std, options.acceleration_std_floor_m_per_s2);
+    const double speed = interval.minimumHorizontalSpeed();
+    term.moving = speed > options.minimum_speed_m_per_s;
+    if (term.moving) {
+      term.course_rate_rad_per_s = interval.courseRate();
+      term.course_rate_std = std::hypot(velocity_difference_std / speed, options.course_rate_std_floor_rad_per_s);
+    }
+    terms.push_back(term);
+  }
+  return terms;
+}
+
+/// J(correction) and the number of its terms; `signal_only`: the cost of a zero IMU signal.
+double cost(const CalibrationRecord& record, const std::vector<IntervalTerm>& terms, double correction_s,
+            bool signal_only, int* count) {
+  double total = 0.0;
+  *count = 0;
+  for (const IntervalTerm& term : terms) {
+    Eigen::Vector3d rate = Eigen::Vector3d::Zero(), force = Eigen::Vector3d::Zero();
+    if (!signal_only &&
+        !record.imuMeans(term.interval.start_s - correction_s, term.interval.end_s - correction_s, &rate, &force)) {
+      continue;
+    }
+    const double horizontal_force = signal_only ? 0.0 : (force - force.dot(term.sensor_up) * term.sensor_up).norm();
+    const double acceleration_residual = (term.acceleration_m_per_s2 - horizontal_force) / term.acceleration_std;
+    total += acceleration_residual * acceleration_residual;
+    ++*count;
+    if (!term.moving) continue;
+    const double yaw_rate = signal_only ? 0.0 : rate.dot(term.sensor_up);
+    const double course_residual = (term.course_rate_rad_per_s - yaw_rate) / term.course_rate_std;
+    total += course_residual * course_residual;
+    ++*count;
+  }
+  return total;
+}
+
+/// The best other local minimum of `costs` further than `separation` grid points from `best`.
+double bestOtherMinimum(const std::vector<double>& costs, std::size_t best, std::size_t separation) {
+  double other = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i + 1 < costs.size(); ++i) {
+    const std::size_t distance = i > best ? i - best : best - i;
+    if (distance <= separation) continue;
+    if (costs[i] <= costs[i - 1] && costs[i] <= costs[i + 1]) other = std::min(other, costs[i]);
+  }
+  return other;
+}
+
+}  // namespace
+
+TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const TimeOffsetAcquisitionOptions& options) {
+  TimeOffsetSearchResult result;
+  const std::vector<IntervalTerm> terms = intervalTerms(record, options);
+  result.moving_intervals = static_cast<int>(std::count_if(terms.begin(), terms.end(), [](const IntervalTerm& t) { return t.moving; }));
+  if (result.moving_intervals < options.minimum_moving_intervals) return result;
+  const int steps = static_cast<int>(std::round(options.search_range_s / options.search_step_s));
+  std::vector<double> costs;
+  std::vector<int> counts;
+  for (int k = -steps; k <= steps; ++k) {
+    int count = 0;
+    costs.push_back(cost(record, terms, k * options.search_step_s, false, &count));
+    counts.push_back(count);
+  }
+  // Candidates with fewer terms (the IMU does not cover every interval) are compared on their mean cost.
+  const int full = *std::max_element(counts.begin(), counts.end());
+  for (std::size_t i = 0; i < costs.size(); ++i) costs[i] = counts[i] > 0 ? costs[i] * full / counts[i] : 1e300;
+  const std::size_t best = std::min_element(costs.begin(), costs.end()) - costs.begin();
+  const std::size_t edge = std::clamp<std::size_t>(best, 1, costs.size() - 2);
+  const double left = costs[edge - 1], centre = costs[edge], right = costs[edge + 1];
+  const double curvature = (left - 2.0 * centre + right) / (options.search_step_s * options.search_step_s);
+  const double shift_steps = curvature > 0.0 ? 0.5 * (left - right) / (left - 2.0 * centre + right) : 0.0;
+  result.correction_s = (static_cast<double>(edge) - steps + std::clamp(shift_steps, -1.0, 1.0)) * options.search_step_s;
+  const double second_difference = left - 2.0 * centre + right;
+  const double minimum_cost = second_difference > 0.0 ? centre - (left - right) * (left - right) / (8.0 * second_difference) : centre;
+  result.residuals = full;
+  int signal_count = 0;
+  const double signal_cost = cost(record, terms, 0.0, true, &signal_count);
+  result.explained_fraction = signal_cost > 0.0 ? 1.0 - std::max(minimum_cost, 0.0) / signal_cost : 0.0;
+  const auto separation = static_cast<std::size_t>(std::ceil(options.ambiguity_separation_s / options.search_step_s));
+  const double reduced_chi_square = std::max(1.0, minimum_cost / std::max(1, full - 1));
+  const double spacing = (terms.back().interval.start_s - terms.front().interval.start_s) / std::max<std::size_t>(1, terms.size() - 1);
+  const double overlap = std::max(1.0, options.interval_s / std::max(spacing, 1e-3));
+  const double other = bestOtherMinimum(costs, best, separation);
+  result.ambiguity_sigmas = std::isfinite(other) ? std::sqrt(std::max(0.0, other - minimum_cost) / (reduced_chi_square * overlap))
+                                                 : std::numeric_limits<double>::infinity();
+  result.std_s = curvature > 0.0 ? std::sqrt(2.0 / curvature * reduced_chi_square * overlap) : 1e300;
+  if (result.explained_fraction < options.minimum_explained_fraction) {
+    result.verdict = TimeOffsetSearchVerdict::kFlat;
+  } else if (result.ambiguity_sigmas < options.ambiguity_sigmas) {
+    result.verdict = TimeOffsetSearchVerdict::kAmbiguous;
+  } else if (best == 0 || best + 1 == costs.size() || result.std_s > options.acquisition_std_s) {
+    result.verdict = TimeOffsetSearchVerdict::kUncertain;
+  } else {
+    result.verdict = TimeOffsetSearchVerdict::kFound;
+  }
+  return result;
+}
+
+}  // namespace rfgo::estimator
