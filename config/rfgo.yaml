@@ -158,6 +158,35 @@ imu:
     prior_std_s: 0.5                        # 1-sigma prior of the correction around 0 [s]; > 0
     maximum_abs_s: 1                        # the correction is bounded to +-this [s]; > 0
     random_walk_std_s_per_sqrt_s: 0.002     # random walk of the correction in the marginalization prior, variance this^2 per second of marginalized window (0: the prior keeps all its information) [s/sqrt(s)]; >= 0
+  # IMU-GNSS time offset searched at start-up
+  time_offset_acquisition:
+    enabled: true                           # search the IMU-GNSS offset at start-up (IMU rates against GNSS course and acceleration)
+    search_range_s: 1                       # corrections of imu.time_offset_s searched: +-this [s]; > 0
+    search_step_s: 0.01                     # grid step of the search [s]; > 0
+    interval_s: 1                           # GNSS velocities at least this far apart form one interval [s]; > 0
+    minimum_speed_m_per_s: 0.5              # course rates only above this horizontal speed [m/s]; > 0
+    gravity_half_window_s: 5                # the sensor vertical: mean specific force over +-this [s]; > 0
+    course_rate_std_floor_rad_per_s: 0.02   # floor on one interval's course-rate sigma [rad/s]; > 0
+    acceleration_std_floor_m_per_s2: 0.05   # floor on one interval's acceleration sigma [m/s^2]; > 0
+    evaluation_period_s: 5                  # the search runs every this much GNSS time [s]; > 0
+    maximum_duration_s: 300                 # no decision after this: the configured offset is kept [s]; > 0
+    acquisition_std_s: 0.05                 # a correction is applied once its 1-sigma is below this [s]; > 0
+    maximum_std_s: 0.01                     # ... and final once its 1-sigma is below this [s]; > 0
+    minimum_explained_fraction: 0.5         # fraction of the GNSS signal the best correction must explain (else: flat, configured offset kept); [0, 1]
+    ambiguity_sigmas: 3                     # every other local minimum must cost this many sigma more than the best (else: ambiguous); >= 0
+    ambiguity_separation_s: 0.1             # ... among the minima further than this from it [s]; > 0
+    minimum_moving_intervals: 10            # fewer moving intervals: no motion; >= 1
+    significance_sigmas: 3                  # a correction within this many sigma of 0 confirms the configured offset; >= 0
+  # imu_to_body_rpy_deg checked from the data
+  mounting:
+    enabled: true                           # check imu_to_body_rpy_deg from the data (gravity and the GNSS acceleration) and report it
+    estimate: false                         # apply the rotation found (restart the estimator with it); false: report only
+    difference_threshold_deg: 2             # a larger difference is a wrong mounting [deg]; > 0
+    maximum_unaccelerated_m_per_s2: 0.2     # intervals below this GNSS acceleration give the vertical [m/s^2]; > 0
+    minimum_accelerated_m_per_s2: 0.5       # intervals above this GNSS acceleration give the forward axis [m/s^2]; > 0
+    minimum_unaccelerated_intervals: 10     # needed for the vertical; >= 1
+    minimum_accelerated_intervals: 10       # needed for the forward axis; >= 1
+    minimum_coherence: 0.7                  # agreement of the intervals on the forward axis needed; [0, 1]
 # u-blox UBX decoder (--ubx inputs of rfgo_spp, rfgo_replay; rfgo_ubx2rinex)
 ubx:
   max_payload_bytes: 8192                   # longest UBX payload accepted; longer lengths count as bad lengths (RAWX with 255 signals: 8176) [bytes]; [8, 65535]

@@ -35,7 +35,12 @@
 ///   within PositionFixOptions::raw_epoch_precedence_s of the fix's, whichever of the two came first (an
 ///   arriving epoch takes such fixes out of the queue). With position_fix.enabled false every fix is ignored.
 /// - End of input (flush()): everything pending is released in order, without waiting.
-/// - reset(): back to the state after construction, keeping the navigation data.
+/// - Start-up calibration (startup_calibration.h): the IMU and the epochs are recorded from the start; when the
+///   time-offset acquisition or the mounting check asks for a change, the estimator is rebuilt with it (offset,
+///   rotation), the IMU samples not yet forwarded are re-stamped, and the last calibration_history_s of
+///   forwarded IMU are forwarded again, re-stamped, to the new estimator, which aligns at the next epoch.
+///   Every output carries the calibration's state (EpochSolution::time_offset_acquisition, imu_mounting).
+/// - reset(): back to the state after construction, keeping the navigation data (and the calibration).
 
 #include <cstddef>
 #include <deque>
@@ -49,6 +54,7 @@
 #include "rfgo/estimator/estimator_options.h"
 #include "rfgo/estimator/position_fix.h"
 #include "rfgo/estimator/sliding_window_estimator.h"
+#include "rfgo/estimator/startup_calibration.h"
 #include "rfgo/gnss/ephemeris.h"
 #include "rfgo/gnss/observation.h"
 #include "rfgo/imu/imu_sample.h"
@@ -125,6 +131,9 @@ class EpochSequencer {
   double newestForwardedImuTime() const { return newest_forwarded_imu_s_; }
   /// The newest IMU time received (GNSS time, after the offset) [s]; -1e300 before any.
   double newestImuTime() const { return held_imu_.empty() ? newest_forwarded_imu_s_ : held_imu_.back().time_s; }
+  /// The IMU-GNSS offset applied to the stamps now (the configured one, or the start-up acquisition's) [s].
+  double imuTimeOffset() const { return imu_time_offset_s_; }
+  const StartupCalibration& calibration() const { return calibration_; }
   /// The nominal epoch interval in use [s]; <= 0 while not yet known.
   double nominalInterval() const;
 
@@ -146,6 +155,10 @@ class EpochSequencer {
 
   ImuVerdict addInOrder(const imu::ImuSample& shifted);
   void rebuildEstimator();
+  /// Restarts the estimator with the calibration's change (epoch_sequencer_calibration.cpp).
+  void applyCalibration(const CalibrationChange& change);
+  /// Keeps a forwarded sample for applyCalibration() while the calibration records.
+  void keepForwarded(const imu::ImuSample& shifted);
 
   EstimatorOptions estimator_options_;
   EpochSequencerOptions options_;
@@ -174,6 +187,8 @@ class EpochSequencer {
   bool have_raw_epoch_ = false;
   gnss::GnssTime newest_raw_epoch_time_;  ///< the newest raw epoch that arrived (GNSS time)
   std::size_t ignored_position_fixes_ = 0, processed_position_fixes_ = 0;
+  StartupCalibration calibration_;
+  std::deque<imu::ImuSample> forwarded_history_;  ///< the last forwarded samples while the calibration records
   std::size_t misstamped_epochs_ = 0, rejected_imu_jump_samples_ = 0, imu_jumps_forward_ = 0, imu_jumps_backward_ = 0;
 };
 

@@ -28,6 +28,17 @@ enum class EstimatorState : std::uint8_t {
 };
 std::string estimatorStateName(EstimatorState state);
 
+/// The start-up acquisition of the IMU-GNSS time offset (startup_calibration.h; values match
+/// FusionStatus.msg TIME_OFFSET_*).
+enum class TimeOffsetAcquisitionState : std::uint8_t {
+  kOff = 0,             ///< time_offset_acquisition.enabled false: the configured offset
+  kSearching = 1,       ///< recording; the configured offset in use meanwhile
+  kApplied = 2,         ///< found and applied (the estimator restarted with it)
+  kConfirmed = 3,       ///< found within significance_sigmas of the configured offset: nothing changed
+  kKeptConfigured = 4,  ///< no decision (no motion, flat or ambiguous correlation): the configured offset kept
+};
+std::string timeOffsetAcquisitionStateName(TimeOffsetAcquisitionState state);
+
 /// Why the estimator is in its state: one value per transition or waiting condition of the state machine
 /// (estimator_state_machine.h). EpochSolution::state_reason is its text plus the details.
 enum class StatusReason : std::uint8_t {
@@ -124,6 +135,12 @@ struct EpochSolution {
   /// The IMU-GNSS time offset in use (s): the configured imu.time_offset_s, or its online estimate.
   double imu_time_offset_s = 0.0;
   bool imu_time_offset_estimated = false;  ///< imu_time_offset_s is an online estimate
+  /// 1-sigma of the start-up acquisition's offset [s] (NaN when it found none); the acquisition's state and
+  /// what it found or why it kept the configured offset; the mounting check's finding (empty when off).
+  double imu_time_offset_std_s = std::numeric_limits<double>::quiet_NaN();
+  TimeOffsetAcquisitionState time_offset_acquisition_state = TimeOffsetAcquisitionState::kOff;
+  std::string time_offset_acquisition;
+  std::string imu_mounting;
 
   // The solve.
   double solve_time_s = 0.0;          ///< wall time of the window's Ceres solve(s), the covariance excluded [s]

@@ -104,6 +104,67 @@ struct TimeOffsetEstimationOptions {
   double random_walk_std_s_per_sqrt_s = 0.002;
 };
 
+/// Start-up acquisition of the IMU-GNSS time offset (time_offset_acquisition.h, run by the epoch sequencer
+/// through startup_calibration.h): the IMU's rate about its vertical and its horizontal specific force, averaged
+/// over intervals between GNSS epochs, against the course rate and the acceleration of the GNSS single-point
+/// velocities over the same intervals, for every correction of imu.time_offset_s on a grid. When the best
+/// correction is significant, the sequencer restarts the estimator with it (the window then refines it with
+/// time_offset_estimation).
+struct TimeOffsetAcquisitionOptions {
+  bool enabled = true;              ///< search the offset at start-up
+  double search_range_s = 1.0;      ///< corrections of imu.time_offset_s searched: +-this [s]
+  double search_step_s = 0.01;      ///< grid step; the minimum is refined by a parabola through 3 points [s]
+  double interval_s = 1.0;          ///< GNSS velocities at least this far apart form one interval [s]
+  /// Course rates only from intervals where the horizontal GNSS speed is above this at both ends [m/s].
+  double minimum_speed_m_per_s = 0.5;
+  /// The sensor's vertical at an interval: the mean specific force over +-this around it [s].
+  double gravity_half_window_s = 5.0;
+  /// Floors on the 1-sigma of one interval's course rate and acceleration, for what the velocity sigmas do not
+  /// cover: a body that turns and sways against its course, lever-arm motion, IMU noise.
+  double course_rate_std_floor_rad_per_s = 0.02;
+  double acceleration_std_floor_m_per_s2 = 0.05;
+  double evaluation_period_s = 5.0;  ///< the search runs every this much GNSS time while acquiring [s]
+  /// Without a decision this long after the first GNSS velocity, the configured offset is kept [s].
+  double maximum_duration_s = 300.0;
+  /// The first correction is applied once its 1-sigma is below acquisition_std_s; the search goes on and
+  /// applies a better one (differing by more than significance_sigmas of its sigma) until the sigma is below
+  /// maximum_std_s (then it is final) or maximum_duration_s.
+  double acquisition_std_s = 0.05;   ///< [s]
+  double maximum_std_s = 0.01;       ///< [s]
+  /// The best correction must explain this fraction of the GNSS signal (1 - cost / cost of a zero IMU
+  /// signal); below it the correlation is flat: the configured offset is kept.
+  double minimum_explained_fraction = 0.5;
+  /// Every other local minimum of the cost (more than ambiguity_separation_s away) must cost more than the best
+  /// by this many sigma (cost difference over the scaled chi-square: this^2), else the search is ambiguous
+  /// (periodic motion, e.g. walking steps).
+  double ambiguity_sigmas = 3.0;
+  double ambiguity_separation_s = 0.1;  ///< [s]
+  int minimum_moving_intervals = 10;    ///< fewer intervals above minimum_speed_m_per_s: no motion
+  /// A correction within this many sigma of 0 confirms the configured offset (nothing is changed).
+  double significance_sigmas = 3.0;
+};
+
+/// Detection of a wrong imu.imu_to_body_rpy_deg (mounting_detection.h): the sensor's vertical from the mean
+/// specific force while unaccelerated (GNSS), and its forward axis from the IMU's horizontal specific force
+/// against the GNSS acceleration along and across the course. Runs with the time-offset acquisition's
+/// intervals, after the offset is decided.
+struct MountingDetectionOptions {
+  bool enabled = true;     ///< detect and report the rotation found (the replay summary, the node diagnostics)
+  /// Apply the rotation found (restart the estimator with it) when it differs from the configured one by more
+  /// than difference_threshold_deg. Default false: report only, with the config line to use.
+  bool estimate = false;
+  double difference_threshold_deg = 2.0;  ///< a larger difference is reported as a wrong mounting [deg]
+  /// Intervals with a GNSS horizontal acceleration below this are unaccelerated (vertical from gravity) [m/s^2].
+  double maximum_unaccelerated_m_per_s2 = 0.2;
+  /// Intervals with a GNSS horizontal acceleration above this give the forward axis [m/s^2].
+  double minimum_accelerated_m_per_s2 = 0.5;
+  int minimum_unaccelerated_intervals = 10;  ///< needed for the vertical
+  int minimum_accelerated_intervals = 10;    ///< needed for the forward axis
+  /// |sum of the weighted unit phasors| / their count of the forward-axis angle: below this the intervals
+  /// disagree and the axis is not decided.
+  double minimum_coherence = 0.7;
+};
+
 /// Online adaptation of the Barron shape α from the current whitened residuals.
 struct AdaptiveShapeOptions {
   bool enabled = false;        ///< "barron adaptive": re-estimate α after each solve
@@ -252,6 +313,8 @@ struct EstimatorOptions {
   /// Added to every GNSS epoch time tag before it is used [s]: GPST of an epoch = its stamp + this.
   double gnss_time_offset_s = 0.0;
   TimeOffsetEstimationOptions time_offset_estimation;
+  TimeOffsetAcquisitionOptions time_offset_acquisition;  ///< at start-up, in the epoch sequencer
+  MountingDetectionOptions mounting;                     ///< imu_to_body_rotation checked from the data
   CovarianceOptions covariance;
   ProtectionLevelOptions protection_levels;  ///< from the covariance (protection_levels.h)
 

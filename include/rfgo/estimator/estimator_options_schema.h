@@ -98,6 +98,58 @@ void visit(Visitor& v, TimeOffsetEstimationOptions& o) {
 }
 
 template <typename Visitor>
+void visit(Visitor& v, TimeOffsetAcquisitionOptions& o) {
+  using schema::Range;
+  v.flag("enabled", o.enabled, "search the IMU-GNSS offset at start-up (IMU rates against GNSS course and acceleration)");
+  v.number("search_range_s", o.search_range_s, "corrections of imu.time_offset_s searched: +-this [s]", Range::positive());
+  v.number("search_step_s", o.search_step_s, "grid step of the search [s]", Range::positive());
+  v.number("interval_s", o.interval_s, "GNSS velocities at least this far apart form one interval [s]", Range::positive());
+  v.number("minimum_speed_m_per_s", o.minimum_speed_m_per_s, "course rates only above this horizontal speed [m/s]",
+           Range::positive());
+  v.number("gravity_half_window_s", o.gravity_half_window_s, "the sensor vertical: mean specific force over +-this [s]",
+           Range::positive());
+  v.number("course_rate_std_floor_rad_per_s", o.course_rate_std_floor_rad_per_s,
+           "floor on one interval's course-rate sigma [rad/s]", Range::positive());
+  v.number("acceleration_std_floor_m_per_s2", o.acceleration_std_floor_m_per_s2,
+           "floor on one interval's acceleration sigma [m/s^2]", Range::positive());
+  v.number("evaluation_period_s", o.evaluation_period_s, "the search runs every this much GNSS time [s]", Range::positive());
+  v.number("maximum_duration_s", o.maximum_duration_s, "no decision after this: the configured offset is kept [s]",
+           Range::positive());
+  v.number("acquisition_std_s", o.acquisition_std_s, "a correction is applied once its 1-sigma is below this [s]",
+           Range::positive());
+  v.number("maximum_std_s", o.maximum_std_s, "... and final once its 1-sigma is below this [s]", Range::positive());
+  v.number("minimum_explained_fraction", o.minimum_explained_fraction,
+           "fraction of the GNSS signal the best correction must explain (else: flat, configured offset kept)",
+           Range::between(0.0, 1.0));
+  v.number("ambiguity_sigmas", o.ambiguity_sigmas,
+           "every other local minimum must cost this many sigma more than the best (else: ambiguous)", Range::nonNegative());
+  v.number("ambiguity_separation_s", o.ambiguity_separation_s, "... among the minima further than this from it [s]",
+           Range::positive());
+  v.integer("minimum_moving_intervals", o.minimum_moving_intervals, "fewer moving intervals: no motion", Range::atLeast(1));
+  v.number("significance_sigmas", o.significance_sigmas,
+           "a correction within this many sigma of 0 confirms the configured offset", Range::nonNegative());
+}
+
+template <typename Visitor>
+void visit(Visitor& v, MountingDetectionOptions& o) {
+  using schema::Range;
+  v.flag("enabled", o.enabled, "check imu_to_body_rpy_deg from the data (gravity and the GNSS acceleration) and report it");
+  v.flag("estimate", o.estimate, "apply the rotation found (restart the estimator with it); false: report only");
+  v.number("difference_threshold_deg", o.difference_threshold_deg, "a larger difference is a wrong mounting [deg]",
+           Range::positive());
+  v.number("maximum_unaccelerated_m_per_s2", o.maximum_unaccelerated_m_per_s2,
+           "intervals below this GNSS acceleration give the vertical [m/s^2]", Range::positive());
+  v.number("minimum_accelerated_m_per_s2", o.minimum_accelerated_m_per_s2,
+           "intervals above this GNSS acceleration give the forward axis [m/s^2]", Range::positive());
+  v.integer("minimum_unaccelerated_intervals", o.minimum_unaccelerated_intervals, "needed for the vertical",
+            Range::atLeast(1));
+  v.integer("minimum_accelerated_intervals", o.minimum_accelerated_intervals, "needed for the forward axis",
+            Range::atLeast(1));
+  v.number("minimum_coherence", o.minimum_coherence, "agreement of the intervals on the forward axis needed",
+           Range::between(0.0, 1.0));
+}
+
+template <typename Visitor>
 void visit(Visitor& v, AdaptiveShapeOptions& o) {
   using schema::Range;
   v.flag("enabled", o.enabled, "re-estimate the Barron alpha after each solve (Chebrolu et al. 2021)");
@@ -279,6 +331,8 @@ void visitWindowAndMeasurementKeys(Visitor& v, EstimatorOptions& o) {
              Range::nonNegative());
     i.number("time_offset_s", o.imu_time_offset_s, "added to every IMU stamp: GNSS time = IMU stamp + this [s]");
     schema::nested(i, "time_offset_estimation", "online IMU-GNSS time offset", o.time_offset_estimation);
+    schema::nested(i, "time_offset_acquisition", "IMU-GNSS time offset searched at start-up", o.time_offset_acquisition);
+    schema::nested(i, "mounting", "imu_to_body_rpy_deg checked from the data", o.mounting);
   });
 }
 

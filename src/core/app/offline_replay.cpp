@@ -55,7 +55,7 @@ void runSequenced(const Source<gnss::ObservationEpoch>& next_epoch, const Source
   refillImu();
   double imu_end_s = -1e300;
   while (sample || epoch) {
-    const double imu_time_s = sample ? sample->time_s + options.imu_time_offset_s : 1e300;
+    const double imu_time_s = sample ? sample->time_s + sequencer.imuTimeOffset() : 1e300;
     if (epoch && epoch->time.gpsSeconds() + options.gnss_time_offset_s <= imu_time_s) {
       const double now_s = epoch->time.gpsSeconds() + options.gnss_time_offset_s;
       imu_end_s = std::max(imu_end_s, now_s + options.sequencer.imu_lead_s);

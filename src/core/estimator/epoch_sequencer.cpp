@@ -35,7 +35,8 @@ EpochSequencer::EpochSequencer(const EstimatorOptions& estimator_options)
       options_(estimator_options.sequencer),
       imu_time_offset_s_(estimator_options.imu_time_offset_s),
       gnss_time_offset_s_(estimator_options.gnss_time_offset_s),
-      estimator_(std::make_unique<SlidingWindowEstimator>(estimator_options)) {}
+      estimator_(std::make_unique<SlidingWindowEstimator>(estimator_options)),
+      calibration_(estimator_options) {}
 
 double EpochSequencer::nominalInterval() const {
   if (options_.nominal_epoch_interval_s > 0.0) return options_.nominal_epoch_interval_s;
@@ -87,6 +88,7 @@ void EpochSequencer::reset() {
 }
 
 ImuVerdict EpochSequencer::addImu(const imu::ImuSample& sample) {
+  calibration_.addImu(sample);
   imu::ImuSample shifted = sample;
   shifted.time_s += imu_time_offset_s_;
   ++imu_samples_since_epoch_;
@@ -144,6 +146,7 @@ void EpochSequencer::forwardImu(double up_to_s) {
   while (!held_imu_.empty() && held_imu_.front().time_s <= up_to_s) {
     newest_forwarded_imu_s_ = held_imu_.front().time_s;
     estimator_->addImuSample(held_imu_.front());
+    keepForwarded(held_imu_.front());
     held_imu_.pop_front();
   }
 }
@@ -266,9 +269,13 @@ void EpochSequencer::process(std::vector<EpochSolution>* outputs) {
   }
   if (position_fix) {
     outputs->push_back(estimator_->processPositionFix(*position_fix));
+    calibration_.annotate(&outputs->back());
     ++processed_position_fixes_;
   } else {
+    calibration_.addEpoch(epoch, estimator_->ephemerides());
     outputs->push_back(estimator_->processEpoch(epoch));
+    calibration_.annotate(&outputs->back());
+    if (const std::optional<CalibrationChange> change = calibration_.evaluate()) applyCalibration(*change);
   }
   ++processed_epochs_;
   have_processed_ = true;
@@ -279,6 +286,7 @@ void EpochSequencer::process(std::vector<EpochSolution>* outputs) {
 
 void EpochSequencer::predictAt(const gnss::GnssTime& time, std::vector<EpochSolution>* outputs) {
   outputs->push_back(estimator_->predict(time, nominalInterval(), true));  // a gap: the epoch at `time` is missing
+  calibration_.annotate(&outputs->back());
   ++predictions_;
   last_output_time_ = time;
 }
