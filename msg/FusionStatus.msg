@@ -44,6 +44,15 @@ float64 vertical_protection_level_m    # [m] VPL; NaN if none
 bool protection_level_alert    # a protection level exceeds its alert limit
 float64 imu_time_offset_s      # [s] IMU-GNSS time offset in use (configured or estimated online)
 bool imu_time_offset_estimated # imu_time_offset_s is an online estimate
+float64 imu_time_offset_std_s  # [s] 1-sigma of the start-up acquisition's offset; NaN when it found none
+uint8 TIME_OFFSET_OFF = 0              # imu.time_offset_acquisition.enabled false
+uint8 TIME_OFFSET_SEARCHING = 1        # recording; the configured offset in use meanwhile
+uint8 TIME_OFFSET_APPLIED = 2          # found and applied (the estimator restarted with it)
+uint8 TIME_OFFSET_CONFIRMED = 3        # found within significance_sigmas of the configured offset
+uint8 TIME_OFFSET_KEPT_CONFIGURED = 4  # no motion, flat or ambiguous correlation: the configured offset kept
+uint8 time_offset_acquisition_state
+string time_offset_acquisition # what the acquisition found, or why it kept the configured offset
+string imu_mounting            # the mounting check: confirmed, wrong (with the imu_to_body_rpy_deg to use) or applied
 
 # the node (rfgo_node)
 bool imu_only                  # an IMU-only output (GNSS gap), not a processed epoch

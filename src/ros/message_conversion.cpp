@@ -418,6 +418,10 @@ rfgo::FusionStatus toFusionStatusMessage(const estimator::EpochSolution& solutio
   message.protection_level_alert = solution.protection_level_alert;
   message.imu_time_offset_s = solution.imu_time_offset_s;
   message.imu_time_offset_estimated = solution.imu_time_offset_estimated;
+  message.imu_time_offset_std_s = solution.imu_time_offset_std_s;
+  message.time_offset_acquisition_state = static_cast<std::uint8_t>(solution.time_offset_acquisition_state);
+  message.time_offset_acquisition = solution.time_offset_acquisition;
+  message.imu_mounting = solution.imu_mounting;
   message.imu_only = solution.valid && estimator::isPrediction(solution);
   message.latency_s = std::numeric_limits<double>::quiet_NaN();
   for (const estimator::SatelliteResidualReport& report : solution.residuals) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,11 @@ struct ReplaySummary {
   std::size_t outputs = 0, valid = 0;
   double solve_time_median_s = 0.0, solve_time_p99_s = 0.0;  ///< fused (RUNNING/DEGRADED) solves; NaN if none
   std::size_t carrier_phases_used = 0, cycle_slips_detected = 0;  ///< sums over the outputs (TDCP)
+  /// The last output's IMU-GNSS offset [s], the acquisition's sigma [s] (NaN: none), what the start-up
+  /// acquisition and the mounting check found (EpochSolution::time_offset_acquisition, imu_mounting).
+  double imu_time_offset_s = 0.0;
+  double imu_time_offset_std_s = std::numeric_limits<double>::quiet_NaN();
+  std::string time_offset_acquisition, imu_mounting;
 };
 ReplaySummary summarizeReplay(const ReplayResult& result);
 
@@ -65,6 +71,7 @@ class ReplayOutputWriter {
  private:
   std::string prefix_;
   std::size_t carrier_phases_used_ = 0, cycle_slips_detected_ = 0;
+  ReplaySummary calibration_;  ///< the calibration fields of the last output
   std::ofstream pos_, status_, csv_, residuals_, tum_;
   bool with_residuals_;
   std::unique_ptr<eval::RfgoCsvStreamWriter> csv_writer_;

@@ -36,13 +36,14 @@ void writeStatusCsvHeader(std::ostream& stream) {
   stream << "gps_week,gps_tow_s,state,valid,gnss_only,solve_time_s,covariance_time_s,iterations,initial_cost,final_cost,converged,"
             "window_keyframes,window_span_s,satellites_received,satellites_used,satellites_downweighted,"
             "carrier_phases_used,cycle_slips_detected,"
-            "loss,alpha,scale,imu_time_offset_s,imu_time_offset_estimated,covariance_valid,hpl_m,vpl_m,protection_level_alert,"
-            "state_reason\n";
+            "loss,alpha,scale,imu_time_offset_s,imu_time_offset_estimated,imu_time_offset_std_s,time_offset_acquisition,"
+            "covariance_valid,hpl_m,vpl_m,protection_level_alert,state_reason\n";
 }
 
 void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& solution) {
   char numbers[512];
-  std::snprintf(numbers, sizeof(numbers), "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%d,%d,%s,%.4f,%.4f,%.6f,%d,%d,%.3f,%.3f,%d,",
+  std::snprintf(numbers, sizeof(numbers),
+                "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%d,%d,%s,%.4f,%.4f,%.6f,%d,%.6f,%s,%d,%.3f,%.3f,%d,",
                 solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(),
                 estimator::estimatorStateName(solution.state).c_str(), solution.valid ? 1 : 0, solution.gnss_only ? 1 : 0,
                 solution.solve_time_s, solution.covariance_time_s, solution.iterations, solution.initial_cost, solution.final_cost,
@@ -50,9 +51,10 @@ void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& sol
                 solution.satellites_received, solution.satellites_used, solution.satellites_downweighted,
                 solution.carrier_phases_used, solution.cycle_slips_detected,
                 solution.loss_name.c_str(), solution.robust_alpha, solution.robust_scale, solution.imu_time_offset_s,
-                solution.imu_time_offset_estimated ? 1 : 0, solution.covariance_valid ? 1 : 0,
-                solution.horizontal_protection_level_m, solution.vertical_protection_level_m,
-                solution.protection_level_alert ? 1 : 0);
+                solution.imu_time_offset_estimated ? 1 : 0, solution.imu_time_offset_std_s,
+                estimator::timeOffsetAcquisitionStateName(solution.time_offset_acquisition_state).c_str(),
+                solution.covariance_valid ? 1 : 0, solution.horizontal_protection_level_m,
+                solution.vertical_protection_level_m, solution.protection_level_alert ? 1 : 0);
   // The reason is free text of any length: written as a quoted CSV field, quotes doubled.
   std::string reason;
   for (const char c : solution.state_reason) reason += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -126,6 +128,10 @@ ReplaySummary summarizeReplay(const ReplayResult& result) {
   summary.outputs = result.solutions.size();
   std::vector<double> solve_times;
   for (const estimator::EpochSolution& solution : result.solutions) {
+    summary.imu_time_offset_s = solution.imu_time_offset_s;
+    summary.imu_time_offset_std_s = solution.imu_time_offset_std_s;
+    summary.time_offset_acquisition = solution.time_offset_acquisition;
+    summary.imu_mounting = solution.imu_mounting;
     summary.carrier_phases_used += static_cast<std::size_t>(solution.carrier_phases_used);
     summary.cycle_slips_detected += static_cast<std::size_t>(solution.cycle_slips_detected);
     if (!solution.valid) continue;
@@ -164,6 +170,10 @@ ReplayOutputWriter::~ReplayOutputWriter() = default;
 
 void ReplayOutputWriter::write(const estimator::EpochSolution& solution) {
   ++outputs_;
+  calibration_.imu_time_offset_s = solution.imu_time_offset_s;
+  calibration_.imu_time_offset_std_s = solution.imu_time_offset_std_s;
+  calibration_.time_offset_acquisition = solution.time_offset_acquisition;
+  calibration_.imu_mounting = solution.imu_mounting;
   carrier_phases_used_ += static_cast<std::size_t>(solution.carrier_phases_used);
   cycle_slips_detected_ += static_cast<std::size_t>(solution.cycle_slips_detected);
   writeStatusCsvRow(status_, solution);
@@ -189,7 +199,7 @@ ReplaySummary ReplayOutputWriter::finish() {
     if (!*stream) throw InputError(InputIssue{prefix_, 0, "", "writing an output file failed (disk full?)"});
     stream->close();
   }
-  ReplaySummary summary;
+  ReplaySummary summary = calibration_;
   summary.outputs = outputs_;
   summary.valid = valid_;
   summary.carrier_phases_used = carrier_phases_used_;

@@ -135,6 +135,10 @@ void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("protection level alert", last.protection_level_alert);
   status.add("IMU-GNSS time offset [s]", last.imu_time_offset_s);
   status.add("IMU-GNSS time offset estimated online", last.imu_time_offset_estimated);
+  status.add("IMU-GNSS time offset sigma, start-up acquisition [s]", last.imu_time_offset_std_s);
+  status.add("IMU-GNSS time offset acquisition",
+             estimator::timeOffsetAcquisitionStateName(last.time_offset_acquisition_state) + ": " + last.time_offset_acquisition);
+  status.add("IMU mounting", last.imu_mounting);
   status.add("resets (service, time jumped back)", statistics.resets);
 }
 

@@ -173,6 +173,11 @@ int main(int argc, char** argv) {
                  summary.outputs, result.epochs_processed, result.gap_predictions, summary.valid,
                  summary.outputs == 0 ? 0.0 : 100.0 * summary.valid / summary.outputs,
                  result.imu_samples, result.imu_report.skipped_records, solve_time);
+    std::fprintf(stderr, "rfgo_replay: IMU-GNSS time offset %.4f s (sigma %s)%s%s\n", summary.imu_time_offset_s,
+                 std::isfinite(summary.imu_time_offset_std_s) ? (std::to_string(summary.imu_time_offset_std_s) + " s").c_str() : "-",
+                 options.time_offset_estimation.enabled ? ", estimated online" : "",
+                 summary.time_offset_acquisition.empty() ? "" : ("; start-up acquisition: " + summary.time_offset_acquisition).c_str());
+    if (!summary.imu_mounting.empty()) std::fprintf(stderr, "rfgo_replay: IMU mounting %s\n", summary.imu_mounting.c_str());
     if (options.carrier_phase.enabled) {
       std::fprintf(stderr, "rfgo_replay: carrier phase: %zu TDCP factors (%.1f per output), %zu cycle slips detected%s\n",
                    summary.carrier_phases_used,
