@@ -15,10 +15,11 @@ imu:
   # Sensor axes relate to forward-right-down by roll 180, pitch 0, yaw -90 (data README); rfgo's body frame
   # is forward-left-up, so sensor -> body is a +90 deg yaw.
   imu_to_body_rpy_deg: [0.0, 0.0, 90.0]
-  # The logger stamps the IMU from its start time plus the tick counter (no time pulse). No offset is
-  # configured: a value fitted on this walk would be judged on the data it was fitted to. With the carrier
-  # phase the TDCP residuals are consistent at 0 (median 5 mm, against 11 mm at the -0.5 s a sweep of the
-  # pseudorange-only fusion had picked; docs/gnss_ubx.md).
+  # The logger stamps the IMU from its start time plus the tick counter (no time pulse), so the stamps may run
+  # off GPST. No offset is configured: a value fitted on this walk would be judged on the data it was fitted
+  # to. With the carrier phase the TDCP residuals are consistent at 0 (median 5 mm, against 11 mm at the -0.5 s
+  # a sweep of the pseudorange-only fusion had picked); the start-up acquisition (imu.time_offset_acquisition,
+  # on by default) searches it from the data (docs/gnss_ubx.md).
   time_offset_s: 0.0
   # 5x the datasheet densities of the data README (gyro 0.0038 deg/s/rtHz = 6.63e-5 rad/s/rtHz, accel
   # 70 ug/rtHz = 6.87e-4 m/s^2/rtHz; bias instabilities 3.8e-5 deg/s^2/rtHz = 6.63e-7 rad/s^2/rtHz and
