@@ -165,7 +165,8 @@ imu:
     search_step_s: 0.01                     # grid step of the search [s]; > 0
     interval_s: 1                           # GNSS velocities at least this far apart form one interval [s]; > 0
     minimum_speed_m_per_s: 0.5              # course rates only above this horizontal speed [m/s]; > 0
-    gravity_half_window_s: 5                # the sensor vertical: mean specific force over +-this [s]; > 0
+    gravity_half_window_s: 5                # the sensor vertical: mean specific force over the steady intervals within +-this [s]; > 0
+    steady_acceleration_m_per_s2: 0.2       # steady: GNSS horizontal acceleration below this, also within +-search_range_s [m/s^2]; > 0
     course_rate_std_floor_rad_per_s: 0.02   # floor on one interval's course-rate sigma [rad/s]; > 0
     acceleration_std_floor_m_per_s2: 0.05   # floor on one interval's acceleration sigma [m/s^2]; > 0
     evaluation_period_s: 5                  # the search runs every this much GNSS time [s]; > 0

@@ -44,10 +44,6 @@ class CalibrationRecord {
   /// interpolated at the ends); false when the IMU does not cover the interval.
   bool imuMeans(double start_s, double end_s, Eigen::Vector3d* angular_rate_rad_per_s,
                 Eigen::Vector3d* specific_force_m_per_s2) const;
-  /// The sensor-frame up direction at `time_s`: the mean specific force over time_s +- half_window_s,
-  /// normalised; false without IMU data there.
-  bool sensorUp(double time_s, double half_window_s, Eigen::Vector3d* up) const;
-
   /// Pairs of consecutive velocities (each with the first later one at least interval_s after it, and at most
   /// 2 interval_s after it).
   std::vector<GnssMotionInterval> intervals(double interval_s) const;

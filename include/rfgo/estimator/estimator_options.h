@@ -117,8 +117,12 @@ struct TimeOffsetAcquisitionOptions {
   double interval_s = 1.0;          ///< GNSS velocities at least this far apart form one interval [s]
   /// Course rates only from intervals where the horizontal GNSS speed is above this at both ends [m/s].
   double minimum_speed_m_per_s = 0.5;
-  /// The sensor's vertical at an interval: the mean specific force over +-this around it [s].
+  /// The sensor's vertical at an interval: the mean specific force over the steady intervals within +-this
+  /// of it (steady_sensor_vertical.h) [s].
   double gravity_half_window_s = 5.0;
+  /// Steady intervals: a GNSS horizontal acceleration below this, at the interval and every interval within
+  /// search_range_s of it [m/s^2].
+  double steady_acceleration_m_per_s2 = 0.2;
   /// Floors on the 1-sigma of one interval's course rate and acceleration, for what the velocity sigmas do not
   /// cover: a body that turns and sways against its course, lever-arm motion, IMU noise.
   double course_rate_std_floor_rad_per_s = 0.02;

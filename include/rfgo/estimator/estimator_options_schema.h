@@ -106,8 +106,10 @@ void visit(Visitor& v, TimeOffsetAcquisitionOptions& o) {
   v.number("interval_s", o.interval_s, "GNSS velocities at least this far apart form one interval [s]", Range::positive());
   v.number("minimum_speed_m_per_s", o.minimum_speed_m_per_s, "course rates only above this horizontal speed [m/s]",
            Range::positive());
-  v.number("gravity_half_window_s", o.gravity_half_window_s, "the sensor vertical: mean specific force over +-this [s]",
-           Range::positive());
+  v.number("gravity_half_window_s", o.gravity_half_window_s,
+           "the sensor vertical: mean specific force over the steady intervals within +-this [s]", Range::positive());
+  v.number("steady_acceleration_m_per_s2", o.steady_acceleration_m_per_s2,
+           "steady: GNSS horizontal acceleration below this, also within +-search_range_s [m/s^2]", Range::positive());
   v.number("course_rate_std_floor_rad_per_s", o.course_rate_std_floor_rad_per_s,
            "floor on one interval's course-rate sigma [rad/s]", Range::positive());
   v.number("acceleration_std_floor_m_per_s2", o.acceleration_std_floor_m_per_s2,

@@ -24,6 +24,7 @@ enum class TimeOffsetSearchVerdict {
   kNoMotion,    ///< fewer than minimum_moving_intervals intervals above the speed threshold
   kFlat,        ///< the best correction explains less than minimum_explained_fraction of the signal
   kAmbiguous,   ///< another local minimum costs nearly as little
+  kOutOfRange,  ///< the minimum is beyond +-search_range_s (by more than a grid step)
 };
 const char* timeOffsetSearchVerdictName(TimeOffsetSearchVerdict verdict);
 
@@ -38,7 +39,8 @@ struct TimeOffsetSearchResult {
   int residuals = 0;                ///< terms of J
 };
 
-/// Searches the correction over +-options.search_range_s.
+/// Searches the correction over +-options.search_range_s (the grid runs two steps further, so that a minimum
+/// at the end of the range is refined like any other).
 TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const TimeOffsetAcquisitionOptions& options);
 
 }  // namespace rfgo::estimator

@@ -55,16 +55,6 @@ bool CalibrationRecord::imuMeans(double start_s, double end_s, Eigen::Vector3d* 
   return true;
 }
 
-bool CalibrationRecord::sensorUp(double time_s, double half_window_s, Eigen::Vector3d* up) const {
-  if (times_.size() < 2) return false;
-  const double start = std::max(times_.front(), time_s - half_window_s);
-  const double end = std::min(times_.back(), time_s + half_window_s);
-  Eigen::Vector3d angular_rate, specific_force;
-  if (!imuMeans(start, end, &angular_rate, &specific_force) || specific_force.norm() < 1.0) return false;
-  *up = specific_force.normalized();
-  return true;
-}
-
 std::vector<GnssMotionInterval> CalibrationRecord::intervals(double interval_s) const {
   std::vector<GnssMotionInterval> result;
   std::size_t end = 0;

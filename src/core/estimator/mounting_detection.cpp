@@ -2,29 +2,14 @@
 
 #include <cmath>
 #include <complex>
+#include <limits>
 
 #include "rfgo/common/geodesy.h"
+#include "rfgo/estimator/steady_sensor_vertical.h"
 
 namespace rfgo::estimator {
 
 namespace {
-
-/// The sensor-frame mean specific force over the unaccelerated intervals; false with too few.
-bool sensorUp(const CalibrationRecord& record, const std::vector<GnssMotionInterval>& intervals, double correction_s,
-              const MountingDetectionOptions& options, Eigen::Vector3d* up, int* count) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  *count = 0;
-  for (const GnssMotionInterval& interval : intervals) {
-    if (interval.horizontalAcceleration().norm() > options.maximum_unaccelerated_m_per_s2) continue;
-    Eigen::Vector3d rate, force;
-    if (!record.imuMeans(interval.start_s - correction_s, interval.end_s - correction_s, &rate, &force)) continue;
-    sum += force;
-    ++*count;
-  }
-  if (*count < options.minimum_unaccelerated_intervals || sum.norm() <= 0.0) return false;
-  *up = sum.normalized();
-  return true;
-}
 
 /// A level basis (e1, e2) of the sensor frame with `up`.
 void levelBasis(const Eigen::Vector3d& up, Eigen::Vector3d* e1, Eigen::Vector3d* e2) {
@@ -40,8 +25,11 @@ MountingDetectionResult detectMounting(const CalibrationRecord& record, double c
                                        const MountingDetectionOptions& options) {
   MountingDetectionResult result;
   const std::vector<GnssMotionInterval> intervals = record.intervals(interval_options.interval_s);
+  const SteadySensorVertical vertical(record, intervals, options.maximum_unaccelerated_m_per_s2, 0.0, correction_s);
   Eigen::Vector3d up;
-  if (!sensorUp(record, intervals, correction_s, options, &up, &result.unaccelerated_intervals)) {
+  const double everything_s = std::numeric_limits<double>::infinity();
+  if (!vertical.up(-everything_s, everything_s, &up, &result.unaccelerated_intervals) ||
+      result.unaccelerated_intervals < options.minimum_unaccelerated_intervals) {
     result.reason = "too few unaccelerated intervals for the vertical";
     return result;
   }

@@ -1,5 +1,7 @@
 #include "rfgo/estimator/time_offset_acquisition.h"
 
+#include "rfgo/estimator/steady_sensor_vertical.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,6 +16,7 @@ const char* timeOffsetSearchVerdictName(TimeOffsetSearchVerdict verdict) {
     case TimeOffsetSearchVerdict::kNoMotion: return "no motion";
     case TimeOffsetSearchVerdict::kFlat: return "flat correlation";
     case TimeOffsetSearchVerdict::kAmbiguous: return "ambiguous correlation";
+    case TimeOffsetSearchVerdict::kOutOfRange: return "minimum beyond the search range";
   }
   return "?";
 }
@@ -25,16 +28,25 @@ struct IntervalTerm {
   GnssMotionInterval interval;
   Eigen::Vector3d sensor_up;
   bool moving = false;
+  bool steady_vertical = false;  ///< the vertical is from steady intervals: the acceleration term holds
   double course_rate_rad_per_s = 0.0, course_rate_std = 0.0;
   double acceleration_m_per_s2 = 0.0, acceleration_std = 0.0;
 };
 
 std::vector<IntervalTerm> intervalTerms(const CalibrationRecord& record, const TimeOffsetAcquisitionOptions& options) {
   std::vector<IntervalTerm> terms;
-  for (const GnssMotionInterval& interval : record.intervals(options.interval_s)) {
+  const std::vector<GnssMotionInterval> intervals = record.intervals(options.interval_s);
+  const SteadySensorVertical vertical(record, intervals, options.steady_acceleration_m_per_s2, options.search_range_s, 0.0);
+  for (const GnssMotionInterval& interval : intervals) {
     IntervalTerm term;
     term.interval = interval;
-    if (!record.sensorUp(0.5 * (interval.start_s + interval.end_s), options.gravity_half_window_s, &term.sensor_up)) continue;
+    const double centre_s = 0.5 * (interval.start_s + interval.end_s);
+    int steady_intervals = 0;
+    if (!vertical.up(centre_s - options.gravity_half_window_s, centre_s + options.gravity_half_window_s, &term.sensor_up,
+                     &steady_intervals)) {
+      continue;
+    }
+    term.steady_vertical = steady_intervals > 0;
     const double velocity_difference_std = std::sqrt(2.0) * interval.velocity_std_m_per_s / interval.duration_s();
     term.acceleration_m_per_s2 = interval.horizontalAcceleration().norm();
     term.acceleration_std = std::hypot(velocity_difference_std, options.acceleration_std_floor_m_per_s2);
@@ -60,10 +72,12 @@ double cost(const CalibrationRecord& record, const std::vector<IntervalTerm>& te
         !record.imuMeans(term.interval.start_s - correction_s, term.interval.end_s - correction_s, &rate, &force)) {
       continue;
     }
-    const double horizontal_force = signal_only ? 0.0 : (force - force.dot(term.sensor_up) * term.sensor_up).norm();
-    const double acceleration_residual = (term.acceleration_m_per_s2 - horizontal_force) / term.acceleration_std;
-    total += acceleration_residual * acceleration_residual;
-    ++*count;
+    if (term.steady_vertical) {
+      const double horizontal_force = signal_only ? 0.0 : (force - force.dot(term.sensor_up) * term.sensor_up).norm();
+      const double acceleration_residual = (term.acceleration_m_per_s2 - horizontal_force) / term.acceleration_std;
+      total += acceleration_residual * acceleration_residual;
+      ++*count;
+    }
     if (!term.moving) continue;
     const double yaw_rate = signal_only ? 0.0 : rate.dot(term.sensor_up);
     const double course_residual = (term.course_rate_rad_per_s - yaw_rate) / term.course_rate_std;
@@ -91,7 +105,8 @@ TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const T
   const std::vector<IntervalTerm> terms = intervalTerms(record, options);
   result.moving_intervals = static_cast<int>(std::count_if(terms.begin(), terms.end(), [](const IntervalTerm& t) { return t.moving; }));
   if (result.moving_intervals < options.minimum_moving_intervals) return result;
-  const int steps = static_cast<int>(std::round(options.search_range_s / options.search_step_s));
+  // Two grid points beyond the range, so that a minimum at its end is refined by a parabola like any other.
+  const int steps = static_cast<int>(std::round(options.search_range_s / options.search_step_s)) + 2;
   std::vector<double> costs;
   std::vector<int> counts;
   for (int k = -steps; k <= steps; ++k) {
@@ -126,7 +141,10 @@ TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const T
     result.verdict = TimeOffsetSearchVerdict::kFlat;
   } else if (result.ambiguity_sigmas < options.ambiguity_sigmas) {
     result.verdict = TimeOffsetSearchVerdict::kAmbiguous;
-  } else if (best == 0 || best + 1 == costs.size() || result.std_s > options.acquisition_std_s) {
+  } else if (best == 0 || best + 1 == costs.size() ||
+             std::abs(result.correction_s) > options.search_range_s + options.search_step_s) {
+    result.verdict = TimeOffsetSearchVerdict::kOutOfRange;
+  } else if (result.std_s > options.acquisition_std_s) {
     result.verdict = TimeOffsetSearchVerdict::kUncertain;
   } else {
     result.verdict = TimeOffsetSearchVerdict::kFound;

@@ -1,0 +1,112 @@
+// The sensor vertical of the start-up calibration (steady_sensor_vertical.h) and the terms of the time-offset
+// search (time_offset_acquisition.h) against the truth of the simulated open-sky drive (IMU and GNSS
+// synchronised): the vertical from the steady intervals stays within a degree of the true one where the
+// plain mean specific force over the same window tilts towards the acceleration, and the search finds a zero
+// correction within 10 ms from each of its two terms alone and from both, with the true and with the
+// single-point velocities. (The plain mean put the acceleration term's minimum 0.13 ... 0.18 s off.)
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdio>
+
+#include "rfgo/app/configuration_loader.h"
+#include "rfgo/common/geodesy.h"
+#include "rfgo/estimator/steady_sensor_vertical.h"
+#include "rfgo/estimator/time_offset_acquisition.h"
+#include "rfgo/gnss/ephemeris_store.h"
+#include "rfgo/gnss/spp.h"
+#include "simulated_drive.h"
+
+namespace rfgo::estimator {
+namespace {
+
+EstimatorOptions driveOptions() {
+  return app::loadRfgoConfiguration((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string())
+      .estimator;
+}
+
+const test::SimulatedDrive& openSky() {
+  static const test::SimulatedDrive drive = test::simulateDrive("open_sky");
+  return drive;
+}
+
+/// The drive's IMU and, at each epoch, its true velocity (`true_velocities`) or its single-point velocity.
+CalibrationRecord record(bool true_velocities) {
+  const EstimatorOptions options = driveOptions();
+  gnss::EphemerisStore ephemerides(options.ephemeris);
+  ephemerides.add(openSky().navigation);
+  CalibrationRecord result;
+  for (const imu::ImuSample& s : openSky().imu) result.addImu(s.time_s, s.angular_rate_rad_per_s, s.specific_force_m_per_s2);
+  for (const gnss::ObservationEpoch& epoch : openSky().epochs) {
+    const eval::TrajectoryPoint* truth = openSky().truthAt(epoch.time);
+    if (true_velocities) {
+      if (truth && truth->velocity_enu_m_per_s) result.addVelocity({epoch.time.gpsSeconds(), *truth->velocity_enu_m_per_s, 0.05});
+      continue;
+    }
+    const gnss::SppSolution fix = gnss::solveSpp(epoch, ephemerides, options.spp, nullptr);
+    if (!fix.valid || !fix.velocity_valid) continue;
+    const geodesy::Geodetic where = geodesy::ecefToGeodetic(fix.position_ecef_m);
+    const Eigen::Matrix3d to_enu = geodesy::ecefToEnuRotation(where.latitude_rad, where.longitude_rad);
+    const Eigen::Matrix3d covariance = to_enu * fix.velocity_covariance_ecef_m2_per_s2 * to_enu.transpose();
+    result.addVelocity({epoch.time.gpsSeconds(), to_enu * fix.velocity_ecef_m_per_s, std::sqrt(std::max(covariance(0, 0), covariance(1, 1)))});
+  }
+  return result;
+}
+
+double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return geodesy::radToDeg(std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)));
+}
+
+TEST(SteadySensorVertical, IsTheTrueVerticalWhereThePlainMeanTilts) {
+  ASSERT_FALSE(openSky().epochs.empty());
+  const TimeOffsetAcquisitionOptions options = driveOptions().time_offset_acquisition;
+  const CalibrationRecord truth_record = record(true);
+  const std::vector<GnssMotionInterval> intervals = truth_record.intervals(options.interval_s);
+  const SteadySensorVertical steady(truth_record, intervals, options.steady_acceleration_m_per_s2, options.search_range_s, 0.0);
+  const SteadySensorVertical plain(truth_record, intervals, 1e9, 0.0, 0.0);  // every interval is "steady"
+  double worst_steady_deg = 0.0, worst_plain_deg = 0.0;
+  int compared = 0;
+  for (const GnssMotionInterval& interval : intervals) {
+    const eval::TrajectoryPoint* truth = openSky().truthAt(gnss::GnssTime::fromGpsSeconds(interval.start_s));
+    if (!truth || !truth->attitude_enu_body) continue;
+    const Eigen::Vector3d true_up = truth->attitude_enu_body->conjugate() * Eigen::Vector3d::UnitZ();
+    const double centre_s = 0.5 * (interval.start_s + interval.end_s);
+    Eigen::Vector3d up_steady, up_plain;
+    int steady_count = 0, plain_count = 0;
+    if (!steady.up(centre_s - options.gravity_half_window_s, centre_s + options.gravity_half_window_s, &up_steady, &steady_count) ||
+        steady_count == 0 ||
+        !plain.up(centre_s - options.gravity_half_window_s, centre_s + options.gravity_half_window_s, &up_plain, &plain_count)) {
+      continue;
+    }
+    worst_steady_deg = std::max(worst_steady_deg, angleDeg(up_steady, true_up));
+    worst_plain_deg = std::max(worst_plain_deg, angleDeg(up_plain, true_up));
+    ++compared;
+  }
+  std::printf("%d intervals: worst vertical error %.2f deg from the steady intervals, %.2f deg from all\n", compared,
+              worst_steady_deg, worst_plain_deg);
+  EXPECT_GT(compared, 100);
+  EXPECT_LT(worst_steady_deg, 1.0);
+  EXPECT_GT(worst_plain_deg, 2.0);
+}
+
+TEST(TimeOffsetSearchTerms, EachTermAloneFindsZeroOnSynchronisedData) {
+  ASSERT_FALSE(openSky().epochs.empty());
+  for (const bool true_velocities : {true, false}) {
+    const CalibrationRecord synchronised = record(true_velocities);
+    for (const char* terms : {"both", "acceleration", "course rate"}) {
+      TimeOffsetAcquisitionOptions options = driveOptions().time_offset_acquisition;
+      // A term is switched off by a sigma floor so large that its residuals weigh nothing.
+      if (std::string(terms) == "acceleration") options.course_rate_std_floor_rad_per_s = 1e3;
+      if (std::string(terms) == "course rate") options.acceleration_std_floor_m_per_s2 = 1e3;
+      const TimeOffsetSearchResult result = searchTimeOffset(synchronised, options);
+      std::printf("%s velocities, %s: correction %+.4f s +- %.4f s\n", true_velocities ? "true" : "single-point", terms,
+                  result.correction_s, result.std_s);
+      EXPECT_NEAR(result.correction_s, 0.0, 0.010) << terms << (true_velocities ? ", true velocities" : "");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rfgo::estimator
