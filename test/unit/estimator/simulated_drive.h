@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "rfgo/app/configuration_loader.h"
 #include "rfgo/common/geodesy.h"
 #include "rfgo/estimator/epoch_solution.h"
 #include "rfgo/eval/trajectory_io.h"
@@ -52,6 +53,18 @@ inline SimulatedDrive simulateDrive(const std::string& scenario) {
   const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(dataset.truth_file.string(), &report);
   for (const eval::TrajectoryPoint& point : truth.points) drive.truth[std::llround(point.time.gpsSeconds() * 10.0)] = point;
   removeSimulatedDataset(dataset);
+  return drive;
+}
+
+/// The estimator options of config/sim_drive.yaml (the configuration of the simulated drives).
+inline estimator::EstimatorOptions simulatedDriveOptions() {
+  return app::loadRfgoConfiguration((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string())
+      .estimator;
+}
+
+/// The open-sky drive, simulated once per test binary.
+inline const SimulatedDrive& openSkyDrive() {
+  static const SimulatedDrive drive = simulateDrive("open_sky");
   return drive;
 }
 

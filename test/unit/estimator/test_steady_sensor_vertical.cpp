@@ -22,15 +22,8 @@
 namespace rfgo::estimator {
 namespace {
 
-EstimatorOptions driveOptions() {
-  return app::loadRfgoConfiguration((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string())
-      .estimator;
-}
-
-const test::SimulatedDrive& openSky() {
-  static const test::SimulatedDrive drive = test::simulateDrive("open_sky");
-  return drive;
-}
+EstimatorOptions driveOptions() { return test::simulatedDriveOptions(); }
+const test::SimulatedDrive& openSky() { return test::openSkyDrive(); }
 
 /// The drive's IMU and, at each epoch, its true velocity (`true_velocities`) or its single-point velocity.
 CalibrationRecord record(bool true_velocities) {

@@ -18,15 +18,8 @@
 namespace rfgo::estimator {
 namespace {
 
-EstimatorOptions driveOptions() {
-  return app::loadRfgoConfiguration((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string())
-      .estimator;
-}
-
-const test::SimulatedDrive& openSky() {
-  static const test::SimulatedDrive drive = test::simulateDrive("open_sky");
-  return drive;
-}
+EstimatorOptions driveOptions() { return test::simulatedDriveOptions(); }
+const test::SimulatedDrive& openSky() { return test::openSkyDrive(); }
 
 /// 2D RMSE of every valid output against the truth [m].
 double horizontalRmse(const test::SimulatedDrive& drive, const app::ReplayResult& replay) {
