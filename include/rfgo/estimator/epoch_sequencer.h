@@ -37,10 +37,14 @@
 /// - End of input (flush()): everything pending is released in order, without waiting.
 /// - Start-up calibration (startup_calibration.h): the IMU and the epochs are recorded from the start; when the
 ///   time-offset acquisition or the mounting check asks for a change, the estimator is rebuilt with it (offset,
-///   rotation), the IMU samples not yet forwarded are re-stamped, and the last calibration_history_s of
-///   forwarded IMU are forwarded again, re-stamped, to the new estimator, which aligns at the next epoch.
-///   Every output carries the calibration's state (EpochSolution::time_offset_acquisition, imu_mounting).
-/// - reset(): back to the state after construction, keeping the navigation data (and the calibration).
+///   rotation), the IMU samples not yet forwarded are re-stamped, and the inputs of the last
+///   time_offset_acquisition.restart_replay_s (IMU re-stamped, epochs and fixes) are processed again by the
+///   new estimator, in order and without outputs, except that the epoch which asked for the change gets the new
+///   estimator's output. An input the re-stamped IMU does not reach yet (an offset made smaller) waits in the
+///   queue and is processed, again without an output, when it does. Every output carries the calibration's
+///   state (EpochSolution::time_offset_acquisition, imu_mounting).
+/// - reset(): back to the state after construction, keeping the navigation data (and the calibration, but not
+///   the inputs kept for a restart).
 
 #include <cstddef>
 #include <deque>
@@ -142,6 +146,7 @@ class EpochSequencer {
     gnss::ObservationEpoch epoch;  ///< for a position fix: only its time
     double arrived_s = 0.0;  ///< caller's clock at arrival
     std::optional<PositionFix> position_fix;  ///< set: a position fix, not an epoch
+    bool replayed = false;  ///< processed again by a restarted estimator: its output was given before
   };
   /// The checks and the queue insertion shared by epochs and fixes (time already shifted).
   bool enqueue(PendingEpoch pending);
@@ -150,15 +155,20 @@ class EpochSequencer {
   void forwardImu(double up_to_s);
   void run(double now_s, bool flushing, std::vector<EpochSolution>* outputs);
   void process(std::vector<EpochSolution>* outputs);
+  /// The estimator's step for one epoch or position fix.
+  EpochSolution processInput(const PendingEpoch& input);
   void predictAt(const gnss::GnssTime& time, std::vector<EpochSolution>* outputs);
   bool imuReached(double time_s) const { return newest_forwarded_imu_s_ >= time_s; }
 
   ImuVerdict addInOrder(const imu::ImuSample& shifted);
   void rebuildEstimator();
-  /// Restarts the estimator with the calibration's change (epoch_sequencer_calibration.cpp).
-  void applyCalibration(const CalibrationChange& change);
-  /// Keeps a forwarded sample for applyCalibration() while the calibration records.
+  /// Restarts the estimator with the calibration's change and processes the kept inputs again
+  /// (epoch_sequencer_calibration.cpp); `latest`, the output of the newest kept input, is replaced by the new
+  /// estimator's when that input could be processed again at once.
+  void applyCalibration(const CalibrationChange& change, EpochSolution* latest);
+  /// Keeps a forwarded sample, and a processed input, for applyCalibration() while the calibration records.
   void keepForwarded(const imu::ImuSample& shifted);
+  void keepProcessed(const PendingEpoch& input);
 
   EstimatorOptions estimator_options_;
   EpochSequencerOptions options_;
@@ -189,6 +199,7 @@ class EpochSequencer {
   std::size_t ignored_position_fixes_ = 0, processed_position_fixes_ = 0;
   StartupCalibration calibration_;
   std::deque<imu::ImuSample> forwarded_history_;  ///< the last forwarded samples while the calibration records
+  std::deque<PendingEpoch> processed_history_;    ///< the last processed epochs and fixes, likewise
   std::size_t misstamped_epochs_ = 0, rejected_imu_jump_samples_ = 0, imu_jumps_forward_ = 0, imu_jumps_backward_ = 0;
 };
 

@@ -146,6 +146,11 @@ struct TimeOffsetAcquisitionOptions {
   int minimum_moving_intervals = 10;    ///< fewer intervals above minimum_speed_m_per_s: no motion
   /// A correction within this many sigma of 0 confirms the configured offset (nothing is changed).
   double significance_sigmas = 3.0;
+  /// A restart with a calibration change (an offset, or a mounting with mounting.estimate) processes the IMU
+  /// and GNSS inputs of up to this much GNSS time before it again, the change applied, so the restarted
+  /// estimator resumes with the state (biases, attitude, window) the configured change would have given it.
+  /// 0: only the alignment's IMU is given again and the estimator re-aligns at the next epoch [s].
+  double restart_replay_s = 120.0;
 };
 
 /// Detection of a wrong imu.imu_to_body_rpy_deg (mounting_detection.h): the sensor's vertical from the mean

@@ -130,6 +130,10 @@ void visit(Visitor& v, TimeOffsetAcquisitionOptions& o) {
   v.integer("minimum_moving_intervals", o.minimum_moving_intervals, "fewer moving intervals: no motion", Range::atLeast(1));
   v.number("significance_sigmas", o.significance_sigmas,
            "a correction within this many sigma of 0 confirms the configured offset", Range::nonNegative());
+  v.number("restart_replay_s", o.restart_replay_s,
+           "a restart with a change (offset, mounting) processes the inputs of up to this long before it again, the "
+           "change applied (0: the estimator re-aligns at the next epoch) [s]",
+           Range::nonNegative());
 }
 
 template <typename Visitor>

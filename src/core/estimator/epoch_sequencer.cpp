@@ -85,6 +85,8 @@ void EpochSequencer::reset() {
   recent_spacings_s_.clear();
   gap_wait_running_ = false;
   have_raw_epoch_ = false;
+  forwarded_history_.clear();
+  processed_history_.clear();
 }
 
 ImuVerdict EpochSequencer::addImu(const imu::ImuSample& sample) {
@@ -260,28 +262,36 @@ void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>
 }
 
 void EpochSequencer::process(std::vector<EpochSolution>* outputs) {
-  const gnss::ObservationEpoch epoch = std::move(pending_.front().epoch);
-  const std::optional<PositionFix> position_fix = std::move(pending_.front().position_fix);
+  PendingEpoch input = std::move(pending_.front());
   pending_.pop_front();
+  if (input.replayed) {  // for a restarted estimator, after its IMU came: the output was given before
+    processInput(input);
+    keepProcessed(input);
+    return;
+  }
+  const gnss::GnssTime time = input.epoch.time;
   if (have_processed_) {
-    recent_spacings_s_.push_back(epoch.time - last_processed_time_);
+    recent_spacings_s_.push_back(time - last_processed_time_);
     if (recent_spacings_s_.size() > kSpacingHistory) recent_spacings_s_.pop_front();
   }
-  if (position_fix) {
-    outputs->push_back(estimator_->processPositionFix(*position_fix));
-    calibration_.annotate(&outputs->back());
+  if (!input.position_fix) calibration_.addEpoch(input.epoch, estimator_->ephemerides());
+  outputs->push_back(processInput(input));
+  keepProcessed(input);
+  if (input.position_fix) {
     ++processed_position_fixes_;
-  } else {
-    calibration_.addEpoch(epoch, estimator_->ephemerides());
-    outputs->push_back(estimator_->processEpoch(epoch));
-    calibration_.annotate(&outputs->back());
-    if (const std::optional<CalibrationChange> change = calibration_.evaluate()) applyCalibration(*change);
+  } else if (const std::optional<CalibrationChange> change = calibration_.evaluate()) {
+    applyCalibration(*change, &outputs->back());
   }
+  calibration_.annotate(&outputs->back());
   ++processed_epochs_;
   have_processed_ = true;
-  last_processed_time_ = epoch.time;
-  if (!have_output_ || epoch.time > last_output_time_) last_output_time_ = epoch.time;
+  last_processed_time_ = time;
+  if (!have_output_ || time > last_output_time_) last_output_time_ = time;
   have_output_ = true;
+}
+
+EpochSolution EpochSequencer::processInput(const PendingEpoch& input) {
+  return input.position_fix ? estimator_->processPositionFix(*input.position_fix) : estimator_->processEpoch(input.epoch);
 }
 
 void EpochSequencer::predictAt(const gnss::GnssTime& time, std::vector<EpochSolution>* outputs) {

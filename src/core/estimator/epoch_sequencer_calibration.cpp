@@ -1,14 +1,16 @@
-// EpochSequencer: applying the start-up calibration's changes (startup_calibration.h).
+// EpochSequencer: applying the start-up calibration's changes (startup_calibration.h): the estimator is rebuilt
+// with the change and given the kept inputs again, re-stamped.
 #include "rfgo/estimator/epoch_sequencer.h"
 
 #include <algorithm>
+#include <iterator>
 
 namespace rfgo::estimator {
 
 namespace {
-/// Forwarded IMU kept for a restart: the alignment's accelerometer window, the largest offset correction and a
-/// second of margin [s].
-double historyLength(const EstimatorOptions& options) {
+/// Forwarded IMU kept before the oldest kept input: the alignment's accelerometer window, the largest offset
+/// correction and a second of margin [s].
+double imuLeadIn(const EstimatorOptions& options) {
   return options.initialization.accelerometer_averaging_s + options.time_offset_acquisition.search_range_s + 1.0;
 }
 }  // namespace
@@ -19,13 +21,26 @@ void EpochSequencer::keepForwarded(const imu::ImuSample& shifted) {
     return;
   }
   forwarded_history_.push_back(shifted);
-  const double keep_s = historyLength(estimator_options_);
+  const double keep_s = estimator_options_.time_offset_acquisition.restart_replay_s + imuLeadIn(estimator_options_);
   while (!forwarded_history_.empty() && forwarded_history_.front().time_s < shifted.time_s - keep_s) {
     forwarded_history_.pop_front();
   }
 }
 
-void EpochSequencer::applyCalibration(const CalibrationChange& change) {
+void EpochSequencer::keepProcessed(const PendingEpoch& input) {
+  const double keep_s = estimator_options_.time_offset_acquisition.restart_replay_s;
+  if (!calibration_.recording() || keep_s <= 0.0) {
+    processed_history_.clear();
+    return;
+  }
+  processed_history_.push_back(input);
+  processed_history_.back().replayed = false;
+  while (!processed_history_.empty() && input.epoch.time - processed_history_.front().epoch.time > keep_s) {
+    processed_history_.pop_front();
+  }
+}
+
+void EpochSequencer::applyCalibration(const CalibrationChange& change, EpochSolution* latest) {
   const double shift_s = change.imu_time_offset_s - imu_time_offset_s_;
   imu_time_offset_s_ = change.imu_time_offset_s;
   estimator_options_.imu_time_offset_s = change.imu_time_offset_s;
@@ -33,13 +48,36 @@ void EpochSequencer::applyCalibration(const CalibrationChange& change) {
   rebuildEstimator();
   for (imu::ImuSample& sample : held_imu_) sample.time_s += shift_s;
   for (imu::ImuSample& sample : jumped_imu_) sample.time_s += shift_s;
-  newest_forwarded_imu_s_ = -1e300;
-  for (imu::ImuSample sample : forwarded_history_) {
-    sample.time_s += shift_s;
-    newest_forwarded_imu_s_ = sample.time_s;
-    estimator_->addImuSample(sample);
-  }
+  std::deque<imu::ImuSample> imu = std::move(forwarded_history_);
+  std::deque<PendingEpoch> inputs = std::move(processed_history_);
   forwarded_history_.clear();
+  processed_history_.clear();
+  for (imu::ImuSample& sample : imu) sample.time_s += shift_s;
+  newest_forwarded_imu_s_ = -1e300;
+  auto next_imu = imu.begin();
+  auto forward_to = [&](double up_to_s) {
+    for (; next_imu != imu.end() && next_imu->time_s <= up_to_s; ++next_imu) {
+      newest_forwarded_imu_s_ = next_imu->time_s;
+      estimator_->addImuSample(*next_imu);
+      keepForwarded(*next_imu);
+    }
+  };
+  for (auto input = inputs.begin(); input != inputs.end(); ++input) {
+    const double release_s = input->epoch.time.gpsSeconds() + options_.imu_lead_s;
+    if (imu.empty() || imu.back().time_s < release_s) {
+      // The re-stamped IMU does not reach it yet: it and the later ones wait for the IMU in the queue.
+      for (auto waiting = inputs.rbegin(); waiting.base() != input; ++waiting) {
+        waiting->replayed = true;
+        pending_.push_front(std::move(*waiting));
+      }
+      break;
+    }
+    forward_to(release_s);
+    EpochSolution solution = processInput(*input);
+    keepProcessed(*input);
+    if (std::next(input) == inputs.end() && latest) *latest = std::move(solution);
+  }
+  forward_to(1e300);
 }
 
 }  // namespace rfgo::estimator

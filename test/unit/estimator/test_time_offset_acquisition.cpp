@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -73,6 +74,39 @@ TEST(TimeOffsetAcquisition, FindsOffsetsUpToOneSecondAndKeepsTheAccuracy) {
     EXPECT_NEAR(last.imu_time_offset_s, offset_s, 0.010) << last.time_offset_acquisition;
     EXPECT_LE(rmse_m, 1.05 * reference_m) << offset_s;
   }
+}
+
+// A restart processes the kept inputs again with the change: after the epoch that applied it, the outputs are
+// those of a run configured with the applied offset from the start. A correction of -0.5 s moves the IMU half a
+// second earlier, so the newest epochs wait in the queue for the IMU (processed again without an output), and
+// the output of the epoch that applied it is the old estimator's.
+TEST(TimeOffsetAcquisition, ARestartResumesAsTheRunConfiguredWithTheAppliedOffset) {
+  ASSERT_FALSE(openSky().epochs.empty());
+  const std::vector<imu::ImuSample> imu = sensorImu(-0.5, Eigen::Matrix3d::Identity());
+  const app::ReplayResult acquired = app::runReplay(openSky().epochs, openSky().navigation, imu, driveOptions());
+  ASSERT_FALSE(acquired.solutions.empty());
+  EstimatorOptions configured_options = driveOptions();
+  configured_options.imu_time_offset_s = acquired.solutions.back().imu_time_offset_s;
+  configured_options.time_offset_acquisition.enabled = false;
+  const app::ReplayResult configured = app::runReplay(openSky().epochs, openSky().navigation, imu, configured_options);
+  ASSERT_EQ(acquired.solutions.size(), configured.solutions.size());
+  std::size_t applied_at = acquired.solutions.size();
+  double largest_difference_m = 0.0;
+  for (std::size_t i = 0; i < acquired.solutions.size(); ++i) {
+    const EpochSolution& solution = acquired.solutions[i];
+    if (applied_at == acquired.solutions.size() && solution.imu_time_offset_s == configured_options.imu_time_offset_s) {
+      applied_at = i;
+    }
+    if (i <= applied_at || !solution.valid) continue;
+    ASSERT_TRUE(configured.solutions[i].valid) << i;
+    ASSERT_EQ(solution.time, configured.solutions[i].time);
+    largest_difference_m = std::max(
+        largest_difference_m, (solution.position_ecef_m - configured.solutions[i].position_ecef_m).norm());
+  }
+  std::printf("applied at output %zu of %zu; largest position difference after it %.2e m\n", applied_at,
+              acquired.solutions.size(), largest_difference_m);
+  ASSERT_LT(applied_at, acquired.solutions.size() / 2);
+  EXPECT_LT(largest_difference_m, 1e-3);
 }
 
 TEST(TimeOffsetAcquisition, KeepsTheConfiguredOffsetWithoutMotion) {
