@@ -15,6 +15,28 @@
 namespace rfgo::estimator::internal {
 namespace {
 
+/// The heading fix tries the opposite heading when the cost of the window solved with the heading from the
+/// velocity exceeds this many times the cost before the fix (see solveAndFixHeading()).
+constexpr double kOppositeHeadingCostRatio = 2.0;
+
+/// Turns every keyframe of the window, and the prior's orientation linearization points, by `angle_rad` about
+/// the vertical. The prior's right-perturbation residual Log(q_lin^-1 q) is unchanged by turning both.
+void turnWindowAboutVertical(double angle_rad, const ceres::Manifold* orientation_manifold, Window* window,
+                             std::unique_ptr<MarginalizationPrior>* prior) {
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitZ()));
+  auto turn_orientation = [&turn](double* orientation_xyzw) {
+    Eigen::Map<Eigen::Quaterniond> orientation(orientation_xyzw);
+    orientation = (turn * orientation).normalized();
+  };
+  for (auto& keyframe : *window) turn_orientation(keyframe->blocks.orientation_xyzw);
+  if (!*prior) return;
+  LinearizedPrior turned = (*prior)->prior();
+  for (std::size_t b = 0; b < turned.blocks.size(); ++b) {
+    if (turned.blocks[b].manifold == orientation_manifold) turn_orientation(turned.linearization_points[b].data());
+  }
+  *prior = std::make_unique<MarginalizationPrior>(std::move(turned));
+}
+
 // The factors of a signal that passed the gate; with a zero lever arm also the body-origin versions on only
 // the blocks they depend on.
 UsedSignal makeUsedSignal(const GatedMeasurement& accepted, const geodesy::LocalEnuFrame& frame,
@@ -130,8 +152,23 @@ void EstimatorCore::solveAndFixHeading(EpochSolution* solution) {
   if (!status_.headingUnknown()) return;
   const Eigen::Map<const Eigen::Vector3d> velocity(window_.back()->blocks.velocity_enu_m_per_s);
   if (velocity.head<2>().norm() >= options_.initialization.minimum_speed_for_yaw_m_per_s) {
+    const double cost_before = solution->final_cost;
     alignHeadingToVelocity();
     solveWindow(solution);  // again, with the corrected heading
+    // The heading from the velocity takes the body x axis as forward. With the IMU mounted backwards (or a
+    // vehicle that starts in reverse) it is 180 deg off, a saddle the solver does not leave: when the cost
+    // jumps, the opposite heading is solved too and the lower cost kept.
+    if (!(solution->final_cost > kOppositeHeadingCostRatio * cost_before)) return;
+    const double forward_cost = solution->final_cost;
+    turnWindowAboutVertical(M_PI, &orientation_manifold_, &window_, &prior_);
+    solveWindow(solution);
+    if (solution->final_cost < forward_cost) {
+      status_.headingAligned("body x axis opposite to it: solve cost " + std::to_string(solution->final_cost) +
+                             ", against " + std::to_string(forward_cost) + " along it");
+      return;
+    }
+    turnWindowAboutVertical(M_PI, &orientation_manifold_, &window_, &prior_);
+    solveWindow(solution);
   } else {
     status_.trackingHeadingUnknown();
   }
@@ -272,22 +309,9 @@ void EstimatorCore::alignHeadingToVelocity() {
   const Eigen::Map<const Eigen::Vector3d> velocity(newest.blocks.velocity_enu_m_per_s);
   const Eigen::Vector3d forward = Eigen::Map<const Eigen::Quaterniond>(newest.blocks.orientation_xyzw) * Eigen::Vector3d::UnitX();
   const double correction = std::atan2(velocity.y(), velocity.x()) - std::atan2(forward.y(), forward.x());
-  const Eigen::Quaterniond turn(Eigen::AngleAxisd(correction, Eigen::Vector3d::UnitZ()));
-  auto turn_orientation = [&turn](double* orientation_xyzw) {
-    Eigen::Map<Eigen::Quaterniond> orientation(orientation_xyzw);
-    orientation = (turn * orientation).normalized();
-  };
-  for (auto& keyframe : window_) turn_orientation(keyframe->blocks.orientation_xyzw);
   // The prior keeps everything the stop measured (position, clocks, biases, tilt): only its orientation
-  // linearization points turn with the keyframes. Its right-perturbation residual Log(q_lin^-1 q) is
-  // unchanged by turning both, and the yaw it held at rest was the arbitrary one of the alignment.
-  if (prior_) {
-    LinearizedPrior turned = prior_->prior();
-    for (std::size_t b = 0; b < turned.blocks.size(); ++b) {
-      if (turned.blocks[b].manifold == &orientation_manifold_) turn_orientation(turned.linearization_points[b].data());
-    }
-    prior_ = std::make_unique<MarginalizationPrior>(std::move(turned));
-  }
+  // linearization points turn with the keyframes; the yaw it held at rest was the arbitrary one of the alignment.
+  turnWindowAboutVertical(correction, &orientation_manifold_, &window_, &prior_);
   status_.headingAligned("turned by " + std::to_string(geodesy::radToDeg(correction)) + " deg");
 }
 
