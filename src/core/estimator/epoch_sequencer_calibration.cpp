@@ -65,9 +65,12 @@ void EpochSequencer::applyCalibration(const CalibrationChange& change, EpochSolu
   for (auto input = inputs.begin(); input != inputs.end(); ++input) {
     const double release_s = input->epoch.time.gpsSeconds() + options_.imu_lead_s;
     if (imu.empty() || imu.back().time_s < release_s) {
-      // The re-stamped IMU does not reach it yet: it and the later ones wait for the IMU in the queue.
+      // The re-stamped IMU does not reach it yet: it and the later ones wait for the IMU in the queue, from
+      // the newest one's arrival (now) plus the time the IMU has to make up, not from their first arrival.
+      const double waiting_from_s = inputs.back().arrived_s + std::max(0.0, -shift_s);
       for (auto waiting = inputs.rbegin(); waiting.base() != input; ++waiting) {
         waiting->replayed = true;
+        waiting->arrived_s = waiting_from_s;
         pending_.push_front(std::move(*waiting));
       }
       break;
