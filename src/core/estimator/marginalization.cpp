@@ -69,6 +69,49 @@ bool addScalarRandomWalk(LinearizedPrior* prior, const double* block, double var
   return true;
 }
 
+namespace {
+
+// Jacobi scaling of a symmetric positive semi-definite matrix: s_i = 1 / sqrt(H_ii) (1 where H_ii <= 0).
+Eigen::VectorXd jacobiScaling(const Eigen::MatrixXd& matrix) {
+  return matrix.diagonal().unaryExpr([](double d) { return d > 0.0 ? 1.0 / std::sqrt(d) : 1.0; });
+}
+
+// H^+ from the eigen-decomposition of S H S (S: Jacobi scaling), eigenvalues below threshold * max dropped.
+Eigen::MatrixXd scaledPseudoInverse(const Eigen::MatrixXd& matrix, double threshold) {
+  const Eigen::VectorXd s = jacobiScaling(matrix);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(s.asDiagonal() * matrix * s.asDiagonal());
+  const double largest = std::max(solver.eigenvalues().cwiseAbs().maxCoeff(), 1e-300);
+  const Eigen::VectorXd inverse_values = solver.eigenvalues().unaryExpr(
+      [&](double value) { return value > threshold * largest ? 1.0 / value : 0.0; });
+  return s.asDiagonal() * solver.eigenvectors() * inverse_values.asDiagonal() * solver.eigenvectors().transpose() *
+         s.asDiagonal();
+}
+
+// The prior's J and r from the Schur complement A and its gradient g: J^T J = A, J^T r = g, over the directions of
+// the Jacobi-scaled A whose eigenvalue is above threshold * max. With S A S = V L V^T: J = L^1/2 V^T S^-1,
+// r = L^-1/2 V^T S g.
+void factorizeSchurComplement(const Eigen::MatrixXd& schur, const Eigen::VectorXd& gradient, double threshold,
+                              LinearizedPrior* prior) {
+  const Eigen::VectorXd s = jacobiScaling(schur);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(s.asDiagonal() * schur * s.asDiagonal());
+  const double largest = std::max(solver.eigenvalues().maxCoeff(), 1e-300);
+  std::vector<int> retained;
+  for (int i = 0; i < schur.rows(); ++i) {
+    if (solver.eigenvalues()(i) > threshold * largest) retained.push_back(i);
+  }
+  const Eigen::VectorXd scaled_gradient = s.cwiseProduct(gradient);
+  prior->jacobian.resize(static_cast<int>(retained.size()), schur.rows());
+  prior->residual.resize(static_cast<int>(retained.size()));
+  for (std::size_t k = 0; k < retained.size(); ++k) {
+    const double value = solver.eigenvalues()(retained[k]);
+    const Eigen::VectorXd vector = solver.eigenvectors().col(retained[k]);
+    prior->jacobian.row(static_cast<int>(k)) = std::sqrt(value) * vector.cwiseQuotient(s).transpose();
+    prior->residual(static_cast<int>(k)) = vector.dot(scaled_gradient) / std::sqrt(value);
+  }
+}
+
+}  // namespace
+
 LinearizedPrior marginalize(const std::vector<MarginalizationFactor>& factors,
                             const std::vector<MarginalizationBlock>& known_blocks,
                             const std::vector<double*>& removed, const MarginalizationOptions& options) {
@@ -138,35 +181,18 @@ LinearizedPrior marginalize(const std::vector<MarginalizationFactor>& factors,
   LinearizedPrior prior;
   prior.factors_left_out = factors_left_out;
   if (kept_size == 0) return prior;
-  // Pseudo-inverse of the removed block (it may be rank deficient, e.g. an unobserved clock).
+  // Pseudo-inverse of the removed block (it may be rank deficient, e.g. an unobserved clock). Both eigen-
+  // decompositions run on the Jacobi-scaled matrix (unit diagonal), so that the relative eigenvalue threshold
+  // sees rank deficiency, not units: unscaled, a well-observed orientation (information ~1e8 rad^-2 from a good
+  // gyro) would push out a position known to a few metres (~0.1 m^-2) during a GNSS outage.
   const Eigen::MatrixXd h_mm = 0.5 * (hessian.topLeftCorner(removed_size, removed_size) +
                                       hessian.topLeftCorner(removed_size, removed_size).transpose());
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> removed_solver(h_mm);
-  const double removed_max = std::max(removed_solver.eigenvalues().cwiseAbs().maxCoeff(), 1e-300);
-  const Eigen::VectorXd removed_inverse_values = removed_solver.eigenvalues().unaryExpr([&](double value) {
-    return value > options.eigenvalue_threshold * removed_max ? 1.0 / value : 0.0;
-  });
-  const Eigen::MatrixXd h_mm_inverse =
-      removed_solver.eigenvectors() * removed_inverse_values.asDiagonal() * removed_solver.eigenvectors().transpose();
+  const Eigen::MatrixXd h_mm_inverse = scaledPseudoInverse(h_mm, options.eigenvalue_threshold);
   const Eigen::MatrixXd h_km = hessian.bottomLeftCorner(kept_size, removed_size);
   const Eigen::MatrixXd schur =
       hessian.bottomRightCorner(kept_size, kept_size) - h_km * h_mm_inverse * h_km.transpose();
   const Eigen::VectorXd schur_gradient = gradient.tail(kept_size) - h_km * h_mm_inverse * gradient.head(removed_size);
-
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> kept_solver(0.5 * (schur + schur.transpose()));
-  const double kept_max = std::max(kept_solver.eigenvalues().maxCoeff(), 1e-300);
-  std::vector<int> retained;
-  for (int i = 0; i < kept_size; ++i) {
-    if (kept_solver.eigenvalues()(i) > options.eigenvalue_threshold * kept_max) retained.push_back(i);
-  }
-  prior.jacobian.resize(static_cast<int>(retained.size()), kept_size);
-  prior.residual.resize(static_cast<int>(retained.size()));
-  for (std::size_t k = 0; k < retained.size(); ++k) {
-    const double value = kept_solver.eigenvalues()(retained[k]);
-    const Eigen::VectorXd vector = kept_solver.eigenvectors().col(retained[k]);
-    prior.jacobian.row(static_cast<int>(k)) = std::sqrt(value) * vector.transpose();
-    prior.residual(static_cast<int>(k)) = vector.dot(schur_gradient) / std::sqrt(value);
-  }
+  factorizeSchurComplement(0.5 * (schur + schur.transpose()), schur_gradient, options.eigenvalue_threshold, &prior);
   for (std::size_t i = 0; i < ordered.size(); ++i) {
     if (offset_of[ordered[i].data] < removed_size) continue;
     prior.blocks.push_back(ordered[i]);

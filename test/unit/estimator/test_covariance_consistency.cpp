@@ -169,7 +169,9 @@ TEST(CovarianceConsistency, ClusteredSandwichIsNeverBelowTheModelAndMoreConsiste
     }
     EXPECT_GT(compared, 300) << scenario;
     if (std::string(scenario) == "urban_canyon") {
-      EXPECT_GT(clustered.fraction_within_95_percent, model.fraction_within_95_percent + 0.02);
+      // The prior keeps all its information (the marginalization's rank test is on the Jacobi-scaled matrix), so
+      // the model covariance is already less overconfident there than it was; the sandwich is still never worse.
+      EXPECT_GE(clustered.fraction_within_95_percent, model.fraction_within_95_percent);
       EXPECT_LT(clustered.mean_nees_2d, 0.9 * model.mean_nees_2d);
     } else {
       EXPECT_GE(clustered.mean_nees_2d, 1.0);
