@@ -258,6 +258,33 @@ position_fix:
   raw_epoch_precedence_s: 5                 # a fix within this of a raw epoch's time is ignored: raw epochs win [s]; >= 0
   heading_baseline_s: 3                     # alignment while moving: heading from the fixes' displacement over this span [s]; > 0
   heading_speed_sigmas: 3                   # ... once its speed exceeds the yaw speed and this many of its sigmas; > 0
+# wheel speed and non-holonomic constraints of a wheeled vehicle
+vehicle:
+  # wheel odometry (forward speed)
+  wheel_speed:
+    enabled: false                          # a forward-speed factor per keyframe from the wheel odometry, with an odometer-scale state
+    speed_std_m_per_s: 0.05                 # 1-sigma of the measured forward speed [m/s]; > 0
+    initial_scale_std: 0.05                 # 1-sigma of the odometer scale (true = scale * measured) around 1; > 0
+    scale_random_walk_per_sqrt_s: 0.0001    # random walk of the odometer scale [1/sqrt(s)]; > 0
+    time_offset_s: 0                        # added to every wheel-speed stamp: GNSS time = stamp + this [s]
+    # the speed at a keyframe's time
+    lookup:
+      maximum_interpolation_gap_s: 0.5      # two samples at most this far apart around a keyframe are interpolated [s]; > 0
+      maximum_nearest_distance_s: 0.1       # otherwise the nearest sample, if at most this far from the keyframe [s]; >= 0
+  # non-holonomic constraint
+  non_holonomic:
+    enabled: false                          # no lateral and no vertical velocity at the odometer (a wheeled vehicle)
+    lateral_std_m_per_s: 0.1                # 1-sigma of the lateral velocity driving straight [m/s]; > 0
+    side_slip_rad_per_m_per_s2: 0.01        # in turns, adds speed * this * lateral acceleration (in quadrature) [rad per m/s^2]; >= 0
+    vertical_std_m_per_s: 0.05              # 1-sigma of the vertical velocity [m/s]; > 0
+    # robust loss on the whitened lateral and vertical residuals
+    loss:
+      loss: huber                           # kernel; l2, huber, cauchy, tukey, geman_mcclure, welsch, pseudo_huber, barron
+      alpha: 2                              # Barron shape (2 = L2, 0 = Cauchy, -2 = Geman-McClure, -.inf = Welsch); other kernels ignore it; <= 2 or -.inf
+      scale: 3                              # threshold / Barron c, in sigmas of the whitened residual; > 0
+      barron_scaling: unit_curvature        # Barron only: unit_curvature (rho'(0) = 1, inliers keep 1/sigma^2) or paper (cost = the paper's zeta); unit_curvature, paper
+  odometer_lever_arm_body_m: [0, 0, 0]      # the odometer's reference point (a car: mid rear axle, on the ground) in the body frame [m]
+  keyframes_in_outages: true                # with a constraint on: a keyframe at each missing GNSS epoch, so the constraints bridge outages
 # rfgo_node: outputs, queues, monitoring (frames are ROS parameters)
 node:
   imu_output_decimation: 1                  # odometry/imu every this many IMU samples (1: IMU rate); >= 1

@@ -7,6 +7,7 @@
 /// deterministic: offline_replay.h).
 
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -43,8 +44,14 @@ struct ReplaySummary {
   std::size_t outputs = 0, valid = 0;
   double solve_time_median_s = 0.0, solve_time_p99_s = 0.0;  ///< fused (RUNNING/DEGRADED) solves; NaN if none
   std::size_t carrier_phases_used = 0, cycle_slips_detected = 0;  ///< sums over the outputs (TDCP)
+  /// Vehicle constraints: outputs with a wheel-speed / non-holonomic factor, keyframes placed in GNSS outages by
+  /// them, and the last odometer scale reported (NaN without the wheel speed).
+  std::size_t wheel_speed_used = 0, non_holonomic_used = 0, vehicle_constrained_outage_keyframes = 0;
+  double final_odometer_scale = std::numeric_limits<double>::quiet_NaN();
 };
 ReplaySummary summarizeReplay(const ReplayResult& result);
+/// Adds one output's vehicle-constraint counts to `summary`.
+void countVehicleConstraints(const estimator::EpochSolution& solution, ReplaySummary* summary);
 
 /// Writes the files of writeReplayOutputs() one solution at a time, so that a replay's memory does not grow
 /// with its length (rfgo_replay streams: offline_replay.h, streamReplay). The rfgo CSV has the velocity,
@@ -65,6 +72,7 @@ class ReplayOutputWriter {
  private:
   std::string prefix_;
   std::size_t carrier_phases_used_ = 0, cycle_slips_detected_ = 0;
+  ReplaySummary vehicle_counts_;  ///< the vehicle-constraint fields only
   std::ofstream pos_, status_, csv_, residuals_, tum_;
   bool with_residuals_;
   std::unique_ptr<eval::RfgoCsvStreamWriter> csv_writer_;

@@ -34,6 +34,11 @@
 ///   fix is ignored (counted in ignoredPositionFixes(), not fused) when an epoch has arrived whose time is
 ///   within PositionFixOptions::raw_epoch_precedence_s of the fix's, whichever of the two came first (an
 ///   arriving epoch takes such fixes out of the queue). With position_fix.enabled false every fix is ignored.
+/// - Wheel speed (vehicle.wheel_speed): samples go to the estimator at once, their time shifted by
+///   vehicle.wheel_speed.time_offset_s; one not after the newest (or not finite) is dropped and counted. A grid
+///   point without an epoch becomes a keyframe without GNSS when a vehicle constraint is on
+///   (SlidingWindowEstimator::processMissingEpoch()), so the constraints bridge the outage; an epoch that
+///   arrives later for a time at or before that keyframe is dropped as late.
 /// - End of input (flush()): everything pending is released in order, without waiting.
 /// - reset(): back to the state after construction, keeping the navigation data.
 
@@ -87,6 +92,8 @@ class EpochSequencer {
 
   /// One IMU sample with its stamp as received (the offset is applied here); what happened to it.
   ImuVerdict addImu(const imu::ImuSample& sample);
+  /// One wheel-speed sample with its stamp as received (the offset is applied here); false when dropped.
+  bool addWheelSpeed(const vehicle::WheelSpeedSample& sample);
   /// One GNSS epoch; `now_s` is the caller's clock at arrival. Returns false when it is dropped as late
   /// (not newer than the last processed epoch), as a duplicate of a pending one, or as mis-stamped (too far
   /// from the IMU time).
@@ -111,6 +118,8 @@ class EpochSequencer {
   std::size_t predictions() const { return predictions_; }
   std::size_t droppedEpochs() const { return dropped_epochs_; }
   std::size_t droppedImuSamples() const { return dropped_imu_samples_; }
+  /// Wheel-speed samples not after the newest one, or not finite.
+  std::size_t droppedWheelSpeedSamples() const { return dropped_wheel_speed_samples_; }
   /// Epochs rejected as too far from the IMU time (part of droppedEpochs()).
   std::size_t misstampedEpochs() const { return misstamped_epochs_; }
   /// Position fixes ignored because raw epochs came (or position_fix.enabled is false); not in droppedEpochs().
@@ -151,6 +160,8 @@ class EpochSequencer {
   EpochSequencerOptions options_;
   double imu_time_offset_s_ = 0.0;
   double gnss_time_offset_s_ = 0.0;  ///< GPST of an epoch = its stamp + this
+  double wheel_speed_time_offset_s_ = 0.0;  ///< GNSS time of a wheel-speed sample = its stamp + this
+  std::size_t dropped_wheel_speed_samples_ = 0;
   std::unique_ptr<SlidingWindowEstimator> estimator_;
   // Navigation data kept for reset(): one record per satellite and reference time.
   std::map<std::tuple<int, int, double>, gnss::KeplerEphemeris> kepler_;

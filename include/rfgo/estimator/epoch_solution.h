@@ -56,6 +56,7 @@ enum class StatusReason : std::uint8_t {
   kNoImuForPrediction,           ///< predict() without IMU data up to the requested time
   kSolveNotConverged,            ///< the window's solve did not converge (no convergence, failure, non-finite): DEGRADED
   kAlignedFromPositionFix,       ///< aligned at this input, a position fix (position_fix.h), loosely coupled
+  kGnssOutageVehicleConstrained, ///< GNSS outage bridged by the IMU with the vehicle constraints (DEGRADED)
 };
 /// The reason's text, e.g. "GNSS outage: IMU-only propagation".
 std::string statusReasonText(StatusReason reason);
@@ -137,6 +138,14 @@ struct EpochSolution {
   /// Carrier phase (carrier_phase.enabled): TDCP factors to the previous keyframe, and the phase pairs that a
   /// cycle-slip check refused (loss of lock, Doppler, geometry-free, Melbourne-Wuebbena).
   int carrier_phases_used = 0, cycle_slips_detected = 0;
+  /// The vehicle constraints on this epoch's keyframe (vehicle.*, vehicle_motion_factors.h): whether the wheel
+  /// speed and the non-holonomic constraint were used, the measured speed and its residual at the solution
+  /// (true - scale * measured), the lateral velocity at the odometer, and the odometer scale; NaN where not used.
+  bool wheel_speed_used = false, non_holonomic_used = false;
+  double wheel_speed_m_per_s = std::numeric_limits<double>::quiet_NaN();
+  double wheel_speed_residual_m_per_s = std::numeric_limits<double>::quiet_NaN();
+  double lateral_velocity_m_per_s = std::numeric_limits<double>::quiet_NaN();
+  double odometer_scale = std::numeric_limits<double>::quiet_NaN();
   std::string loss_name;
   double robust_alpha = std::numeric_limits<double>::quiet_NaN();
   double robust_scale = std::numeric_limits<double>::quiet_NaN();

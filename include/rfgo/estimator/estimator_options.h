@@ -13,6 +13,7 @@
 #include "rfgo/estimator/loosely_coupled_factor.h"
 #include "rfgo/estimator/position_fix.h"
 #include "rfgo/estimator/protection_levels.h"
+#include "rfgo/estimator/vehicle_options.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/spp.h"
 #include "rfgo/imu/imu_sample.h"
@@ -265,6 +266,8 @@ struct EstimatorOptions {
   LooselyCoupledOptions loosely_coupled;
   /// Position fixes (NavSatFix) of a receiver without raw measurements, fused loosely coupled (position_fix.h).
   PositionFixOptions position_fix;
+  /// Wheel speed and the non-holonomic constraint (vehicle_options.h); off by default.
+  VehicleOptions vehicle;
 };
 
 }  // namespace rfgo::estimator

@@ -17,6 +17,19 @@
 #include "rfgo/imu/imu_options_schema.h"
 #include "rfgo/robust/robust_options_schema.h"
 
+namespace rfgo::vehicle {
+
+template <typename Visitor>
+void visit(Visitor& v, WheelSpeedLookupOptions& o) {
+  using schema::Range;
+  v.number("maximum_interpolation_gap_s", o.maximum_interpolation_gap_s,
+           "two samples at most this far apart around a keyframe are interpolated [s]", Range::positive());
+  v.number("maximum_nearest_distance_s", o.maximum_nearest_distance_s,
+           "otherwise the nearest sample, if at most this far from the keyframe [s]", Range::atLeast(0.0));
+}
+
+}  // namespace rfgo::vehicle
+
 namespace rfgo::estimator {
 
 inline const schema::Choices<ceres::LinearSolverType>& linearSolverChoices() {
@@ -244,6 +257,42 @@ void visit(Visitor& v, PositionFixOptions& o) {
            "... once its speed exceeds the yaw speed and this many of its sigmas", Range::positive());
 }
 
+
+template <typename Visitor>
+void visit(Visitor& v, WheelSpeedOptions& o) {
+  using schema::Range;
+  v.flag("enabled", o.enabled, "a forward-speed factor per keyframe from the wheel odometry, with an odometer-scale state");
+  v.number("speed_std_m_per_s", o.speed_std_m_per_s, "1-sigma of the measured forward speed [m/s]", Range::positive());
+  v.number("initial_scale_std", o.initial_scale_std, "1-sigma of the odometer scale (true = scale * measured) around 1",
+           Range::positive());
+  v.number("scale_random_walk_per_sqrt_s", o.scale_random_walk_per_sqrt_s, "random walk of the odometer scale [1/sqrt(s)]",
+           Range::positive());
+  v.number("time_offset_s", o.time_offset_s, "added to every wheel-speed stamp: GNSS time = stamp + this [s]");
+  schema::nested(v, "lookup", "the speed at a keyframe's time", o.lookup);
+}
+
+template <typename Visitor>
+void visit(Visitor& v, NonHolonomicOptions& o) {
+  using schema::Range;
+  v.flag("enabled", o.enabled, "no lateral and no vertical velocity at the odometer (a wheeled vehicle)");
+  v.number("lateral_std_m_per_s", o.lateral_std_m_per_s, "1-sigma of the lateral velocity driving straight [m/s]",
+           Range::positive());
+  v.number("side_slip_rad_per_m_per_s2", o.side_slip_rad_per_m_per_s2,
+           "in turns, adds speed * this * lateral acceleration (in quadrature) [rad per m/s^2]", Range::atLeast(0.0));
+  v.number("vertical_std_m_per_s", o.vertical_std_m_per_s, "1-sigma of the vertical velocity [m/s]", Range::positive());
+  schema::nested(v, "loss", "robust loss on the whitened lateral and vertical residuals", o.loss);
+}
+
+template <typename Visitor>
+void visit(Visitor& v, VehicleOptions& o) {
+  schema::nested(v, "wheel_speed", "wheel odometry (forward speed)", o.wheel_speed);
+  schema::nested(v, "non_holonomic", "non-holonomic constraint", o.non_holonomic);
+  v.numberList("odometer_lever_arm_body_m", o.odometer_lever_arm_body_m.data(), 3,
+               "the odometer's reference point (a car: mid rear axle, on the ground) in the body frame [m]");
+  v.flag("keyframes_in_outages", o.keyframes_in_outages,
+         "with a constraint on: a keyframe at each missing GNSS epoch, so the constraints bridge outages");
+}
+
 /// The first keys of the estimator in the file: the window, the robust losses and the GNSS and IMU
 /// measurement models (window_size, use_doppler, robust, gnss, imu).
 template <typename Visitor>
@@ -283,7 +332,7 @@ void visitWindowAndMeasurementKeys(Visitor& v, EstimatorOptions& o) {
 }
 
 /// The other keys of the estimator: the clock model, the solver, the covariance, the sequencer, the
-/// initialization, the health checks, the loosely coupled variant and position fixes (clock ... position_fix).
+/// initialization, the health checks, the loosely coupled variant, position fixes and the vehicle constraints (clock ... vehicle).
 template <typename Visitor>
 void visitStateAndSolverKeys(Visitor& v, EstimatorOptions& o) {
   schema::nested(v, "clock", "receiver clock random walk", o.clock);
@@ -296,6 +345,7 @@ void visitStateAndSolverKeys(Visitor& v, EstimatorOptions& o) {
   schema::nested(v, "loosely_coupled", "LC variant (paper's LC equation), for comparisons", o.loosely_coupled);
   schema::nested(v, "position_fix", "position fixes (NavSatFix) of a receiver without raw data, loosely coupled",
                  o.position_fix);
+  schema::nested(v, "vehicle", "wheel speed and non-holonomic constraints of a wheeled vehicle", o.vehicle);
 }
 
 /// Every key of the estimator, in the order of the file. The file's top level (app::RfgoConfiguration)

@@ -18,6 +18,7 @@
 #include "rfgo/estimator/pseudorange_factor.h"
 #include "rfgo/estimator/time_differenced_carrier_phase_factor.h"
 #include "rfgo/estimator/time_offset_factors.h"
+#include "rfgo/estimator/vehicle_motion_factors.h"
 #include "rfgo/estimator/zero_velocity_factor.h"
 #include "rfgo/gnss/gnss_time.h"
 #include "rfgo/imu/imu_factor.h"
@@ -34,6 +35,8 @@ struct KeyframeBlocks {
   /// Receiver clock bias per constellation [m] (one 1-D block each; only constellations with data are used).
   std::array<double, gnss::kConstellationCount> clock_bias_m{};
   double clock_drift_m_per_s[1] = {0.0};                ///< shared receiver clock drift [m/s]
+  /// Odometer scale: true forward speed = this * measured (in the problem only with vehicle.wheel_speed).
+  double odometer_scale[1] = {1.0};
 };
 
 /// One signal fused at a keyframe: its measurement, its factors, its receiver clock and its report.
@@ -82,6 +85,12 @@ struct Keyframe {
   std::unique_ptr<ClockDriftRandomWalkFactor> clock_drift_factor;
   /// TDCP factors to the previous keyframe (carrier_phase.enabled), one per satellite with continuous phase.
   std::vector<CarrierPhaseLink> carrier_phase_links;
+  /// Vehicle constraints (vehicle.*, vehicle_motion_factors.h): the wheel speed at the keyframe (null when off
+  /// or without a sample near the keyframe), the non-holonomic constraint, and the odometer scale's random walk
+  /// from the previous keyframe (with the wheel speed on).
+  std::unique_ptr<WheelSpeedFactor> wheel_speed_factor;
+  std::unique_ptr<NonHolonomicFactor> non_holonomic_factor;
+  std::unique_ptr<OdometerScaleRandomWalkFactor> odometer_scale_factor;
   /// Standstill (IMU at rest, estimated speed ~0): a zero-velocity factor on this keyframe, and, when the
   /// interval from the previous keyframe is at rest too, a zero-rotation link to it (null otherwise).
   std::unique_ptr<ZeroVelocityFactor> zero_velocity_factor;

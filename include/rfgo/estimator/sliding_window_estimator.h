@@ -25,6 +25,7 @@
 #include "rfgo/estimator/position_fix.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/observation.h"
+#include "rfgo/vehicle/wheel_speed.h"
 
 namespace rfgo::estimator {
 
@@ -50,6 +51,9 @@ class SlidingWindowEstimator {
   /// An IMU sample in the sensor frame (rotated into the body frame here). Samples older than the newest
   /// one are rejected and counted (rejectedImuSamples()).
   void addImuSample(const imu::ImuSample& sensor_sample);
+  /// A wheel-speed sample (GNSS time, vehicle/wheel_speed.h) for the wheel-speed factors (vehicle.wheel_speed).
+  /// Samples not after the newest one, or not finite, are rejected and counted (rejectedWheelSpeedSamples()).
+  void addWheelSpeedSample(const vehicle::WheelSpeedSample& sample);
 
   /// Processes one GNSS epoch.
   EpochSolution processEpoch(const gnss::ObservationEpoch& epoch);
@@ -65,12 +69,17 @@ class SlidingWindowEstimator {
   /// be missing) or when `time` is more than max(1.5 `nominal_interval_s`, 0.5 s) past the newest keyframe;
   /// invalid before alignment or without IMU data up to `time`.
   EpochSolution predict(const gnss::GnssTime& time, double nominal_interval_s, bool epoch_missing = false) const;
+  /// A missing GNSS epoch at `time` (a gap in the epoch grid): with a vehicle constraint on (vehicle.*) and
+  /// vehicle.keyframes_in_outages, a keyframe without GNSS, placed by the IMU and the constraints and solved
+  /// with the window (DEGRADED, kGnssOutageVehicleConstrained); otherwise predict(time, ..., true).
+  EpochSolution processMissingEpoch(const gnss::GnssTime& time, double nominal_interval_s);
   /// The newest keyframe as an IMU-rate predictor needs it (imu_rate_predictor.h); empty while not tracking.
   std::optional<PredictionSnapshot> predictionSnapshot() const;
 
   EstimatorState state() const;
   const EstimatorOptions& options() const;
   std::size_t rejectedImuSamples() const;
+  std::size_t rejectedWheelSpeedSamples() const;
 
  private:
   std::unique_ptr<internal::EstimatorCore> core_;

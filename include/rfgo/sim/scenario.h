@@ -13,6 +13,7 @@
 #include "rfgo/sim/imu_synthesis.h"
 #include "rfgo/sim/nominal_constellation.h"
 #include "rfgo/sim/route.h"
+#include "rfgo/sim/wheel_speed_synthesis.h"
 
 namespace rfgo::sim {
 
@@ -20,6 +21,7 @@ struct Scenario {
   std::string name = "scenario";
   RouteOptions route;                       ///< includes the origin and start time
   ImuSynthesisOptions imu;
+  WheelSpeedSynthesisOptions wheel_speed;   ///< wheel_speed.csv
   GnssSimulationOptions gnss;               ///< start/end are filled from the route when left at 0
   /// Real broadcast navigation (e.g. read from RINEX); when absent the nominal constellation is used.
   std::optional<gnss::NavigationData> navigation;
@@ -30,6 +32,7 @@ struct Scenario {
 struct Dataset {
   Route route;
   SynthesizedImu imu;
+  std::vector<vehicle::WheelSpeedSample> wheel_speed;
   gnss::NavigationData navigation;
   GnssSimulation gnss;
 };
@@ -37,7 +40,7 @@ struct Dataset {
 /// Runs the whole scenario (deterministic for a given scenario, seeds included).
 Dataset runScenario(const Scenario& scenario);
 
-/// Writes <dir>/<name>.obs (RINEX 3.04), <name>.nav (RINEX 3.04), imu.csv, ground_truth.csv,
+/// Writes <dir>/<name>.obs (RINEX 3.04), <name>.nav (RINEX 3.04), imu.csv, wheel_speed.csv, ground_truth.csv,
 /// gnss_truth.csv and summary.yaml. Throws std::runtime_error when a file cannot be written.
 void writeDataset(const Scenario& scenario, const Dataset& dataset, const std::string& directory);
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file vehicle_trajectory.h
 /// A smooth ground-vehicle trajectory: position as a jerk-penalized cubic spline, attitude of a car
-/// (heading along the velocity, pitch from the slope, no sideslip, zero roll), and from it the true
+/// (heading along the velocity but for an optional side slip in turns, pitch from the slope, zero roll), and from it the true
 /// IMU outputs (specific force and angular rate in the body frame, Earth rotation included).
 ///
 /// Frames: the body frame is forward-left-up (FLU, REP-103), as everywhere in rfgo; attitudes are body ->
@@ -31,6 +31,9 @@ struct VehicleTrajectoryOptions {
   double hold_speed_m_per_s = 1.0;              ///< the held attitude is the last course at or above this speed
   double held_attitude_std_rad = 0.05;          ///< weight of the held heading/pitch while (nearly) stopped
   double default_heading_rad = 0.0;             ///< heading used if the vehicle never moves
+  /// Side slip in turns: the nose points into the turn by this angle per m/s^2 of lateral acceleration, so the
+  /// velocity has a body-lateral component (what the non-holonomic constraint must allow) [rad per m/s^2].
+  double side_slip_rad_per_m_per_s2 = 0.0;
 };
 
 /// Everything known about the vehicle at one instant.

@@ -7,6 +7,7 @@
 #include "rfgo/gnss/rinex_obs_reader.h"
 #include "rfgo/gnss/ubx/ubx_log_reader.h"
 #include "rfgo/imu/imu_csv.h"
+#include "rfgo/vehicle/wheel_speed_csv.h"
 
 namespace rfgo::app {
 
@@ -22,7 +23,7 @@ using Source = std::function<bool(T*)>;
 /// sequencer, whose clock is the time of the newest input, and hands every output to `sink`. The IMU after the
 /// last epoch (+ the lead) is not part of the run (a time window of a longer log): known once the epochs end.
 void runSequenced(const Source<gnss::ObservationEpoch>& next_epoch, const Source<imu::ImuSample>& next_imu,
-                  std::size_t epochs_total, const gnss::NavigationData& navigation,
+                  const std::vector<vehicle::WheelSpeedSample>& wheel_speed, std::size_t epochs_total, const gnss::NavigationData& navigation,
                   const estimator::EstimatorOptions& options, const ReplaySink& sink, const ReplayProgress& progress,
                   ReplayResult* result) {
   estimator::EpochSequencer sequencer(replayEstimatorOptions(options));
@@ -53,9 +54,18 @@ void runSequenced(const Source<gnss::ObservationEpoch>& next_epoch, const Source
   };
   refillEpoch();
   refillImu();
+  // Wheel speed is pushed up to the time of each input before it (GNSS time after its offset).
+  std::size_t next_wheel = 0;
+  const double wheel_offset_s = options.vehicle.wheel_speed.time_offset_s;
+  const auto pushWheelSpeedUpTo = [&](double time_s) {
+    while (next_wheel < wheel_speed.size() && wheel_speed[next_wheel].time_s + wheel_offset_s <= time_s) {
+      sequencer.addWheelSpeed(wheel_speed[next_wheel++]);
+    }
+  };
   double imu_end_s = -1e300;
   while (sample || epoch) {
     const double imu_time_s = sample ? sample->time_s + options.imu_time_offset_s : 1e300;
+    pushWheelSpeedUpTo(std::min(imu_time_s, epoch ? epoch->time.gpsSeconds() + options.gnss_time_offset_s : 1e300));
     if (epoch && epoch->time.gpsSeconds() + options.gnss_time_offset_s <= imu_time_s) {
       const double now_s = epoch->time.gpsSeconds() + options.gnss_time_offset_s;
       imu_end_s = std::max(imu_end_s, now_s + options.sequencer.imu_lead_s);
@@ -71,7 +81,9 @@ void runSequenced(const Source<gnss::ObservationEpoch>& next_epoch, const Source
       collect(sequencer.release(imu_time_s));
     }
   }
+  pushWheelSpeedUpTo(imu_end_s);
   collect(sequencer.flush());
+  result->dropped_wheel_speed_samples = sequencer.droppedWheelSpeedSamples();
   result->gap_predictions = sequencer.predictions();
   result->dropped_imu_samples = sequencer.droppedImuSamples();
 }
@@ -97,9 +109,10 @@ estimator::EstimatorOptions replayEstimatorOptions(const estimator::EstimatorOpt
 
 ReplayResult runReplay(const std::vector<gnss::ObservationEpoch>& epochs, const gnss::NavigationData& navigation,
                        const std::vector<imu::ImuSample>& imu_samples, const estimator::EstimatorOptions& options,
-                       const ReplayProgress& progress) {
+                       const ReplayProgress& progress, const std::vector<vehicle::WheelSpeedSample>& wheel_speed_samples) {
   ReplayResult result;
   result.imu_samples = imu_samples.size();
+  result.wheel_speed_samples = wheel_speed_samples.size();
   result.solutions.reserve(epochs.size());
   std::size_t next_epoch = 0, next_imu = 0;
   runSequenced(
@@ -113,7 +126,7 @@ ReplayResult runReplay(const std::vector<gnss::ObservationEpoch>& epochs, const 
         *sample = imu_samples[next_imu++];
         return true;
       },
-      epochs.size(), navigation, options,
+      wheel_speed_samples, epochs.size(), navigation, options,
       [&](estimator::EpochSolution&& solution) { result.solutions.push_back(std::move(solution)); }, progress, &result);
   result.epochs_in_file = epochs.size();
   return result;
@@ -153,6 +166,11 @@ ReplayResult streamReplay(const ReplayInputs& inputs, const estimator::Estimator
   const bool have_first_sample = imu.next(&first_sample);
   if (!have_first_sample) imu.requireSamples();
   bool first_pending = true;
+  std::vector<vehicle::WheelSpeedSample> wheel_speed;
+  if (!inputs.wheel_speed_path.empty()) {
+    wheel_speed = vehicle::readWheelSpeedCsv(inputs.wheel_speed_path, &result.wheel_speed_report);
+  }
+  result.wheel_speed_samples = wheel_speed.size();
   runSequenced(
       [&](gnss::ObservationEpoch* epoch) {
         if (ubx_log) {
@@ -175,7 +193,7 @@ ReplayResult streamReplay(const ReplayInputs& inputs, const estimator::Estimator
         }
         return imu.next(sample);
       },
-      epochs_total, navigation, options, sink, progress, &result);
+      wheel_speed, epochs_total, navigation, options, sink, progress, &result);
   result.observation_report = ubx_log ? ubx_log->report : observations->report();
   result.imu_report = imu.report();
   result.imu_samples = imu.samplesRead();

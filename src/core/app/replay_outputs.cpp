@@ -37,12 +37,15 @@ void writeStatusCsvHeader(std::ostream& stream) {
             "window_keyframes,window_span_s,satellites_received,satellites_used,satellites_downweighted,"
             "carrier_phases_used,cycle_slips_detected,"
             "loss,alpha,scale,imu_time_offset_s,imu_time_offset_estimated,covariance_valid,hpl_m,vpl_m,protection_level_alert,"
-            "state_reason\n";
+            "wheel_speed_used,non_holonomic_used,wheel_speed_m_per_s,wheel_speed_residual_m_per_s,lateral_velocity_m_per_s,"
+            "odometer_scale,state_reason\n";
 }
 
 void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& solution) {
-  char numbers[512];
-  std::snprintf(numbers, sizeof(numbers), "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%d,%d,%s,%.4f,%.4f,%.6f,%d,%d,%.3f,%.3f,%d,",
+  char numbers[640];
+  std::snprintf(numbers, sizeof(numbers),
+                "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%d,%d,%s,%.4f,%.4f,%.6f,%d,%d,%.3f,%.3f,%d,"
+                "%d,%d,%.4f,%.4f,%.4f,%.5f,",
                 solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(),
                 estimator::estimatorStateName(solution.state).c_str(), solution.valid ? 1 : 0, solution.gnss_only ? 1 : 0,
                 solution.solve_time_s, solution.covariance_time_s, solution.iterations, solution.initial_cost, solution.final_cost,
@@ -52,7 +55,9 @@ void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& sol
                 solution.loss_name.c_str(), solution.robust_alpha, solution.robust_scale, solution.imu_time_offset_s,
                 solution.imu_time_offset_estimated ? 1 : 0, solution.covariance_valid ? 1 : 0,
                 solution.horizontal_protection_level_m, solution.vertical_protection_level_m,
-                solution.protection_level_alert ? 1 : 0);
+                solution.protection_level_alert ? 1 : 0, solution.wheel_speed_used ? 1 : 0,
+                solution.non_holonomic_used ? 1 : 0, solution.wheel_speed_m_per_s, solution.wheel_speed_residual_m_per_s,
+                solution.lateral_velocity_m_per_s, solution.odometer_scale);
   // The reason is free text of any length: written as a quoted CSV field, quotes doubled.
   std::string reason;
   for (const char c : solution.state_reason) reason += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -121,6 +126,14 @@ void writePosFile(std::ostream& stream, const std::vector<estimator::EpochSoluti
   for (const estimator::EpochSolution& solution : solutions) writePosFileRecord(stream, solution);
 }
 
+void countVehicleConstraints(const estimator::EpochSolution& solution, ReplaySummary* summary) {
+  summary->wheel_speed_used += solution.wheel_speed_used ? 1 : 0;
+  summary->non_holonomic_used += solution.non_holonomic_used ? 1 : 0;
+  summary->vehicle_constrained_outage_keyframes +=
+      solution.status_reason == estimator::StatusReason::kGnssOutageVehicleConstrained ? 1 : 0;
+  if (std::isfinite(solution.odometer_scale)) summary->final_odometer_scale = solution.odometer_scale;
+}
+
 ReplaySummary summarizeReplay(const ReplayResult& result) {
   ReplaySummary summary;
   summary.outputs = result.solutions.size();
@@ -128,6 +141,7 @@ ReplaySummary summarizeReplay(const ReplayResult& result) {
   for (const estimator::EpochSolution& solution : result.solutions) {
     summary.carrier_phases_used += static_cast<std::size_t>(solution.carrier_phases_used);
     summary.cycle_slips_detected += static_cast<std::size_t>(solution.cycle_slips_detected);
+    countVehicleConstraints(solution, &summary);
     if (!solution.valid) continue;
     ++summary.valid;
     if (fused(solution) && solution.solve_time_s > 0.0) solve_times.push_back(solution.solve_time_s);
@@ -166,6 +180,7 @@ void ReplayOutputWriter::write(const estimator::EpochSolution& solution) {
   ++outputs_;
   carrier_phases_used_ += static_cast<std::size_t>(solution.carrier_phases_used);
   cycle_slips_detected_ += static_cast<std::size_t>(solution.cycle_slips_detected);
+  countVehicleConstraints(solution, &vehicle_counts_);
   writeStatusCsvRow(status_, solution);
   if (with_residuals_) writeResidualsCsvRows(residuals_, solution);
   if (!solution.valid) return;
@@ -189,7 +204,7 @@ ReplaySummary ReplayOutputWriter::finish() {
     if (!*stream) throw InputError(InputIssue{prefix_, 0, "", "writing an output file failed (disk full?)"});
     stream->close();
   }
-  ReplaySummary summary;
+  ReplaySummary summary = vehicle_counts_;
   summary.outputs = outputs_;
   summary.valid = valid_;
   summary.carrier_phases_used = carrier_phases_used_;

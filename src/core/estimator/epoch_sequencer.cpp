@@ -35,6 +35,7 @@ EpochSequencer::EpochSequencer(const EstimatorOptions& estimator_options)
       options_(estimator_options.sequencer),
       imu_time_offset_s_(estimator_options.imu_time_offset_s),
       gnss_time_offset_s_(estimator_options.gnss_time_offset_s),
+      wheel_speed_time_offset_s_(estimator_options.vehicle.wheel_speed.time_offset_s),
       estimator_(std::make_unique<SlidingWindowEstimator>(estimator_options)) {}
 
 double EpochSequencer::nominalInterval() const {
@@ -191,7 +192,9 @@ bool EpochSequencer::enqueue(PendingEpoch pending) {
     ++dropped_epochs_;
     return false;
   }
-  if (have_processed_ && time <= last_processed_time_) {
+  // Not newer than the last processed epoch, or than a keyframe placed at a missing epoch (processMissingEpoch).
+  const std::optional<PredictionSnapshot> newest_keyframe = estimator_->predictionSnapshot();
+  if ((have_processed_ && time <= last_processed_time_) || (newest_keyframe && time <= newest_keyframe->time)) {
     ++dropped_epochs_;
     return false;
   }
@@ -277,8 +280,19 @@ void EpochSequencer::process(std::vector<EpochSolution>* outputs) {
   have_output_ = true;
 }
 
+bool EpochSequencer::addWheelSpeed(const vehicle::WheelSpeedSample& sample) {
+  vehicle::WheelSpeedSample shifted = sample;
+  shifted.time_s += wheel_speed_time_offset_s_;
+  const std::size_t rejected_before = estimator_->rejectedWheelSpeedSamples();
+  estimator_->addWheelSpeedSample(shifted);
+  const bool accepted = estimator_->rejectedWheelSpeedSamples() == rejected_before;
+  if (!accepted) ++dropped_wheel_speed_samples_;
+  return accepted;
+}
+
 void EpochSequencer::predictAt(const gnss::GnssTime& time, std::vector<EpochSolution>* outputs) {
-  outputs->push_back(estimator_->predict(time, nominalInterval(), true));  // a gap: the epoch at `time` is missing
+  // A gap: the epoch at `time` is missing (a keyframe there with the vehicle constraints, else a prediction).
+  outputs->push_back(estimator_->processMissingEpoch(time, nominalInterval()));
   ++predictions_;
   last_output_time_ = time;
 }

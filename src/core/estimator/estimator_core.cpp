@@ -24,6 +24,7 @@ EstimatorCore::EstimatorCore(const EstimatorOptions& options)
       doppler_loss_(options.doppler_loss),
       carrier_phase_loss_(options.carrier_phase.loss),
       position_fix_loss_(options.position_fix.loss),
+      non_holonomic_loss_(options.vehicle.non_holonomic.loss),
       position_fix_motion_(options.position_fix.heading_baseline_s),
       alignment_(options.initialization, options.antenna_lever_arm_body_m),
       imu_buffer_(options.imu_to_body_rotation) {
@@ -187,6 +188,10 @@ void EstimatorCore::addInitialPrior(const AlignmentResult& alignment) {
       Eigen::Vector3d::Constant(init.gyro_bias_std_rad_per_s);
   add(first.blocks.imu_biases, 6, nullptr, bias_sigmas);
   add(first.blocks.clock_drift_m_per_s, 1, nullptr, Eigen::VectorXd::Constant(1, init.clock_drift_std_m_per_s));
+  if (options_.vehicle.wheel_speed.enabled) {
+    first.blocks.odometer_scale[0] = 1.0;
+    add(first.blocks.odometer_scale, 1, nullptr, Eigen::VectorXd::Constant(1, options_.vehicle.wheel_speed.initial_scale_std));
+  }
   // The receiver clock's reference: the first constellation (in enum order) with a clock in the fix.
   reference_clock_ = -1;
   for (int s = 0; s < gnss::kConstellationCount; ++s) {

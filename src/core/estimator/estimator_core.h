@@ -19,6 +19,7 @@
 #include "rfgo/imu/orientation_manifold.h"
 #include "rfgo/robust/alpha_estimator.h"
 #include "rfgo/robust/robust_loss.h"
+#include "rfgo/vehicle/wheel_speed.h"
 #include "estimator_state_machine.h"
 #include "position_fix_motion.h"
 #include "window_problem.h"
@@ -32,7 +33,13 @@ class EstimatorCore {
   gnss::EphemerisStore& ephemerides() { return ephemerides_; }
   const gnss::EphemerisStore& ephemeridesView() const { return ephemerides_; }
   void addImuSample(const imu::ImuSample& sensor_sample);
+  /// A wheel-speed sample (GNSS time); kept for the keyframes' wheel-speed factors (estimator_vehicle.cpp).
+  void addWheelSpeedSample(const vehicle::WheelSpeedSample& sample);
+  std::size_t rejectedWheelSpeedSamples() const { return wheel_speed_buffer_.rejectedSamples(); }
   EpochSolution processEpoch(const gnss::ObservationEpoch& epoch);
+  /// A missing epoch of the grid: with a vehicle constraint on and vehicle.keyframes_in_outages, a keyframe
+  /// without GNSS that the constraints and the IMU place; otherwise (or before alignment) predictAt().
+  EpochSolution processMissingEpoch(const gnss::GnssTime& time, double nominal_interval_s);
   /// One position fix (position_fix.h), through the same alignment, tracking and health checks as an
   /// epoch (estimator_position_fix.cpp).
   EpochSolution processPositionFix(const PositionFix& fix);
@@ -134,6 +141,8 @@ class EstimatorCore {
   robust::RobustLoss doppler_loss_;
   robust::RobustLoss carrier_phase_loss_;
   robust::RobustLoss position_fix_loss_;
+  robust::RobustLoss non_holonomic_loss_;
+  vehicle::WheelSpeedBuffer wheel_speed_buffer_;  ///< GNSS time
   PositionFixMotion position_fix_motion_;  ///< recent position fixes, for the heading of an alignment without raw epochs
   imu::OrientationManifold orientation_manifold_;
   HeadingGaugeManifold heading_gauge_manifold_;  ///< holds the yaw of a window at rest with the heading unknown
@@ -154,6 +163,12 @@ class EstimatorCore {
   /// the interval and the estimated speed is below static_speed_threshold_m_per_s at both ends.
   void attachStandstillFactors(const std::vector<imu::ImuSample>& samples, const Keyframe& previous,
                                Keyframe* keyframe) const;
+  /// The wheel-speed factor (with a sample near the keyframe), the odometer-scale random walk and the
+  /// non-holonomic factor of `keyframe`, as vehicle.* asks (estimator_vehicle.cpp).
+  void attachVehicleFactors(const std::vector<imu::ImuSample>& samples, const Keyframe& previous,
+                            Keyframe* keyframe) const;
+  /// The newest keyframe's vehicle constraints at the solution, into `solution`.
+  void reportVehicleConstraints(EpochSolution* solution) const;
   /// Reference constellation of the shared receiver clock (ClockModel::kSharedClockWithInterSystemBias),
   /// chosen at alignment; -1 with independent clocks or before alignment.
   int reference_clock_ = -1;

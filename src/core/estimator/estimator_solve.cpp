@@ -73,7 +73,7 @@ void EstimatorCore::solvePass(const ceres::Solver::Options& solver_options, bool
   if (!options_.covariance.enabled) return;
   const auto covariance_started = std::chrono::steady_clock::now();
   releaseHeadingGauge(window_, context, &problem);
-  newest_covariance_valid_ = newestKeyframeCovariance(&problem, parameterBlocksInWindowOrder(window_, problem),
+  newest_covariance_valid_ = newestKeyframeCovariance(&problem, parameterBlocksInWindowOrder(window_, context, problem),
                                                       &window_.back()->blocks, options_.covariance, &newest_covariance_,
                                                       clustered_covariance ? &clusters : nullptr);
   if (newest_covariance_valid_ && options_.covariance.satellite_bias_floor) applySatelliteBiasFloor();

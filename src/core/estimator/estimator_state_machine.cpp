@@ -31,6 +31,8 @@ std::string statusReasonText(StatusReason reason) {
     case StatusReason::kNoImuForPrediction: return "no IMU data up to the requested time";
     case StatusReason::kSolveNotConverged: return "solve did not converge";
     case StatusReason::kAlignedFromPositionFix: return "aligned from a position fix (loosely coupled)";
+    case StatusReason::kGnssOutageVehicleConstrained:
+      return "GNSS outage: IMU with the vehicle constraints (wheel speed / non-holonomic)";
   }
   return "unknown";
 }
@@ -89,19 +91,20 @@ void EstimatorStateMachine::aligned(bool heading_unknown, std::string detail, bo
         std::move(detail));
 }
 
-void EstimatorStateMachine::tracked(bool gnss_update, double epoch_s, double interval_s) {
+void EstimatorStateMachine::tracked(bool gnss_update, double epoch_s, double interval_s, bool vehicle_constrained) {
   if (gnss_update) {
     outage_start_s_ = -1.0;
     enter(EstimatorState::kRunning, StatusReason::kTracking, "");
     return;
   }
   if (outage_start_s_ < 0.0) outage_start_s_ = epoch_s;
-  enter(EstimatorState::kDegraded, StatusReason::kGnssOutage,
+  enter(EstimatorState::kDegraded, vehicle_constrained ? StatusReason::kGnssOutageVehicleConstrained : StatusReason::kGnssOutage,
         "for " + std::to_string(epoch_s - outage_start_s_ + interval_s) + " s");
 }
 
 void EstimatorStateMachine::solveNotConverged(std::string detail) {
-  if (state_ == EstimatorState::kDegraded && reason_ == StatusReason::kGnssOutage) {
+  if (state_ == EstimatorState::kDegraded &&
+      (reason_ == StatusReason::kGnssOutage || reason_ == StatusReason::kGnssOutageVehicleConstrained)) {
     detail_ += "; solve did not converge: " + detail;  // stays the outage (DEGRADED either way)
     return;
   }

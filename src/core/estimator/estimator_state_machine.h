@@ -35,8 +35,9 @@ class EstimatorStateMachine {
   void notAligned(StatusReason reason, std::string detail);
   /// ALIGNING / REINITIALIZING -> RUNNING (from a single-point fix, or from a position fix).
   void aligned(bool heading_unknown, std::string detail, bool from_position_fix = false);
-  /// RUNNING <-> DEGRADED after an epoch was added: DEGRADED while fewer satellites than needed are used.
-  void tracked(bool gnss_update, double epoch_s, double interval_s);
+  /// RUNNING <-> DEGRADED after an epoch was added: DEGRADED while fewer satellites than needed are used
+  /// (`vehicle_constrained`: the keyframe had a wheel-speed or non-holonomic factor, and the reason says so).
+  void tracked(bool gnss_update, double epoch_s, double interval_s, bool vehicle_constrained = false);
   /// RUNNING -> DEGRADED (or DEGRADED with this reason): the solve did not converge (detail: the solver's
   /// termination). During a GNSS outage the reason stays the outage's and the detail is added.
   void solveNotConverged(std::string detail);

@@ -9,6 +9,8 @@ WindowFactorContext EstimatorCore::factorContext(double pseudorange_prior_minimu
   WindowFactorContext context{&pseudorange_loss_, &doppler_loss_, &orientation_manifold_, pseudorange_prior_minimum_weight};
   context.carrier_phase = &carrier_phase_loss_;
   context.position_fix = &position_fix_loss_;
+  context.non_holonomic = &non_holonomic_loss_;
+  context.odometer_scale_estimated = options_.vehicle.wheel_speed.enabled;
   context.carrier_phase_prior_minimum_weight = options_.carrier_phase.marginalization_minimum_robust_weight;
   if (options_.time_offset_estimation.enabled) {
     context.time_offset_s = time_offset_correction_s_;

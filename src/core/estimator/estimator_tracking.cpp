@@ -67,8 +67,10 @@ EpochSolution EstimatorCore::trackKeyframe(const gnss::GnssTime& time, const Gns
   }
   std::unique_ptr<Keyframe> keyframe = predictedKeyframe(previous, time, samples);
   const bool gnss_update = attach(samples, keyframe.get(), &solution);
+  attachVehicleFactors(samples, previous, keyframe.get());
+  const bool vehicle_constrained = keyframe->wheel_speed_factor || keyframe->non_holonomic_factor;
   window_.push_back(std::move(keyframe));
-  status_.tracked(gnss_update, end_s, end_s - start_s);
+  status_.tracked(gnss_update, end_s, end_s - start_s, vehicle_constrained);
   solveAndFixHeading(&solution);
   // A solve that did not converge is never reported as RUNNING: DEGRADED with the solver's reason.
   if (!solve_failure_.empty()) status_.solveNotConverged(solve_failure_);
@@ -168,6 +170,7 @@ void EstimatorCore::reportTrackedEpoch(EpochSolution* solution) {
   if (static_cast<int>(window_.size()) > options_.window_size) marginalizeOldest();
   status_.report(solution);
   fillSolution(*window_.back(), solution);
+  reportVehicleConstraints(solution);
   if (newest_covariance_valid_) {
     solution->covariance_valid = true;
     solution->covariance_position_velocity_orientation = newest_covariance_;
@@ -313,6 +316,7 @@ void EstimatorCore::marginalizeOldest() {
   for (auto& factor : oldest.inter_system_bias_factors) factor.reset();
   oldest.clock_drift_factor.reset();
   oldest.zero_rotation_factor.reset();
+  oldest.odometer_scale_factor.reset();
   oldest.carrier_phase_links.clear();
 }
 

@@ -18,12 +18,14 @@ struct StateBlock {
   int size;
   bool is_orientation;  ///< on the orientation manifold
 };
-std::array<StateBlock, 5> stateBlocks(KeyframeBlocks& b) {
-  return {{{b.position_enu_m, 3, false},
-           {b.orientation_xyzw, 4, true},
-           {b.velocity_enu_m_per_s, 3, false},
-           {b.imu_biases, 6, false},
-           {b.clock_drift_m_per_s, 1, false}}};
+std::vector<StateBlock> stateBlocks(KeyframeBlocks& b, const WindowFactorContext& context) {
+  std::vector<StateBlock> blocks{{b.position_enu_m, 3, false},
+                                 {b.orientation_xyzw, 4, true},
+                                 {b.velocity_enu_m_per_s, 3, false},
+                                 {b.imu_biases, 6, false},
+                                 {b.clock_drift_m_per_s, 1, false}};
+  if (context.odometer_scale_estimated) blocks.push_back({b.odometer_scale, 1, false});
+  return blocks;
 }
 
 // Every keyframe of the window is at a standstill: rotating the whole window about the vertical changes no factor
@@ -106,6 +108,14 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
     }
   }
   if (keyframe.zero_velocity_factor) factors.push_back({keyframe.zero_velocity_factor.get(), nullptr, {b.velocity_enu_m_per_s}});
+  if (keyframe.wheel_speed_factor && context.odometer_scale_estimated) {
+    factors.push_back({keyframe.wheel_speed_factor.get(), nullptr,
+                       {b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases, b.odometer_scale}});
+  }
+  if (keyframe.non_holonomic_factor) {
+    factors.push_back({keyframe.non_holonomic_factor.get(), context.non_holonomic,
+                       {b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases}});
+  }
   return factors;
 }
 
@@ -160,6 +170,9 @@ std::vector<WindowFactor> linkFactors(Keyframe& current, Keyframe& previous, con
   if (current.zero_rotation_factor) {
     factors.push_back({current.zero_rotation_factor.get(), nullptr, {p.orientation_xyzw, c.orientation_xyzw}});
   }
+  if (current.odometer_scale_factor && context.odometer_scale_estimated) {
+    factors.push_back({current.odometer_scale_factor.get(), nullptr, {p.odometer_scale, c.odometer_scale}});
+  }
   addCarrierPhaseLinks(current, previous, context, &factors);
   return factors;
 }
@@ -210,7 +223,7 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
                   const WindowFactorContext& context, ceres::Problem* problem, ResidualClusters* clusters) {
   const bool hold_heading = holdsHeading(window, context);
   for (std::size_t k = 0; k < window.size(); ++k) {
-    for (const StateBlock& block : stateBlocks(window[k]->blocks)) {
+    for (const StateBlock& block : stateBlocks(window[k]->blocks, context)) {
       if (!block.is_orientation) problem->AddParameterBlock(block.data, block.size);
       else if (k == 0 && hold_heading) problem->AddParameterBlock(block.data, block.size, context.heading_gauge);
       else problem->AddParameterBlock(block.data, block.size, context.orientation_manifold);
@@ -239,11 +252,12 @@ void releaseHeadingGauge(const Window& window, const WindowFactorContext& contex
   problem->SetManifold(window.front()->blocks.orientation_xyzw, context.orientation_manifold);
 }
 
-std::vector<double*> parameterBlocksInWindowOrder(const Window& window, const ceres::Problem& problem) {
+std::vector<double*> parameterBlocksInWindowOrder(const Window& window, const WindowFactorContext& context,
+                                                  const ceres::Problem& problem) {
   std::vector<double*> ordered;
   ordered.reserve(static_cast<std::size_t>(problem.NumParameterBlocks()));
   for (const auto& keyframe : window) {
-    for (const StateBlock& block : stateBlocks(keyframe->blocks)) {
+    for (const StateBlock& block : stateBlocks(keyframe->blocks, context)) {
       if (problem.HasParameterBlock(block.data)) ordered.push_back(block.data);
     }
     for (double& clock : keyframe->blocks.clock_bias_m) {
@@ -268,7 +282,7 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
       input.known_blocks.push_back({data, size, manifold});
       if (removed) input.removed.push_back(data);
     };
-    for (const StateBlock& block : stateBlocks(keyframe.blocks)) {
+    for (const StateBlock& block : stateBlocks(keyframe.blocks, context)) {
       add(block.data, block.size, block.is_orientation ? context.orientation_manifold : nullptr);
     }
     for (int s = 0; s < kClockCount; ++s) {

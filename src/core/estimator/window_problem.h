@@ -53,6 +53,10 @@ struct WindowFactorContext {
   ceres::Manifold* heading_gauge = nullptr;
   /// The loss of the position-fix factors (position_fix.h); the LC fix factors of raw epochs use `pseudorange`.
   robust::RobustLoss* position_fix = nullptr;
+  /// The loss of the non-holonomic factors; whether the keyframes' odometer-scale blocks are estimated
+  /// (vehicle.wheel_speed.enabled).
+  robust::RobustLoss* non_holonomic = nullptr;
+  bool odometer_scale_estimated = false;
 };
 
 /// Adds every factor of the window (and the prior) to `problem`; with `clusters`, also the GNSS factors by
@@ -66,8 +70,9 @@ void buildProblem(const Window& window, MarginalizationPrior* prior, const Clock
 void releaseHeadingGauge(const Window& window, const WindowFactorContext& context, ceres::Problem* problem);
 
 /// Every parameter block of `problem`, keyframe by keyframe from the oldest (position, orientation, velocity,
-/// IMU biases, clock drift, the clock biases in the problem), then the blocks of no keyframe (the time offset).
-std::vector<double*> parameterBlocksInWindowOrder(const Window& window, const ceres::Problem& problem);
+/// IMU biases, clock drift, odometer scale, the clock biases in the problem), then the blocks of no keyframe (the time offset).
+std::vector<double*> parameterBlocksInWindowOrder(const Window& window, const WindowFactorContext& context,
+                                                  const ceres::Problem& problem);
 
 /// The factors and blocks that marginalizing the oldest keyframe involves.
 struct MarginalizationInput {

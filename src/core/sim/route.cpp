@@ -150,6 +150,8 @@ VehicleTrajectoryOptions RouteOptions::defaultRouteTrajectoryOptions() {
   VehicleTrajectoryOptions options;
   options.position_std_m = 0.01;
   options.position_spline = {0.1, 20.0};
+  // A passenger car: about a quarter of a degree of side slip per m/s^2 of lateral acceleration.
+  options.side_slip_rad_per_m_per_s2 = 0.25 * M_PI / 180.0;
   return options;
 }
 

@@ -10,6 +10,7 @@
 #include "rfgo/gnss/rinex_nav_writer.h"
 #include "rfgo/gnss/rinex_obs_writer.h"
 #include "rfgo/imu/imu_csv.h"
+#include "rfgo/vehicle/wheel_speed_csv.h"
 
 namespace rfgo::sim {
 namespace {
@@ -74,6 +75,7 @@ Dataset runScenario(const Scenario& scenario) {
   const double start = scenario.route.start_time_s;
   const double end = start + dataset.route.duration_s;
   dataset.imu = synthesizeImu(dataset.route.trajectory, start, end, scenario.imu);
+  dataset.wheel_speed = synthesizeWheelSpeed(dataset.route.trajectory, start, end, scenario.wheel_speed);
   const gnss::GnssTime start_time = gnss::GnssTime::fromGpsSeconds(start);
   const gnss::GnssTime end_time = gnss::GnssTime::fromGpsSeconds(end);
   dataset.navigation = scenario.navigation ? *scenario.navigation : nominalConstellation(start_time, end_time, scenario.nominal);
@@ -118,6 +120,7 @@ void writeDataset(const Scenario& scenario, const Dataset& dataset, const std::s
   gnss::writeRinexNavigationFile((base / (scenario.name + ".nav")).string(), dataset.navigation, nav_options);
 
   imu::writeImuCsv((base / "imu.csv").string(), dataset.imu.samples);
+  vehicle::writeWheelSpeedCsv((base / "wheel_speed.csv").string(), dataset.wheel_speed);
 
   // Ground truth on the ground-truth-rate grid from the start (which holds the whole GNSS epoch seconds).
   std::vector<double> times;
@@ -178,6 +181,8 @@ void writeDataset(const Scenario& scenario, const Dataset& dataset, const std::s
           << "\nstart_gps_tow_s: " << gnss::GnssTime::fromGpsSeconds(start).gpsTimeOfWeek() << "\nduration_s: "
           << dataset.route.duration_s << "\nroute_length_m: " << dataset.route.total_length_m
           << "\nimu_samples: " << dataset.imu.samples.size() << "\nimu_rate_hz: " << scenario.imu.rate_hz
+          << "\nwheel_speed_samples: " << dataset.wheel_speed.size() << "\nodometer_scale_error: " << std::setprecision(4)
+          << scenario.wheel_speed.scale_error << std::setprecision(3)
           << "\ngnss_epochs: " << dataset.gnss.epochs.size() << "\ngnss_epochs_with_observations: " << epochs_with_data
           << "\nobservations: " << observations << "\nnlos_observations: " << nlos << "\nnlos_fraction: "
           << std::setprecision(4) << dataset.gnss.nlos_fraction << "\nbuilding_height_scale: " << dataset.gnss.height_scale

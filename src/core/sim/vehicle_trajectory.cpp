@@ -77,7 +77,12 @@ VehicleTrajectory VehicleTrajectory::fitToPositions(const geodesy::LocalEnuFrame
     const double horizontal_speed = std::hypot(velocity_enu.x(), velocity_enu.y());
     if (horizontal_speed > options.minimum_speed_m_per_s) {
       moving[static_cast<std::size_t>(k)] = true;
-      attitude_values(k, 0) = std::atan2(velocity_enu.x(), velocity_enu.y());
+      // Heading clockwise from north; a left turn (positive lateral acceleration) turns the nose further left.
+      const Eigen::Vector3d acceleration_enu = trajectory.position_spline_.evaluate(t, 2);
+      const double lateral_acceleration =
+          (velocity_enu.x() * acceleration_enu.y() - velocity_enu.y() * acceleration_enu.x()) / horizontal_speed;
+      attitude_values(k, 0) =
+          std::atan2(velocity_enu.x(), velocity_enu.y()) - options.side_slip_rad_per_m_per_s2 * lateral_acceleration;
       attitude_values(k, 1) = std::atan2(velocity_enu.z(), horizontal_speed);
       const double ratio = std::min(1.0, horizontal_speed / options.full_weight_speed_m_per_s);
       attitude_weights[static_cast<std::size_t>(k)] = course_weight * ratio * ratio * ratio * ratio;

@@ -27,6 +27,7 @@ void printUsage() {
       "usage: rfgo_replay --obs OBS --nav NAV [--nav NAV2 ...] --imu IMU.csv -o OUT_PREFIX [options]\n"
       "       rfgo_replay --ubx LOG.ubx [--nav NAV ...] --imu IMU.csv -o OUT_PREFIX [options]\n"
       "  --ubx FILE           u-blox UBX log: observations and ephemerides from it (no RINEX needed)\n"
+      "  --wheel-speed FILE   wheel-speed CSV (docs/formats.md); turns vehicle.wheel_speed.enabled on\n"
       "  --config FILE        rfgo YAML configuration (config/rfgo.yaml format; default: built-in defaults)\n"
       "  --loss NAME          pseudorange loss: l2, huber, cauchy, tukey, geman_mcclure, welsch, barron\n"
       "  --alpha A --scale C  loss parameters (Barron alpha; scale in whitened units)\n"
@@ -63,6 +64,7 @@ bool parseArguments(int argc, char** argv, Arguments* args) {
     else if (key == "--nav") args->inputs.navigation_paths.push_back(value());
     else if (key == "--ubx") args->inputs.ubx_path = value();
     else if (key == "--imu") args->inputs.imu_path = value();
+    else if (key == "--wheel-speed") args->inputs.wheel_speed_path = value();
     else if (key == "--config") args->config_path = value();
     else if (key == "-o" || key == "--output") args->output_prefix = value();
     else if (key == "--loss") args->option_flags.push_back({key, "robust.pseudorange.loss", value()});
@@ -121,6 +123,7 @@ int main(int argc, char** argv) {
     if (args.adaptive) options.adaptive_shape.enabled = true;
     if (args.no_doppler) options.use_doppler = false;
     if (args.wall_time_budget) options.solver.wall_time_budget_offline = true;
+    if (!args.inputs.wheel_speed_path.empty()) options.vehicle.wheel_speed.enabled = true;
 
     // Read the observation header's week to turn the time-of-week range into GPST seconds.
     if (std::isfinite(args.start_tow) || std::isfinite(args.end_tow)) {
@@ -162,6 +165,7 @@ int main(int argc, char** argv) {
     rfgo::warnAboutInput(std::cerr, "rfgo_replay", result.observation_report, "observation epochs");
     rfgo::warnAboutInput(std::cerr, "rfgo_replay", result.navigation_report, "navigation records");
     rfgo::warnAboutInput(std::cerr, "rfgo_replay", result.imu_report, "IMU rows");
+    rfgo::warnAboutInput(std::cerr, "rfgo_replay", result.wheel_speed_report, "wheel-speed rows");
     char solve_time[96] = "no fused solve (GNSS-only or not initialized)";
     if (std::isfinite(summary.solve_time_median_s)) {
       std::snprintf(solve_time, sizeof(solve_time), "median %.2f ms, p99 %.2f ms", 1e3 * summary.solve_time_median_s,
@@ -179,6 +183,16 @@ int main(int argc, char** argv) {
                    summary.outputs == 0 ? 0.0 : static_cast<double>(summary.carrier_phases_used) / summary.outputs,
                    summary.cycle_slips_detected,
                    options.time_offset_estimation.enabled ? " (none: not used with imu.time_offset_estimation)" : "");
+    }
+    if (options.vehicle.any()) {
+      std::fprintf(stderr, "rfgo_replay: vehicle constraints: %zu wheel-speed samples read, %zu outputs with a wheel-speed "
+                   "factor, %zu with the non-holonomic constraint, %zu keyframes in GNSS outages; odometer scale %.4f\n",
+                   result.wheel_speed_samples, summary.wheel_speed_used, summary.non_holonomic_used,
+                   summary.vehicle_constrained_outage_keyframes, summary.final_odometer_scale);
+    }
+    if (result.dropped_wheel_speed_samples > 0) {
+      std::fprintf(stderr, "rfgo_replay: warning: %zu wheel-speed samples dropped by the sequencer (not after the previous "
+                   "one after vehicle.wheel_speed.time_offset_s)\n", result.dropped_wheel_speed_samples);
     }
     // A few bad IMU rows are warnings; more than 1 % of the rows (and more than 10) means a broken file.
     const std::size_t imu_rows = result.imu_samples + result.imu_report.skipped_records;

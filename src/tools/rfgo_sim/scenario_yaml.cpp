@@ -152,6 +152,22 @@ void readCanyon(yaml::Section s, sim::UrbanCanyonOptions* c) {
   s.finish();
 }
 
+// The `wheel_speed` section: rate, scale error, noise, quantization and the odometer's place in the body.
+void readWheelSpeed(yaml::Section s, sim::WheelSpeedSynthesisOptions* w) {
+  optional(s, "rate_hz", &w->rate_hz, kRateHz);
+  optional(s, "scale_error", &w->scale_error, Range::between(-0.5, 0.5));
+  optional(s, "noise_std_m_per_s", &w->noise_std_m_per_s, kNonNegative);
+  optional(s, "resolution_m_per_s", &w->resolution_m_per_s, kNonNegative);
+  const YAML::Node lever_arm = s.get("odometer_lever_arm_body_m");
+  if (lever_arm.IsDefined()) {
+    if (!lever_arm.IsSequence() || lever_arm.size() != 3) s.fail(lever_arm, "odometer_lever_arm_body_m", "must be a list of 3 numbers [m]");
+    for (std::size_t i = 0; i < 3; ++i) {
+      w->odometer_lever_arm_body_m[static_cast<Eigen::Index>(i)] = s.as<double>(lever_arm[i], "odometer_lever_arm_body_m");
+    }
+  }
+  s.finish();
+}
+
 YAML::Node requiredList(yaml::Section& section, const std::string& key) {
   const YAML::Node list = section.get(key);
   if (list.IsDefined() && !list.IsSequence()) section.fail(list, key, "must be a list");
@@ -192,6 +208,9 @@ sim::Scenario readScenario(const std::string& path) {
   optional(route, "max_lateral_acceleration_m_per_s2", &scenario.route.max_lateral_acceleration_m_per_s2, Range{0.0, 20.0, true, false, false});
   optional(route, "transition_length_m", &scenario.route.transition_length_m, kNonNegative);
   optional(route, "antenna_height_m", &scenario.route.antenna_height_m, Range::between(0.0, 100.0));
+  double side_slip_deg_per_m_per_s2 = scenario.route.trajectory.side_slip_rad_per_m_per_s2 / kDeg;
+  optional(route, "side_slip_deg_per_m_per_s2", &side_slip_deg_per_m_per_s2, Range::between(0.0, 10.0));
+  scenario.route.trajectory.side_slip_rad_per_m_per_s2 = side_slip_deg_per_m_per_s2 * kDeg;
   for (std::size_t i = 0; i < segments.size(); ++i) {
     scenario.route.segments.push_back(readSegment(route, segments[i], route.qualified("segments[" + std::to_string(i) + "]")));
   }
@@ -214,6 +233,8 @@ sim::Scenario readScenario(const std::string& path) {
     scenario.imu.initial_accel_bias_std_m_per_s2 = accel_bias_std_m_per_s2;
   }
   imu.finish();
+  scenario.wheel_speed.seed = seed * 6700417u + 11u;
+  readWheelSpeed(root.child("wheel_speed"), &scenario.wheel_speed);
 
   yaml::Section gnss_section = root.child("gnss");
   scenario.gnss.seed = seed * 104729u + 5u;
