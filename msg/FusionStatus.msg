@@ -45,6 +45,13 @@ bool protection_level_alert    # a protection level exceeds its alert limit
 float64 imu_time_offset_s      # [s] IMU-GNSS time offset in use (configured or estimated online)
 bool imu_time_offset_estimated # imu_time_offset_s is an online estimate
 
+# vehicle constraints (section vehicle:)
+bool wheel_speed_used          # the epoch's keyframe has a wheel-speed factor
+bool non_holonomic_used        # ... a non-holonomic constraint
+float64 odometer_scale         # [-] estimated odometer scale (true = scale * measured); NaN without the wheel speed
+float64 wheel_speed_residual_m_per_s   # [m/s] forward speed minus scale * measured at the solution; NaN if unused
+float64 lateral_velocity_m_per_s       # [m/s] lateral velocity at the odometer at the solution; NaN if unused
+
 # the node (rfgo_node)
 bool imu_only                  # an IMU-only output (GNSS gap), not a processed epoch
 float64 latency_s              # [s] wall time from the epoch's arrival at the node to this output; NaN for IMU-only outputs

@@ -415,6 +415,11 @@ rfgo::FusionStatus toFusionStatusMessage(const estimator::EpochSolution& solutio
   message.covariance_valid = solution.covariance_valid;
   message.horizontal_protection_level_m = solution.horizontal_protection_level_m;
   message.vertical_protection_level_m = solution.vertical_protection_level_m;
+  message.wheel_speed_used = solution.wheel_speed_used;
+  message.non_holonomic_used = solution.non_holonomic_used;
+  message.odometer_scale = solution.odometer_scale;
+  message.wheel_speed_residual_m_per_s = solution.wheel_speed_residual_m_per_s;
+  message.lateral_velocity_m_per_s = solution.lateral_velocity_m_per_s;
   message.protection_level_alert = solution.protection_level_alert;
   message.imu_time_offset_s = solution.imu_time_offset_s;
   message.imu_time_offset_estimated = solution.imu_time_offset_estimated;

@@ -1,6 +1,7 @@
 #pragma once
 // The faults test_node_faults injects into the simulated open-sky drive, one after the other (data time
 // after the start [s]), and the injector that turns the clean drive into the faulty message streams.
+#include <nav_msgs/Odometry.h>
 #include <sensor_msgs/Imu.h>
 
 #include <cmath>
@@ -12,12 +13,14 @@
 #include "rfgo/GnssEpoch.h"
 #include "rfgo/KeplerEphemeris.h"
 #include "rfgo/ros/message_conversion.h"
+#include "rfgo/vehicle/wheel_speed.h"
 
 namespace test_faults {
 
 enum class FaultKind {
   kNoEphemerides, kImuNotFinite, kImuDuplicated, kImuOutOfOrder, kImuJumpBack, kImuGap, kZeroPseudoranges,
-  kThreeSatellites, kNanPseudoranges, kDuplicatedEpochs, kFutureEpoch, kGarbageEphemeris, kImuFlood, kGnssOutage,
+  kThreeSatellites, kNanPseudoranges, kDuplicatedEpochs, kFutureEpoch, kGarbageEphemeris, kImuFlood,
+  kWheelNotFinite, kWheelWrongFrame, kWheelSilent, kGnssOutage,
 };
 
 struct Fault {
@@ -43,6 +46,9 @@ inline std::vector<Fault> schedule() {
       {FaultKind::kGarbageEphemeris, "garbage ephemeris (sqrtA 0, sqrtA 1e5)", 200.0, 201.0,
        "/gnss/kepler_ephemeris: sqrt_semi_major_axis_sqrt_m"},
       {FaultKind::kImuFlood, "IMU flood at 2 kHz (5 s)", 210.0, 215.0, ""},
+      {FaultKind::kWheelSilent, "wheel odometry stale (10 s)", 216.0, 226.0, "/wheel/odometry: (stream): silent"},
+      {FaultKind::kWheelNotFinite, "wheel odometry NaN twist", 229.0, 231.0, "/wheel/odometry: twist.twist.linear.x: not finite"},
+      {FaultKind::kWheelWrongFrame, "wheel odometry in the wrong frame", 234.0, 236.0, "/wheel/odometry: child_frame_id"},
       {FaultKind::kGnssOutage, "60 s GNSS outage", 240.0, 300.0, "/gnss/epoch: (stream): silent"},
   };
 }
@@ -104,6 +110,19 @@ class Injector {
       future.time_of_week_s += 3600.0;
       return {message, future};
     }
+    return {message};
+  }
+
+  /// The wheel odometry message of `sample` (nav_msgs/Odometry in base_link), or none while silent.
+  std::vector<nav_msgs::Odometry> wheelMessages(const rfgo::vehicle::WheelSpeedSample& sample, double data_s) const {
+    if (active(FaultKind::kWheelSilent, data_s)) return {};
+    nav_msgs::Odometry message;
+    message.header.stamp = rfgo::ros_adapter::toRosTime(rfgo::gnss::GnssTime::fromGpsSeconds(sample.time_s), leap_seconds_);
+    message.header.frame_id = "odom";
+    message.child_frame_id = active(FaultKind::kWheelWrongFrame, data_s) ? "wheel_left" : "base_link";
+    message.twist.twist.linear.x =
+        active(FaultKind::kWheelNotFinite, data_s) ? std::numeric_limits<double>::quiet_NaN() : sample.forward_speed_m_per_s;
+    message.twist.covariance[0] = 0.05 * 0.05;
     return {message};
   }
 

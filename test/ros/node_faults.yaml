@@ -15,6 +15,11 @@ gnss:
 imu:
   noise_file: ../../config/sim/imu_noise_mems.yaml
   imu_to_body_rpy_deg: [0.0, 0.0, 0.0]   # rfgo_sim writes its IMU in rfgo's forward-left-up body frame
+# The simulated car's odometer (beneath the trajectory point) and the non-holonomic constraint; the wheel speed is
+# turned on by ~wheel_odometry_topic.
+vehicle:
+  non_holonomic: {enabled: true}
+  odometer_lever_arm_body_m: [0.0, 0.0, -1.5]
 # rfgo_node for the fault test: input WARNs clear after 2 s so that each fault shows its own diagnostics.
 node:
   input_warn_clear_after_s: 2.0

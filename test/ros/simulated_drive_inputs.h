@@ -1,6 +1,6 @@
 #pragma once
 /// The inputs of a simulated drive (rfgo_sim, run by test::simulate) read back for a test node to publish:
-/// observations, navigation data, IMU samples and the truth. The simulator's folder is removed afterwards.
+/// observations, navigation data, IMU samples, wheel speeds and the truth. The simulator's folder is removed afterwards.
 #include <string>
 #include <vector>
 
@@ -8,6 +8,7 @@
 #include "rfgo/gnss/rinex_nav_reader.h"
 #include "rfgo/gnss/rinex_obs_reader.h"
 #include "rfgo/imu/imu_csv.h"
+#include "rfgo/vehicle/wheel_speed_csv.h"
 #include "test_support.h"
 
 namespace rfgo::test {
@@ -18,6 +19,7 @@ struct SimulatedDriveInputs {
   gnss::RinexNavigationReadResult navigation;
   std::vector<imu::ImuSample> samples;
   eval::Trajectory truth;
+  std::vector<vehicle::WheelSpeedSample> wheel_speed;  ///< wheel_speed.csv
 };
 
 inline SimulatedDriveInputs loadSimulatedDrive(const std::string& scenario) {
@@ -32,6 +34,7 @@ inline SimulatedDriveInputs loadSimulatedDrive(const std::string& scenario) {
   InputReport report;
   inputs.samples = imu::readImuCsv(simulated.imu_file.string(), &report);
   inputs.truth = eval::readRfgoTrajectoryCsv(simulated.truth_file.string(), &report);
+  inputs.wheel_speed = vehicle::readWheelSpeedCsv((simulated.directory / "wheel_speed.csv").string(), &report);
   removeSimulatedDataset(simulated);
   return inputs;
 }

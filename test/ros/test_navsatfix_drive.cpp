@@ -72,7 +72,8 @@ struct FixErrors {
 
 TEST(NavSatFixDrive, LooselyCoupledBeatsItsFixesBesideTheTightlyCoupledRun) {
   const test::SimulatedDriveInputs drive = test::loadSimulatedDrive("urban_canyon");
-  const auto& [failure, observations, navigation, samples, truth] = drive;
+  const auto& [failure, observations, navigation, samples, truth, wheel_speed] = drive;
+  (void)wheel_speed;
   ASSERT_TRUE(failure.empty()) << failure;
   ASSERT_FALSE(samples.empty());
   const gnss::LeapSecondTable leap_seconds;

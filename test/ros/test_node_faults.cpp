@@ -10,6 +10,7 @@
 #include <sensor_msgs/NavSatFix.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include <set>
 
 #include "fault_schedule.h"
+#include "rfgo/FusionStatus.h"
 #include "rfgo/eval/trajectory_io.h"
 #include "rfgo/gnss/rinex_nav_reader.h"
 #include "rfgo/gnss/rinex_obs_reader.h"
@@ -38,6 +40,7 @@ using test_faults::FaultKind;
 struct Observation {
   double start_wall_s = -1.0, end_wall_s = -1.0;
   std::string first_warning;            ///< first WARN/ERROR logged by rfgo_node in the window
+  std::vector<std::string> all_warnings;  ///< every WARN/ERROR logged by rfgo_node in the window
   std::size_t warnings = 0;
   std::uint8_t worst_level = 0;         ///< worst /diagnostics level of rfgo's statuses
   std::string worst_message;            ///< preferring a message that was not shown when the window opened
@@ -67,7 +70,7 @@ constexpr double kObserveAfterWallS = 3.0;
 
 TEST(NodeFaults, SurvivesEachFaultWarnsAndRecovers) {
   const test::SimulatedDriveInputs drive = test::loadSimulatedDrive("open_sky");
-  const auto& [failure, observations, navigation, samples, truth] = drive;
+  const auto& [failure, observations, navigation, samples, truth, wheel_speed] = drive;
   ASSERT_TRUE(failure.empty()) << failure;
   ASSERT_FALSE(samples.empty());
   const double start_s = samples.front().time_s;
@@ -88,6 +91,7 @@ TEST(NodeFaults, SurvivesEachFaultWarnsAndRecovers) {
     for (std::size_t f = 0; f < faults.size(); ++f) {
       if (!in_window(f)) continue;
       if (seen[f].warnings++ == 0) seen[f].first_warning = log->msg;
+      seen[f].all_warnings.push_back(log->msg);
     }
   });
   auto diagnostics = node.subscribe<diagnostic_msgs::DiagnosticArray>(
@@ -108,6 +112,13 @@ TEST(NodeFaults, SurvivesEachFaultWarnsAndRecovers) {
         latest_messages.clear();
         for (const auto& status : array->status) latest_messages.insert(status.name + ": " + status.message);
       });
+  // The wheel odometry is fused: FusionStatus says so at the keyframes, through the GNSS outage too.
+  std::size_t wheel_speed_fused = 0, outage_keyframes_with_wheels = 0;
+  auto fusion_status = node.subscribe<rfgo::FusionStatus>("/fusion_status", 1000, [&](const rfgo::FusionStatus::ConstPtr& status) {
+    wheel_speed_fused += status->wheel_speed_used ? 1 : 0;
+    outage_keyframes_with_wheels +=
+        status->wheel_speed_used && status->state_reason.find("vehicle constraints") != std::string::npos ? 1 : 0;
+  });
   std::size_t truth_index = 0, good_fixes_at_end = 0;
   auto fixes = node.subscribe<sensor_msgs::NavSatFix>("/fix", 1000, [&](const sensor_msgs::NavSatFix::ConstPtr& fix) {
     if (fix->status.status != sensor_msgs::NavSatStatus::STATUS_FIX) return;
@@ -128,8 +139,10 @@ TEST(NodeFaults, SurvivesEachFaultWarnsAndRecovers) {
   auto epoch_publisher = node.advertise<rfgo::GnssEpoch>("/gnss/epoch", 100);
   auto kepler_publisher = node.advertise<rfgo::KeplerEphemeris>("/gnss/kepler_ephemeris", 500, true);
   auto ionosphere_publisher = node.advertise<rfgo::IonosphereParameters>("/gnss/ionosphere", 1, true);
+  auto wheel_publisher = node.advertise<nav_msgs::Odometry>("/wheel/odometry", 1000);
   const ros::WallTime connect_deadline = ros::WallTime::now() + ros::WallDuration(30.0);
   while ((imu_publisher.getNumSubscribers() == 0 || epoch_publisher.getNumSubscribers() == 0 ||
+          wheel_publisher.getNumSubscribers() == 0 ||
           kepler_publisher.getNumSubscribers() == 0 || fixes.getNumPublishers() == 0) &&
          ros::WallTime::now() < connect_deadline) {
     ros::WallDuration(0.05).sleep();
@@ -138,7 +151,7 @@ TEST(NodeFaults, SurvivesEachFaultWarnsAndRecovers) {
   ionosphere_publisher.publish(ros_adapter::toIonosphereMessage(navigation.data.ionosphere));
 
   test_faults::Injector injector(faults, navigation.data.kepler, leap_seconds);
-  std::size_t next_epoch = 0;
+  std::size_t next_epoch = 0, next_wheel = 0;
   double next_pause_s = 0.0, flood_cpu_start = std::numeric_limits<double>::quiet_NaN(), flood_cpu_s = 0.0;
   ros::WallTime flood_wall_start;
   double flood_wall_s = 0.0;
@@ -160,6 +173,12 @@ TEST(NodeFaults, SurvivesEachFaultWarnsAndRecovers) {
       for (const rfgo::GnssEpoch& message : injector.epochMessages(epoch, epoch.time.gpsSeconds() - start_s)) {
         epoch_publisher.publish(message);
       }
+    }
+    while (next_wheel < wheel_speed.size() && wheel_speed[next_wheel].time_s <= sample.time_s) {
+      for (const nav_msgs::Odometry& message : injector.wheelMessages(wheel_speed[next_wheel], data_s)) {
+        wheel_publisher.publish(message);
+      }
+      ++next_wheel;
     }
     const imu::ImuSample next = i + 1 < samples.size() ? samples[i + 1] : sample;
     for (const sensor_msgs::Imu& message : injector.imuMessages(sample, next, data_s)) imu_publisher.publish(message);
@@ -206,12 +225,21 @@ TEST(NodeFaults, SurvivesEachFaultWarnsAndRecovers) {
     SCOPED_TRACE(faults[f].name);
     EXPECT_GE(seen[f].worst_level, diagnostic_msgs::DiagnosticStatus::WARN) << "diagnostics must report the fault";
     if (!faults[f].expected_in_log.empty()) {
+      // A warning in the window names the topic and the field (others may come first: a GNSS outage bridged by the
+      // vehicle constraints is reported by the estimator before the epoch topic counts as silent).
       EXPECT_GT(seen[f].warnings, 0u);
-      EXPECT_NE(seen[f].first_warning.find(faults[f].expected_in_log), std::string::npos) << seen[f].first_warning;
+      const bool named = std::any_of(seen[f].all_warnings.begin(), seen[f].all_warnings.end(), [&](const std::string& w) {
+        return w.find(faults[f].expected_in_log) != std::string::npos;
+      });
+      EXPECT_TRUE(named) << "no warning contains '" << faults[f].expected_in_log << "'; first: " << seen[f].first_warning;
     }
     EXPECT_LT(seen[f].recovered_after_s, 40.0) << "no good fix within 40 s after the fault";
   }
   EXPECT_GT(good_fixes_at_end, 10u) << "the node must keep producing good fixes";
+  std::printf("wheel speed fused at %zu outputs, %zu of them keyframes in GNSS outages\n", wheel_speed_fused,
+              outage_keyframes_with_wheels);
+  EXPECT_GT(wheel_speed_fused, 200u);
+  EXPECT_GT(outage_keyframes_with_wheels, 40u) << "the 60 s outage is bridged by keyframes with the wheel speed";
   EXPECT_LT(flood_cpu_s, 1.5 * flood_wall_s) << "CPU must stay bounded during the IMU flood";
 }
 

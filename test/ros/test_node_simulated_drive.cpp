@@ -24,7 +24,8 @@ using namespace rfgo;
 
 TEST(NodeSimulatedDrive, FusesTheDriveAndFollowsTheTruth) {
   const test::SimulatedDriveInputs drive = test::loadSimulatedDrive("open_sky");
-  const auto& [failure, observations, navigation, samples, truth] = drive;
+  const auto& [failure, observations, navigation, samples, truth, wheel_speed] = drive;
+  (void)wheel_speed;
   ASSERT_TRUE(failure.empty()) << failure;
   ASSERT_FALSE(samples.empty());
 

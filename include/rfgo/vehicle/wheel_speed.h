@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <deque>
 #include <optional>
+#include <string>
 
 namespace rfgo::vehicle {
 
@@ -17,6 +18,12 @@ struct WheelSpeedSample {
   double time_s = 0.0;                 ///< GPST seconds since the GPS epoch (as imu::ImuSample::time_s)
   double forward_speed_m_per_s = 0.0;  ///< signed speed along body x at the odometer [m/s]
 };
+
+/// The fastest forward speed a wheel reading may give [m/s] (360 km/h); beyond it a reading is a fault.
+constexpr double kMaximumPlausibleSpeedM_per_s = 100.0;
+/// Why a wheel-speed reading [m/s] cannot be used ("not finite", "implausible: ..."), or empty when it can. Every
+/// input (the CSV, the node's odometry topic) applies it.
+std::string wheelSpeedProblem(double forward_speed_m_per_s);
 
 /// When a keyframe takes a speed from the buffer.
 struct WheelSpeedLookupOptions {

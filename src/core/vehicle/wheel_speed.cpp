@@ -5,6 +5,15 @@
 
 namespace rfgo::vehicle {
 
+std::string wheelSpeedProblem(double forward_speed_m_per_s) {
+  if (!std::isfinite(forward_speed_m_per_s)) return "not finite";
+  if (std::abs(forward_speed_m_per_s) > kMaximumPlausibleSpeedM_per_s) {
+    return "implausible: " + std::to_string(forward_speed_m_per_s) + " m/s (more than " +
+           std::to_string(static_cast<int>(kMaximumPlausibleSpeedM_per_s)) + " m/s)";
+  }
+  return "";
+}
+
 bool WheelSpeedBuffer::add(const WheelSpeedSample& sample) {
   if (!std::isfinite(sample.time_s) || !std::isfinite(sample.forward_speed_m_per_s) ||
       (!samples_.empty() && !(sample.time_s > samples_.back().time_s))) {

@@ -55,7 +55,8 @@ std::string rowProblem(const std::vector<std::string>& fields, double* values, s
     *field_name = "gps_tow_s";
     return "not a time of week in [0, 604800) s: '" + fields[1] + "'";
   }
-  return "";
+  *field_name = "forward_speed_m_per_s";
+  return wheelSpeedProblem(values[2]);
 }
 
 }  // namespace

@@ -20,6 +20,9 @@ FusionNode::FusionNode(ros::NodeHandle& node, ros::NodeHandle& private_node)
       navsatfix_monitor_(parameters_.navsatfix_topic.empty() ? std::string("(not subscribed)")
                                                              : node.resolveName(parameters_.navsatfix_topic),
                          parameters_.gnss_stale_after_s, configuration_.node.input_warn_clear_after_s),
+      wheel_monitor_(parameters_.wheel_odometry_topic.empty() ? std::string("(not subscribed)")
+                                                              : node.resolveName(parameters_.wheel_odometry_topic),
+                     parameters_.wheel_stale_after_s, configuration_.node.input_warn_clear_after_s),
       tf_listener_(tf_buffer_) {
   if (!parameters_.navsatfix_topic.empty() && node.resolveName(parameters_.navsatfix_topic) == node.resolveName("fix")) {
     throw InputError({private_node.resolveName("navsatfix_topic"), 0, "navsatfix_topic",
@@ -52,6 +55,13 @@ FusionNode::FusionNode(ros::NodeHandle& node, ros::NodeHandle& private_node)
   precomputed_subscriber_ = node.subscribe("gnss/precomputed_epoch", 50, &FusionNode::onPrecomputedEpoch, this);
   if (!parameters_.navsatfix_topic.empty()) {
     navsatfix_subscriber_ = node.subscribe(parameters_.navsatfix_topic, 50, &FusionNode::onNavSatFix, this);
+  }
+  if (!parameters_.wheel_odometry_topic.empty()) {
+    wheel_subscriber_ = parameters_.wheel_odometry_type == "odometry"
+                            ? node.subscribe(parameters_.wheel_odometry_topic, 500, &FusionNode::onWheelOdometry, this)
+                            : node.subscribe(parameters_.wheel_odometry_topic, 500, &FusionNode::onWheelTwist, this);
+    ROS_INFO_STREAM("rfgo_node: wheel odometry from " << wheel_monitor_.topic() << " (" << parameters_.wheel_odometry_type
+                    << ", frame " << parameters_.wheel_odometry_frame << "): vehicle.wheel_speed on");
   }
   diagnostics_timer_ = node.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_.force_update(); });
 }

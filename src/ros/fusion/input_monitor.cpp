@@ -1,5 +1,7 @@
 #include "rfgo/ros/fusion/input_monitor.h"
 
+#include <cstdio>
+
 #include <diagnostic_msgs/DiagnosticStatus.h>
 
 #include <cctype>
@@ -89,8 +91,9 @@ void InputMonitor::report(double now_s, diagnostic_updater::DiagnosticStatusWrap
     const double age_s = now_s - last_accepted_s_;
     status.add(topic_ + " age [s]", age_s);
     if (stale_after_s_ > 0.0 && age_s > stale_after_s_) {
-      status.mergeSummary(diagnostic_msgs::DiagnosticStatus::WARN,
-                          topic_ + " silent for " + std::to_string(static_cast<int>(age_s)) + " s");
+      char silent[32];
+      std::snprintf(silent, sizeof(silent), " silent for %.1f s", age_s);
+      status.mergeSummary(diagnostic_msgs::DiagnosticStatus::WARN, topic_ + silent);
     }
   }
   if (issue_count_ > 0) {

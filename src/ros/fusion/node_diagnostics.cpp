@@ -3,6 +3,7 @@
 #include <diagnostic_msgs/DiagnosticStatus.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "rfgo/common/geodesy.h"
@@ -41,16 +42,19 @@ void FusionNode::reportInputs(diagnostic_updater::DiagnosticStatusWrapper& statu
   report_growth(imu_monitor_, "header.stamp",
                 "isolated time jump (more than sequencer.imu_jump_threshold_s from the stream)",
                 statistics.imu_jump_samples_rejected, &last_imu_jump_rejections_, "rejected");
+  report_growth(wheel_monitor_, "header.stamp", "not after the previous sample's (out of order or duplicate)",
+                statistics.wheel_out_of_order, &last_wheel_out_of_order_drops_, "dropped");
   report_growth(gnss_monitor_, "time", "not after the last processed epoch (late or duplicate)",
                 statistics.epochs_late_or_duplicate - statistics.epochs_misstamped, &last_sequencer_epoch_drops_,
                 "dropped");
   report_growth(gnss_monitor_, "time", "more than sequencer.maximum_epoch_imu_mismatch_s from the IMU time",
                 statistics.epochs_misstamped, &last_misstamped_epochs_, "rejected");
   // A silent input is an issue of its own kind (counted, warned about, shown).
-  for (InputMonitor* monitor : {&imu_monitor_, &gnss_monitor_, &navsatfix_monitor_}) {
+  for (InputMonitor* monitor : {&imu_monitor_, &gnss_monitor_, &navsatfix_monitor_, &wheel_monitor_}) {
     if (monitor->stale(now_s)) {
-      reportIssue(*monitor, "(stream)", "silent for " + std::to_string(static_cast<int>(monitor->silentFor(now_s))) + " s",
-                  now_s);
+      char silent[32];
+      std::snprintf(silent, sizeof(silent), "silent for %.1f s", monitor->silentFor(now_s));
+      reportIssue(*monitor, "(stream)", silent, now_s);
     }
   }
 
@@ -69,6 +73,7 @@ void FusionNode::reportInputs(diagnostic_updater::DiagnosticStatusWrapper& statu
     gnss_monitor_.report(now_s, status);
     ephemeris_monitor_.report(now_s, status);
   }
+  if (!parameters_.wheel_odometry_topic.empty()) wheel_monitor_.report(now_s, status);
   if (navsatfix_used) {
     navsatfix_monitor_.report(now_s, status);
     status.add(navsatfix_monitor_.topic() + " fixes fused", statistics.position_fixes_processed);
@@ -133,6 +138,13 @@ void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("horizontal protection level [m]", last.horizontal_protection_level_m);
   status.add("vertical protection level [m]", last.vertical_protection_level_m);
   status.add("protection level alert", last.protection_level_alert);
+  if (configuration_.estimator.vehicle.any()) {
+    status.add("wheel speed used", last.wheel_speed_used);
+    status.add("non-holonomic constraint used", last.non_holonomic_used);
+    status.add("odometer scale", last.odometer_scale);
+    status.add("wheel speed residual [m/s]", last.wheel_speed_residual_m_per_s);
+    status.add("lateral velocity at the odometer [m/s]", last.lateral_velocity_m_per_s);
+  }
   status.add("IMU-GNSS time offset [s]", last.imu_time_offset_s);
   status.add("IMU-GNSS time offset estimated online", last.imu_time_offset_estimated);
   status.add("resets (service, time jumped back)", statistics.resets);
@@ -141,7 +153,7 @@ void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& st
 void FusionNode::reportNode(diagnostic_updater::DiagnosticStatusWrapper& status) {
   const SolverStatistics s = solver_->statistics();
   status.summary(DiagnosticStatus::OK, "solver thread running");
-  const std::size_t queue_drops = s.imu_queue_drops + s.epoch_queue_drops + s.navigation_queue_drops;
+  const std::size_t queue_drops = s.imu_queue_drops + s.epoch_queue_drops + s.navigation_queue_drops + s.wheel_queue_drops;
   if (queue_drops > 0) {
     status.mergeSummary(DiagnosticStatus::WARN, "solver queues overflowed: " + std::to_string(queue_drops) + " inputs dropped");
   }
@@ -164,6 +176,8 @@ void FusionNode::reportNode(diagnostic_updater::DiagnosticStatusWrapper& status)
   status.add("epochs dropped: late or duplicate", s.epochs_late_or_duplicate - s.epochs_misstamped);
   status.add("epochs dropped: mis-stamped", s.epochs_misstamped);
   status.add("navigation messages dropped: queue full", s.navigation_queue_drops);
+  status.add("wheel speed dropped: queue full", s.wheel_queue_drops);
+  status.add("wheel speed dropped: out of order or duplicate", s.wheel_out_of_order);
   status.add("epoch-to-odometry latency median", milliseconds(s.epoch_latency.median_s));
   status.add("epoch-to-odometry latency p99", milliseconds(s.epoch_latency.p99_s));
   status.add("epoch-to-odometry latency max", milliseconds(s.epoch_latency.maximum_s));

@@ -3,6 +3,7 @@
 #include <ros/ros.h>
 
 #include "rfgo/ros/fusion/fusion_node.h"
+#include "rfgo/ros/wheel_odometry_input.h"
 
 #include "rfgo/ros/precomputed_conversion.h"
 #include "rfgo/ros/message_conversion.h"
@@ -82,6 +83,35 @@ void FusionNode::onNavSatFix(const sensor_msgs::NavSatFix::ConstPtr& message) {
     return;
   }
   navsatfix_monitor_.recordAccepted(now_s);
+}
+
+void FusionNode::onWheelOdometry(const nav_msgs::Odometry::ConstPtr& message) {
+  InputReport report;
+  vehicle::WheelSpeedSample sample;
+  const bool usable = toWheelSpeedSample(*message, wheel_monitor_.topic(), leap_seconds_, parameters_.wheel_odometry_frame,
+                                         &sample, &report);
+  pushWheelSpeed(usable, sample, report);
+}
+
+void FusionNode::onWheelTwist(const geometry_msgs::TwistStamped::ConstPtr& message) {
+  InputReport report;
+  vehicle::WheelSpeedSample sample;
+  const bool usable = toWheelSpeedSample(*message, wheel_monitor_.topic(), leap_seconds_, parameters_.wheel_odometry_frame,
+                                         &sample, &report);
+  pushWheelSpeed(usable, sample, report);
+}
+
+void FusionNode::pushWheelSpeed(bool usable, const vehicle::WheelSpeedSample& sample, const InputReport& report) {
+  const double now_s = wallNow();
+  if (!usable) {
+    reportIssues(wheel_monitor_, report, now_s);
+    return;
+  }
+  if (!solver_->pushWheelSpeed(sample)) {
+    reportIssue(wheel_monitor_, "(queue)", "solver queue full (node.imu_queue_size): sample dropped", now_s);
+    return;
+  }
+  wheel_monitor_.recordAccepted(now_s);
 }
 
 void FusionNode::onKepler(const rfgo::KeplerEphemeris::ConstPtr& message) {

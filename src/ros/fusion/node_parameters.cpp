@@ -29,10 +29,21 @@ NodeParameters loadNodeParameters(const ros::NodeHandle& private_node) {
   if (private_node.getParam("imu_lead_s", seconds)) parameters.imu_lead_s = seconds;
   private_node.param("hardware_id", parameters.hardware_id, parameters.hardware_id);
   private_node.param("navsatfix_topic", parameters.navsatfix_topic, parameters.navsatfix_topic);
+  private_node.param("wheel_odometry_topic", parameters.wheel_odometry_topic, parameters.wheel_odometry_topic);
+  private_node.param("wheel_odometry_type", parameters.wheel_odometry_type, parameters.wheel_odometry_type);
+  if (parameters.wheel_odometry_type != "odometry" && parameters.wheel_odometry_type != "twist_stamped") {
+    throw InputError({private_node.resolveName("wheel_odometry_type"), 0, "wheel_odometry_type",
+                      "'" + parameters.wheel_odometry_type + "' is neither 'odometry' (nav_msgs/Odometry) nor "
+                      "'twist_stamped' (geometry_msgs/TwistStamped)"});
+  }
+  parameters.wheel_odometry_frame = parameters.base_link_frame;
+  private_node.param("wheel_odometry_frame", parameters.wheel_odometry_frame, parameters.wheel_odometry_frame);
+  private_node.param("wheel_stale_after_s", parameters.wheel_stale_after_s, parameters.wheel_stale_after_s);
   return parameters;
 }
 
 estimator::EstimatorOptions withNodeSequencing(estimator::EstimatorOptions options, const NodeParameters& parameters) {
+  if (!parameters.wheel_odometry_topic.empty()) options.vehicle.wheel_speed.enabled = true;
   if (parameters.imu_lead_s) options.sequencer.imu_lead_s = *parameters.imu_lead_s;
   if (parameters.imu_wait_s) options.sequencer.imu_wait_s = *parameters.imu_wait_s;
   return options;

@@ -52,6 +52,10 @@ bool SolverThread::push(Input input, std::size_t* queued, std::size_t capacity, 
   return true;
 }
 
+bool SolverThread::pushWheelSpeed(const vehicle::WheelSpeedSample& sample) {
+  return push(sample, &queued_wheel_, static_cast<std::size_t>(node_options_.imu_queue_size), &statistics_.wheel_queue_drops);
+}
+
 bool SolverThread::pushImu(const imu::ImuSample& sample, double arrival_wall_s) {
   const bool queued = push(ImuInput{sample, arrival_wall_s}, &queued_imu_,
                            static_cast<std::size_t>(node_options_.imu_queue_size), &statistics_.imu_queue_drops);
@@ -125,7 +129,7 @@ void SolverThread::run() {
                      [this] { return stop_ || !queue_.empty() || !reset_requests_.empty(); });
       if (stop_) return;
       batch.swap(queue_);
-      queued_imu_ = queued_epochs_ = queued_navigation_ = 0;
+      queued_imu_ = queued_epochs_ = queued_navigation_ = queued_wheel_ = 0;
       resets.swap(reset_requests_);
     }
     for (const std::string& why : resets) resetNow(why);
@@ -139,6 +143,8 @@ void SolverThread::run() {
           handle(*epoch_input);
         } else if (auto* fix_input = std::get_if<PositionFixInput>(&input)) {
           handle(*fix_input);
+        } else if (auto* wheel = std::get_if<vehicle::WheelSpeedSample>(&input)) {
+          sequencer_.addWheelSpeed(*wheel);
         } else if (auto* kepler = std::get_if<gnss::KeplerEphemeris>(&input)) {
           sequencer_.addEphemeris(*kepler);
         } else if (auto* glonass = std::get_if<gnss::GlonassEphemeris>(&input)) {
@@ -242,6 +248,7 @@ void SolverThread::updateStatistics() {
   s.epochs_late_or_duplicate = sequencer_.droppedEpochs();
   s.position_fixes_processed = sequencer_.processedPositionFixes();
   s.position_fixes_ignored = sequencer_.ignoredPositionFixes();
+  s.wheel_out_of_order = sequencer_.droppedWheelSpeedSamples();
   s.imu_out_of_order = imu_verdict_counts_[static_cast<int>(ImuVerdict::kDroppedOutOfOrder)];
   s.imu_duplicates = imu_verdict_counts_[static_cast<int>(ImuVerdict::kDroppedDuplicate)];
   s.imu_jump_samples_rejected = sequencer_.rejectedImuJumpSamples();

@@ -7,7 +7,8 @@
 ///   gnss/glonass_ephemeris (rfgo/GlonassEphemeris), gnss/ionosphere (rfgo/IonosphereParameters),
 ///   gnss/precomputed_epoch (rfgo/PrecomputedEpoch, satellites with a given state instead of ephemerides),
 ///   gnss/navsatfix (sensor_msgs/NavSatFix, ~navsatfix_topic: position fixes fused loosely coupled when no
-///   raw epochs come).
+///   raw epochs come), ~wheel_odometry_topic (nav_msgs/Odometry or geometry_msgs/TwistStamped,
+///   ~wheel_odometry_type: the forward speed for the wheel-speed factor; not subscribed by default).
 /// Publishes (output_publisher.h): odometry, odometry/imu, path, fix, fusion_status, TF, and diagnostics.
 /// Service: reset (std_srvs/Empty): the sequencer and estimator start over (ephemerides kept).
 ///
@@ -18,6 +19,8 @@
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <nav_msgs/Odometry.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
 #include <std_srvs/Empty.h>
@@ -60,6 +63,10 @@ class FusionNode {
   void onIonosphere(const rfgo::IonosphereParameters::ConstPtr& message);
   /// ~navsatfix_topic: a position fix (navsatfix_input.h), refused by field when it is not usable.
   void onNavSatFix(const sensor_msgs::NavSatFix::ConstPtr& message);
+  /// ~wheel_odometry_topic: the forward speed (wheel_odometry_input.h), refused by field when it is not usable.
+  void onWheelOdometry(const nav_msgs::Odometry::ConstPtr& message);
+  void onWheelTwist(const geometry_msgs::TwistStamped::ConstPtr& message);
+  void pushWheelSpeed(bool usable, const vehicle::WheelSpeedSample& sample, const InputReport& report);
   /// Reports every issue of `report` to `monitor` and warns (throttled per kind) naming topic and field.
   void reportIssues(InputMonitor& monitor, const InputReport& report, double now_s);
   void reportIssue(InputMonitor& monitor, const std::string& field, const std::string& what, double now_s);
@@ -84,7 +91,8 @@ class FusionNode {
   gnss::LeapSecondTable leap_seconds_;
   std::string imu_frame_source_ = "configuration", antenna_frame_source_ = "configuration";
 
-  InputMonitor imu_monitor_, gnss_monitor_, ephemeris_monitor_, navsatfix_monitor_;
+  InputMonitor imu_monitor_, gnss_monitor_, ephemeris_monitor_, navsatfix_monitor_, wheel_monitor_;
+  std::size_t last_wheel_out_of_order_drops_ = 0;  ///< reported to the wheel monitor
   std::size_t last_ignored_position_fixes_ = 0;  ///< reported to the NavSatFix monitor
   std::size_t last_imu_duplicate_drops_ = 0, last_imu_out_of_order_drops_ = 0;  ///< reported to the monitors
   std::size_t last_sequencer_epoch_drops_ = 0;
@@ -96,7 +104,7 @@ class FusionNode {
   std::unique_ptr<SolverThread> solver_;  ///< after the publisher: stopped first
   ros::Subscriber imu_subscriber_, epoch_subscriber_, kepler_subscriber_, glonass_subscriber_, ionosphere_subscriber_;
   ros::ServiceServer reset_service_;
-  ros::Subscriber precomputed_subscriber_, navsatfix_subscriber_;
+  ros::Subscriber precomputed_subscriber_, navsatfix_subscriber_, wheel_subscriber_;
   ros::Timer diagnostics_timer_;
 };
 

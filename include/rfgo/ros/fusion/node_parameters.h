@@ -40,13 +40,23 @@ struct NodeParameters {
   /// (YAML section position_fix) when no raw epochs come; relative to the node's namespace, remappable; empty:
   /// not subscribed.
   std::string navsatfix_topic = "gnss/navsatfix";
+  /// ~wheel_odometry_topic: the vehicle's wheel odometry (its forward speed, twist.linear.x), fused as the
+  /// wheel-speed factor (YAML section vehicle.wheel_speed, turned on when this is set); empty: not subscribed.
+  std::string wheel_odometry_topic;
+  /// ~wheel_odometry_type: "odometry" (nav_msgs/Odometry, twist in child_frame_id) or "twist_stamped"
+  /// (geometry_msgs/TwistStamped, twist in header.frame_id).
+  std::string wheel_odometry_type = "odometry";
+  /// ~wheel_odometry_frame: the frame the twist must be in (default: base_link_frame); a message in another
+  /// frame is refused (field child_frame_id / header.frame_id), one with an empty frame is taken as in it.
+  std::string wheel_odometry_frame;
+  double wheel_stale_after_s = 1.0;       ///< ~wheel_stale_after_s: diagnostics warn beyond [s] (odometry: 10-50 Hz)
 };
 
 /// Reads the private parameters (defaults above for absent ones). Throws rfgo::InputError for a
 /// world_frame that is neither map_frame nor odom_frame.
 NodeParameters loadNodeParameters(const ros::NodeHandle& private_node);
 
-/// The estimator options with the node's sequencer overrides applied.
+/// The estimator options with the node's sequencer overrides applied (and the wheel speed on with a wheel topic).
 estimator::EstimatorOptions withNodeSequencing(estimator::EstimatorOptions options, const NodeParameters& parameters);
 
 }  // namespace rfgo::ros_adapter

@@ -43,6 +43,9 @@ struct SolverStatistics {
   std::size_t imu_out_of_order = 0, imu_duplicates = 0, imu_jump_samples_rejected = 0;
   std::size_t imu_jumps_forward = 0, imu_jumps_backward = 0, imu_rejected_by_estimator = 0;
   std::size_t imu_queue_drops = 0, epoch_queue_drops = 0, navigation_queue_drops = 0;
+  /// Wheel speed: samples dropped for a full queue (they share node.imu_queue_size) and by the sequencer (not
+  /// after the previous one).
+  std::size_t wheel_queue_drops = 0, wheel_out_of_order = 0;
   std::size_t imu_queue_high_water = 0;
   std::size_t imu_outputs = 0, imu_outputs_thinned = 0, resets = 0;
   double imu_rate_hz = 0.0;                ///< measured from the stamps (last ~50 samples)
@@ -78,6 +81,8 @@ class SolverThread {
   bool pushEpoch(const gnss::ObservationEpoch& epoch, double arrival_wall_s);
   /// A position fix (NavSatFix); shares the epoch queue (node.epoch_queue_size).
   bool pushPositionFix(const estimator::PositionFix& fix, double arrival_wall_s);
+  /// A wheel-speed sample (its GNSS time as stamped); its own queue of node.imu_queue_size.
+  bool pushWheelSpeed(const vehicle::WheelSpeedSample& sample);
   bool pushEphemeris(const gnss::KeplerEphemeris& ephemeris);
   bool pushEphemeris(const gnss::GlonassEphemeris& ephemeris);
   bool pushIonosphere(const gnss::IonosphereCoefficients& coefficients);
@@ -90,8 +95,8 @@ class SolverThread {
   struct ImuInput { imu::ImuSample sample; double arrival_wall_s; };
   struct EpochInput { gnss::ObservationEpoch epoch; double arrival_wall_s; };
   struct PositionFixInput { estimator::PositionFix fix; double arrival_wall_s; };
-  using Input = std::variant<ImuInput, EpochInput, PositionFixInput, gnss::KeplerEphemeris, gnss::GlonassEphemeris,
-                             gnss::IonosphereCoefficients>;
+  using Input = std::variant<ImuInput, EpochInput, PositionFixInput, vehicle::WheelSpeedSample, gnss::KeplerEphemeris,
+                             gnss::GlonassEphemeris, gnss::IonosphereCoefficients>;
   bool push(Input input, std::size_t* queued, std::size_t capacity, std::size_t* drops);
   void run();
   void handle(ImuInput& input);
@@ -117,7 +122,7 @@ class SolverThread {
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Input> queue_;
-  std::size_t queued_imu_ = 0, queued_epochs_ = 0, queued_navigation_ = 0;
+  std::size_t queued_imu_ = 0, queued_epochs_ = 0, queued_navigation_ = 0, queued_wheel_ = 0;
   bool stop_ = false;
   std::vector<std::string> reset_requests_;
   SolverStatistics statistics_;  ///< drop counts written by the pushers, the rest copied from the thread
