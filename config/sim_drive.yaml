@@ -14,3 +14,7 @@ gnss:
 imu:
   noise_file: sim/imu_noise_mems.yaml
   imu_to_body_rpy_deg: [0.0, 0.0, 0.0]   # rfgo_sim writes its IMU in rfgo's forward-left-up body frame
+# rfgo_sim's car: the odometer (wheel_speed.csv) beneath the trajectory point. The vehicle constraints stay off
+# (vehicle.non_holonomic.enabled, vehicle.wheel_speed.enabled or rfgo_replay --wheel-speed turn them on).
+vehicle:
+  odometer_lever_arm_body_m: [0.0, 0.0, -1.5]

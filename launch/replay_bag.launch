@@ -15,11 +15,16 @@
   <!-- a bag with NavSatFix fixes and no raw GNSS: its fix topic, played into rfgo_node's gnss/navsatfix -->
   <arg name="navsatfix_topic" default=""/>
   <arg name="ublox_sfrbx_topic" default="/ublox/rxmsfrb"/>
+  <!-- the bag's wheel odometry topic (rfgo_make_bag --wheel-speed writes /wheel/odometry); empty: none -->
+  <arg name="wheel_odometry_topic" default=""/>
+  <arg name="wheel_odometry_type" default="odometry"/>
   <param name="use_sim_time" value="true"/>
   <include file="$(find rfgo)/launch/rfgo_node.launch">
     <arg name="config_file" value="$(arg config_file)"/>
     <arg name="imu_topic" value="$(arg imu_topic)"/>
     <arg name="gnss_topic" value="$(arg gnss_topic)"/>
+    <arg name="wheel_odometry_topic" value="$(arg wheel_odometry_topic)"/>
+    <arg name="wheel_odometry_type" value="$(arg wheel_odometry_type)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="rviz_config" value="$(arg rviz_config)"/>
   </include>

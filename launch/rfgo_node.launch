@@ -6,6 +6,10 @@
   <arg name="gnss_topic" default="gnss/epoch"/>
   <!-- sensor_msgs/NavSatFix of a receiver without raw output, fused loosely coupled when no raw epochs come -->
   <arg name="navsatfix_topic" default="gnss/navsatfix"/>
+  <!-- wheel odometry (its forward speed): nav_msgs/Odometry ("odometry") or geometry_msgs/TwistStamped
+       ("twist_stamped"), its twist in base_link_frame; empty: not subscribed -->
+  <arg name="wheel_odometry_topic" default=""/>
+  <arg name="wheel_odometry_type" default="odometry"/>
   <arg name="map_frame" default="map"/>
   <arg name="odom_frame" default="odom"/>
   <arg name="base_link_frame" default="base_link"/>
@@ -23,6 +27,8 @@
     <remap from="gnss/epoch" to="$(arg gnss_topic)"/>
     <param name="config_file" value="$(arg config_file)"/>
     <param name="navsatfix_topic" value="$(arg navsatfix_topic)"/>
+    <param name="wheel_odometry_topic" value="$(arg wheel_odometry_topic)"/>
+    <param name="wheel_odometry_type" value="$(arg wheel_odometry_type)"/>
     <param name="map_frame" value="$(arg map_frame)"/>
     <param name="odom_frame" value="$(arg odom_frame)"/>
     <param name="base_link_frame" value="$(arg base_link_frame)"/>

@@ -1,5 +1,8 @@
 #include "rfgo/ros/dataset_bag_writer.h"
 
+#include "rfgo/ros/wheel_odometry_input.h"
+#include "rfgo/vehicle/wheel_speed_csv.h"
+
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
@@ -110,6 +113,14 @@ DatasetBagSummary writeDatasetBag(const std::string& observation_path, const std
     const sensor_msgs::Imu message = toImuMessage(sample, leap_seconds, options.imu_frame);
     bag.write(options.imu_topic, message.header.stamp, message);
     ++summary.imu_messages;
+  }
+  if (!options.wheel_speed_path.empty()) {
+    for (const vehicle::WheelSpeedSample& sample : vehicle::readWheelSpeedCsv(options.wheel_speed_path, &summary.report)) {
+      const nav_msgs::Odometry message =
+          toWheelOdometryMessage(sample, leap_seconds, options.odom_frame, options.base_link_frame, 0.05);
+      bag.write(options.wheel_topic, message.header.stamp, message);
+      ++summary.wheel_messages;
+    }
   }
   // Navigation data just before the first measurement of any kind, repeated up to the last one.
   const auto& epochs = gnss_inputs.observations.epochs;

@@ -43,4 +43,19 @@ bool toWheelSpeedSample(const geometry_msgs::TwistStamped& message, const std::s
                   topic, leap_seconds, expected_frame, sample, report);
 }
 
+nav_msgs::Odometry toWheelOdometryMessage(const vehicle::WheelSpeedSample& sample, const gnss::LeapSecondTable& leap_seconds,
+                                          const std::string& odom_frame, const std::string& body_frame,
+                                          double speed_std_m_per_s) {
+  nav_msgs::Odometry message;
+  message.header.stamp = toRosTime(gnss::GnssTime::fromGpsSeconds(sample.time_s), leap_seconds);
+  message.header.frame_id = odom_frame;
+  message.child_frame_id = body_frame;
+  message.pose.pose.orientation.w = 1.0;
+  message.pose.covariance[0] = -1.0;  // no pose
+  message.twist.twist.linear.x = sample.forward_speed_m_per_s;
+  for (int i = 0; i < 6; ++i) message.twist.covariance[i * 7] = -1.0;  // only the forward speed is measured
+  message.twist.covariance[0] = speed_std_m_per_s * speed_std_m_per_s;
+  return message;
+}
+
 }  // namespace rfgo::ros_adapter

@@ -13,6 +13,7 @@
 #include "rfgo/GnssEpoch.h"
 #include "rfgo/KeplerEphemeris.h"
 #include "rfgo/ros/message_conversion.h"
+#include "rfgo/ros/wheel_odometry_input.h"
 #include "rfgo/vehicle/wheel_speed.h"
 
 namespace test_faults {
@@ -116,13 +117,9 @@ class Injector {
   /// The wheel odometry message of `sample` (nav_msgs/Odometry in base_link), or none while silent.
   std::vector<nav_msgs::Odometry> wheelMessages(const rfgo::vehicle::WheelSpeedSample& sample, double data_s) const {
     if (active(FaultKind::kWheelSilent, data_s)) return {};
-    nav_msgs::Odometry message;
-    message.header.stamp = rfgo::ros_adapter::toRosTime(rfgo::gnss::GnssTime::fromGpsSeconds(sample.time_s), leap_seconds_);
-    message.header.frame_id = "odom";
-    message.child_frame_id = active(FaultKind::kWheelWrongFrame, data_s) ? "wheel_left" : "base_link";
-    message.twist.twist.linear.x =
-        active(FaultKind::kWheelNotFinite, data_s) ? std::numeric_limits<double>::quiet_NaN() : sample.forward_speed_m_per_s;
-    message.twist.covariance[0] = 0.05 * 0.05;
+    nav_msgs::Odometry message = rfgo::ros_adapter::toWheelOdometryMessage(sample, leap_seconds_, "odom", "base_link", 0.05);
+    if (active(FaultKind::kWheelWrongFrame, data_s)) message.child_frame_id = "wheel_left";
+    if (active(FaultKind::kWheelNotFinite, data_s)) message.twist.twist.linear.x = std::numeric_limits<double>::quiet_NaN();
     return {message};
   }
 

@@ -15,8 +15,9 @@ gnss:
 imu:
   noise_file: ../../config/sim/imu_noise_mems.yaml
   imu_to_body_rpy_deg: [0.0, 0.0, 0.0]   # rfgo_sim writes its IMU in rfgo's forward-left-up body frame
-# The simulated car's odometer (beneath the trajectory point) and the non-holonomic constraint; the wheel speed is
-# turned on by ~wheel_odometry_topic.
+# rfgo_sim's car: the odometer (wheel_speed.csv) beneath the trajectory point. The vehicle constraints stay off
+# (vehicle.non_holonomic.enabled, vehicle.wheel_speed.enabled or rfgo_replay --wheel-speed turn them on).
+# The fault test: the non-holonomic constraint on, the wheel speed turned on by ~wheel_odometry_topic.
 vehicle:
   non_holonomic: {enabled: true}
   odometer_lever_arm_body_m: [0.0, 0.0, -1.5]

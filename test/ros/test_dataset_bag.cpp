@@ -13,6 +13,8 @@
 #include "rfgo/imu/imu_csv.h"
 #include "rfgo/ros/dataset_bag_writer.h"
 #include "rfgo/ros/message_conversion.h"
+#include "rfgo/ros/wheel_odometry_input.h"
+#include "rfgo/vehicle/wheel_speed_csv.h"
 #include "test_support.h"
 
 namespace rfgo::ros_adapter {
@@ -26,8 +28,13 @@ TEST(DatasetBag, SimulatedDriveReplaysCompletelyAndInOrder) {
   const fs::path& directory = simulated.directory;
   const std::string obs = simulated.observation_file.string(), nav = simulated.navigation_file.string();
   const std::string imu = simulated.imu_file.string(), bag_path = (directory / "drive.bag").string();
-  const DatasetBagSummary summary = writeDatasetBag(obs, {nav}, imu, bag_path);
+  DatasetBagOptions options;
+  options.wheel_speed_path = (directory / "wheel_speed.csv").string();
+  const DatasetBagSummary summary = writeDatasetBag(obs, {nav}, imu, bag_path, options);
   EXPECT_TRUE(summary.report.clean());
+  InputReport wheel_report;
+  const std::vector<vehicle::WheelSpeedSample> wheel = vehicle::readWheelSpeedCsv(options.wheel_speed_path, &wheel_report);
+  EXPECT_EQ(summary.wheel_messages, wheel.size());
 
   const gnss::RinexObservationFile observations = gnss::readRinexObservationFile(obs);
   InputReport imu_report;
@@ -45,12 +52,21 @@ TEST(DatasetBag, SimulatedDriveReplaysCompletelyAndInOrder) {
   bag.open(bag_path, rosbag::bagmode::Read);
   rosbag::View view(bag);
   const gnss::LeapSecondTable leap_seconds;
-  std::size_t imu_count = 0, epoch_count = 0, kepler_count = 0, kepler_before_first_epoch = 0;
+  std::size_t imu_count = 0, epoch_count = 0, kepler_count = 0, kepler_before_first_epoch = 0, wheel_count = 0;
   ros::Time last_kepler;
   ros::Time previous;
   for (const rosbag::MessageInstance& instance : view) {
     EXPECT_GE(instance.getTime(), previous) << "bag out of order at " << instance.getTopic();
     previous = instance.getTime();
+    if (const auto odometry = instance.instantiate<nav_msgs::Odometry>()) {
+      vehicle::WheelSpeedSample sample;
+      InputReport report;
+      ASSERT_TRUE(toWheelSpeedSample(*odometry, "/wheel/odometry", leap_seconds, "base_link", &sample, &report));
+      EXPECT_EQ(instance.getTopic(), "/wheel/odometry");
+      EXPECT_NEAR(sample.time_s, wheel[wheel_count].time_s, 1e-6);
+      EXPECT_DOUBLE_EQ(sample.forward_speed_m_per_s, wheel[wheel_count].forward_speed_m_per_s);
+      ++wheel_count;
+    }
     if (const auto imu_message = instance.instantiate<sensor_msgs::Imu>()) {
       imu::ImuSample sample;
       InputReport report;
@@ -81,6 +97,7 @@ TEST(DatasetBag, SimulatedDriveReplaysCompletelyAndInOrder) {
   }
   bag.close();
   EXPECT_EQ(imu_count, samples.size());
+  EXPECT_EQ(wheel_count, wheel.size());
   EXPECT_EQ(epoch_count, observations.epochs.size());
   EXPECT_EQ(kepler_before_first_epoch, navigation.data.kepler.size()) << "ephemerides come before the first epoch";
   EXPECT_EQ(kepler_count, summary.navigation_repeats * navigation.data.kepler.size());

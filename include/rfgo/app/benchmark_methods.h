@@ -10,6 +10,9 @@
 ///   SFGO+TDCP, RFGO+TDCP
 ///                  SFGO and RFGO with the time-differenced carrier-phase factors (the configuration's
 ///                  carrier_phase settings, enabled); every other row runs without carrier phase, as in the paper
+///   RFGO+NHC, RFGO+wheel+NHC
+///                  RFGO with the vehicle constraints (non-holonomic; and the wheel speed), only on data with a
+///                  wheel-speed file (a vehicle): every other row runs without them
 ///   LC FGO         the sliding window with position/velocity factors from the SPP fix (loosely coupled)
 ///   batch SFGO / batch RFGO
 ///                  the whole trajectory in one Ceres problem (baselines/batch_factor_graph.h), initialized
@@ -27,6 +30,7 @@
 #include "rfgo/gnss/ephemeris.h"
 #include "rfgo/gnss/observation.h"
 #include "rfgo/imu/imu_sample.h"
+#include "rfgo/vehicle/wheel_speed.h"
 
 namespace rfgo::app {
 
@@ -40,6 +44,7 @@ struct BenchmarkMethod {
   bool adaptive = false;                    ///< online α (sliding window)
   int window_size = 0;                      ///< 0: the configuration's
   bool carrier_phase = false;               ///< TDCP factors (sliding window); the paper's rows have none
+  bool non_holonomic = false, wheel_speed = false;  ///< vehicle constraints (sliding window); the paper's rows have none
 };
 
 /// The data every method runs on (already restricted to the evaluation span).
@@ -47,6 +52,7 @@ struct BenchmarkData {
   std::vector<gnss::ObservationEpoch> epochs;
   gnss::NavigationData navigation;
   std::vector<imu::ImuSample> imu_samples;   ///< stamps as recorded (imu_time_offset_s not applied)
+  std::vector<vehicle::WheelSpeedSample> wheel_speed;  ///< empty: not a vehicle with wheel odometry
   std::string observation_path;              ///< for RTKLIB
   std::vector<std::string> navigation_paths;
 };
@@ -65,6 +71,9 @@ struct MethodRun {
 /// RFGO adaptive, N = 10 variants of SFGO and RFGO, batch SFGO and batch RFGO), with the fixed kernels at the
 /// configuration's scale. `with_batch`: include the batch rows (slow on long data).
 std::vector<BenchmarkMethod> paperMethods(const estimator::EstimatorOptions& options, bool with_batch);
+
+/// The rows with the vehicle constraints (RFGO+NHC, RFGO+wheel+NHC), for data with wheel odometry.
+std::vector<BenchmarkMethod> vehicleMethods(const estimator::EstimatorOptions& options);
 
 /// Called after every epoch with (epochs done, epochs total).
 using MethodProgress = std::function<void(std::size_t, std::size_t)>;

@@ -39,10 +39,17 @@ struct DatasetBagOptions {
   double gnss_time_offset_s = 0.0;
   /// writeMergedBag: the topics copied from the source bag, unchanged (stamps and types as recorded).
   std::vector<std::string> copy_topics = {"/imu/data"};
+  /// writeDatasetBag: an rfgo wheel-speed CSV (vehicle/wheel_speed_csv.h) written as nav_msgs/Odometry on
+  /// `wheel_topic` (child_frame_id `base_link_frame`, the speed in twist.twist.linear.x); empty: none.
+  std::string wheel_speed_path;
+  std::string wheel_topic = "/wheel/odometry";
+  std::string odom_frame = "odom";
+  std::string base_link_frame = "base_link";
 };
 
 struct DatasetBagSummary {
   std::size_t imu_messages = 0;       ///< IMU messages written (CSV) or messages copied (merge)
+  std::size_t wheel_messages = 0;     ///< wheel odometry messages written
   std::size_t epoch_messages = 0;
   std::size_t ephemeris_messages = 0; ///< Kepler and GLONASS messages, repeats included
   std::size_t navigation_repeats = 0; ///< times the navigation data were written

@@ -27,4 +27,11 @@ bool toWheelSpeedSample(const geometry_msgs::TwistStamped& message, const std::s
                         const gnss::LeapSecondTable& leap_seconds, const std::string& expected_frame,
                         vehicle::WheelSpeedSample* sample, InputReport* report);
 
+/// A wheel-speed sample as nav_msgs/Odometry (header.frame_id `odom_frame`, child_frame_id `body_frame`, the speed in
+/// twist.twist.linear.x with `speed_std_m_per_s` as its variance's square root; pose and the other twist rows
+/// unknown: covariance -1), for rfgo_make_bag and the tests.
+nav_msgs::Odometry toWheelOdometryMessage(const vehicle::WheelSpeedSample& sample, const gnss::LeapSecondTable& leap_seconds,
+                                          const std::string& odom_frame, const std::string& body_frame,
+                                          double speed_std_m_per_s);
+
 }  // namespace rfgo::ros_adapter

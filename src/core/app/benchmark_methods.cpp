@@ -146,7 +146,16 @@ estimator::EstimatorOptions methodOptions(const BenchmarkMethod& method, const e
   result.adaptive_shape.enabled = method.adaptive;
   if (method.window_size > 0) result.window_size = method.window_size;
   result.carrier_phase.enabled = method.carrier_phase;
+  result.vehicle.non_holonomic.enabled = method.non_holonomic;
+  result.vehicle.wheel_speed.enabled = method.wheel_speed;
   return result;
+}
+
+std::vector<BenchmarkMethod> vehicleMethods(const estimator::EstimatorOptions& options) {
+  const double c = options.pseudorange_loss.scale;
+  const double alpha = options.pseudorange_loss.alpha;
+  return {{"RFGO+NHC", MethodKind::kSlidingWindow, "barron", alpha, c, false, 0, false, true, false},
+          {"RFGO+wheel+NHC", MethodKind::kSlidingWindow, "barron", alpha, c, false, 0, false, true, true}};
 }
 
 std::vector<BenchmarkMethod> paperMethods(const estimator::EstimatorOptions& options, bool with_batch) {
@@ -204,7 +213,8 @@ MethodRun runMethod(const BenchmarkMethod& method, const BenchmarkData& data, co
       window_options.loosely_coupled.enabled = method.kind == MethodKind::kLooselyCoupled;
       const auto started = Clock::now();
       ReplayResult replay = runReplay(data.epochs, data.navigation, data.imu_samples, window_options,
-                                      timedProgress(&run.epoch_time_s, progress));
+                                      timedProgress(&run.epoch_time_s, progress),
+                                      method.wheel_speed ? data.wheel_speed : std::vector<vehicle::WheelSpeedSample>{});
       run.total_time_s = secondsSince(started);
       run.solutions = std::move(replay.solutions);
       return run;

@@ -19,6 +19,8 @@ observations and ephemerides (CNAV included) come from a u-blox log, decoded wit
 section; RTKLIB SPP then needs RINEX and is left out (rfgo_ubx2rinex converts a log).
 
 options:
+  --wheel-speed FILE     the vehicle's wheel-speed CSV: adds the rows RFGO+NHC and RFGO+wheel+NHC (with --scenario:
+                         the simulator's wheel_speed.csv); the odometer's place is the configuration's vehicle section
   --config FILE          the dataset's rfgo YAML (models, masks, noise, loss scale, window); default built-ins
   --start-tow S --end-tow S   GPS time of week span of the run and of the evaluation [s]
   --tolerance S          time-matching tolerance [s] (default 0.05)
@@ -102,6 +104,7 @@ bool parseBenchmarkArguments(int argc, char** argv, BenchmarkArguments* a) {
     else if (option == "--nav") a->navigation_paths.push_back(value());
     else if (option == "--ubx") a->ubx_path = value();
     else if (option == "--imu") a->imu_path = value();
+    else if (option == "--wheel-speed") a->wheel_speed_path = value();
     else if (option == "--scenario") a->scenario_path = value();
     else if (option == "--reference") a->reference = value();
     else if (option == "--config") a->config_path = value();

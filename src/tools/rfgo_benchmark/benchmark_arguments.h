@@ -9,6 +9,7 @@ namespace rfgo::tools {
 
 struct BenchmarkArguments {
   std::string observation_path, ubx_path, imu_path, reference, config_path, scenario_path, output_dir = "benchmark";
+  std::string wheel_speed_path;  ///< --wheel-speed (or the scenario's wheel_speed.csv): adds the vehicle rows
   std::vector<std::string> navigation_paths;
   double start_tow_s = -1.0, end_tow_s = -1.0, tolerance_s = 0.05, reference_step_s = 0.0;
   bool remove_mean_offset = false, batch = true, plots = true, grid_search = false, quiet = false;

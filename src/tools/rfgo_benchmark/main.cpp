@@ -24,6 +24,7 @@
 #include "rfgo/gnss/rinex_obs_reader.h"
 #include "rfgo/gnss/ubx/ubx_log_reader.h"
 #include "rfgo/imu/imu_csv.h"
+#include "rfgo/vehicle/wheel_speed_csv.h"
 
 namespace fs = std::filesystem;
 using namespace rfgo;
@@ -84,6 +85,7 @@ void simulateScenario(tools::BenchmarkArguments* arguments) {
     if (entry.path().extension() == ".nav") arguments->navigation_paths.push_back(entry.path().string());
   }
   arguments->imu_path = (directory / "imu.csv").string();
+  if (arguments->wheel_speed_path.empty()) arguments->wheel_speed_path = (directory / "wheel_speed.csv").string();
   if (arguments->reference.empty()) arguments->reference = "rfgo:" + (directory / "ground_truth.csv").string();
   if (arguments->reference_step_s <= 0.0) arguments->reference_step_s = 1.0;
   if (arguments->observation_path.empty() || arguments->navigation_paths.empty()) {
@@ -121,6 +123,11 @@ app::BenchmarkData loadData(const tools::BenchmarkArguments& arguments, const gn
   InputReport imu_report;
   data.imu_samples = imu::readImuCsv(arguments.imu_path, &imu_report);
   warnAboutInput(std::cerr, "rfgo_benchmark", imu_report, "IMU rows");
+  if (!arguments.wheel_speed_path.empty()) {
+    InputReport wheel_report;
+    data.wheel_speed = vehicle::readWheelSpeedCsv(arguments.wheel_speed_path, &wheel_report);
+    warnAboutInput(std::cerr, "rfgo_benchmark", wheel_report, "wheel-speed rows");
+  }
   if (data.epochs.empty()) throw std::runtime_error("no observation epoch in the span");
   return data;
 }
@@ -251,7 +258,11 @@ int main(int argc, char** argv) {
     const app::MethodRun* sfgo = nullptr;
     std::vector<app::MethodRun> runs;
     runs.reserve(32);
-    for (const app::BenchmarkMethod& method : app::paperMethods(options, arguments.batch)) {
+    std::vector<app::BenchmarkMethod> methods = app::paperMethods(options, arguments.batch);
+    if (!data.wheel_speed.empty()) {
+      for (const app::BenchmarkMethod& method : app::vehicleMethods(options)) methods.push_back(method);
+    }
+    for (const app::BenchmarkMethod& method : methods) {
       const bool selected = arguments.methods.empty() || method.name == "EKF" ||
                             std::find(arguments.methods.begin(), arguments.methods.end(), method.name) != arguments.methods.end();
       if (!selected) continue;

@@ -21,6 +21,8 @@ bool parseNumber(const std::string& text, double* value) {
 void usage() {
   std::cerr << "usage: rfgo_make_bag --obs OBS --nav NAV [--nav NAV2] (--imu IMU.csv | --merge-bag IN.bag) -o OUT.bag\n"
                "  [--imu-topic /imu] [--epoch-topic /gnss/epoch]\n"
+               "  [--wheel-speed WHEEL.csv]      also the wheel speed, as nav_msgs/Odometry (child frame base_link)\n"
+               "  [--wheel-topic /wheel/odometry]\n"
                "  [--copy-topic TOPIC]...        merge: topics copied from IN.bag (default /imu/data; the first\n"
                "                                 --copy-topic replaces the default)\n"
                "  [--gnss-time-offset S]         added to the ROS stamps of the GNSS messages [s] (default 0)\n"
@@ -45,6 +47,8 @@ int main(int argc, char** argv) {
     else if (key == "--merge-bag" && has_value) merge_bag_path = argv[++i];
     else if ((key == "-o" || key == "--output") && has_value) bag_path = argv[++i];
     else if (key == "--imu-topic" && has_value) options.imu_topic = argv[++i];
+    else if (key == "--wheel-speed" && has_value) options.wheel_speed_path = argv[++i];
+    else if (key == "--wheel-topic" && has_value) options.wheel_topic = argv[++i];
     else if (key == "--epoch-topic" && has_value) options.epoch_topic = argv[++i];
     else if (key == "--copy-topic" && has_value) {
       if (!copy_topics_given) options.copy_topics.clear();
@@ -74,7 +78,9 @@ int main(int argc, char** argv) {
     for (const rfgo::InputIssue& issue : summary.report.issues) std::cerr << "rfgo_make_bag: warning: " << issue.toString() << "\n";
     std::cerr << "rfgo_make_bag: wrote " << bag_path << ": " << summary.imu_messages
               << (merge_bag_path.empty() ? " IMU, " : " copied messages, ") << summary.epoch_messages << " GNSS epochs, "
-              << summary.ephemeris_messages << " ephemeris messages (" << summary.navigation_repeats << " repeats)\n";
+              << summary.ephemeris_messages << " ephemeris messages (" << summary.navigation_repeats << " repeats)";
+    if (summary.wheel_messages > 0) std::cerr << ", " << summary.wheel_messages << " wheel odometry";
+    std::cerr << "\n";
     return 0;
   } catch (const std::exception& error) {
     std::cerr << "rfgo_make_bag: error: " << error.what() << "\n";
