@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "rfgo/common/number_text.h"
 #include "rfgo/gnss/gnss_time.h"
 
 namespace rfgo::imu {
@@ -16,15 +17,6 @@ constexpr const char* kColumnNames[] = {"gps_week", "gps_tow_s", "acc_x", "acc_y
                                         "gyro_x", "gyro_y", "gyro_z"};
 constexpr double kMaximumGpsWeek = 9999.0;
 constexpr double kSecondsPerWeek = 604800.0;
-
-bool parseNumber(const std::string& text, double* value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  *value = std::strtod(text.c_str(), &end);
-  while (end && (*end == ' ' || *end == '\t' || *end == '\r')) ++end;
-  return errno == 0 && end && *end == '\0' && std::isfinite(*value);
-}
 
 std::string formatSeconds(double seconds) {
   char text[64];
@@ -65,7 +57,7 @@ bool ImuCsvReader::next(ImuSample* sample) {
     bool ok = fields.size() == 8;
     std::size_t bad_field = fields.size() == 8 ? 8 : 0;
     for (std::size_t i = 0; ok && i < 8; ++i) {
-      if (!parseNumber(fields[i], &values[i])) {
+      if (!parseFiniteNumber(fields[i], &values[i])) {
         ok = false;
         bad_field = i;
       }

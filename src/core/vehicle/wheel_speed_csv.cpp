@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rfgo/common/number_text.h"
 #include "rfgo/gnss/gnss_time.h"
 
 namespace rfgo::vehicle {
@@ -17,15 +18,6 @@ constexpr const char* kColumnNames[] = {"gps_week", "gps_tow_s", "forward_speed_
 constexpr std::size_t kColumnCount = 3;
 constexpr double kMaximumGpsWeek = 9999.0;
 constexpr double kSecondsPerWeek = 604800.0;
-
-bool parseFiniteNumber(const std::string& text, double* value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  *value = std::strtod(text.c_str(), &end);
-  while (end && (*end == ' ' || *end == '\t' || *end == '\r')) ++end;
-  return errno == 0 && end && *end == '\0' && std::isfinite(*value);
-}
 
 std::vector<std::string> splitCommas(const std::string& line) {
   std::vector<std::string> fields;
