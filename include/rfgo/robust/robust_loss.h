@@ -26,11 +26,14 @@
 #include <vector>
 
 #include "rfgo/robust/barron_loss.h"
+#include "rfgo/robust/scale_mixture.h"
 
 namespace rfgo::robust {
 
 /// The available kernels.
-enum class KernelType { kL2, kHuber, kCauchy, kTukey, kGemanMcClure, kWelsch, kPseudoHuber, kBarron };
+/// kScaleMixture is the loss of a fitted line-of-sight / outlier Gaussian mixture (scale_mixture.h); it is set by
+/// the estimator's adaptive mode (robust.adaptive.method: scale_mixture), not chosen by name.
+enum class KernelType { kL2, kHuber, kCauchy, kTukey, kGemanMcClure, kWelsch, kPseudoHuber, kBarron, kScaleMixture };
 
 /// Configuration of one kernel.
 struct RobustKernelOptions {
@@ -43,11 +46,14 @@ struct RobustKernelOptions {
   /// Barron only: whether the cost is the paper's ζ or c²·ζ (barron_loss.h). Default unit curvature
   /// (ρ'(0) = 1), as every other kernel and the estimator: inliers keep the information 1/σ².
   BarronScaling barron_scaling = BarronScaling::kUnitCurvature;
+  /// kScaleMixture only: the mixture whose negative log-likelihood is the loss (unit curvature at 0).
+  ScaleMixture mixture;
 };
 
 /// Kernel name <-> type. Names (case-insensitive): "l2" (also "none", "trivial", "squared"), "huber",
 /// "cauchy", "tukey", "geman_mcclure" (also "gm"), "welsch", "pseudo_huber" (also "charbonnier"),
-/// "barron" (also "adaptive", "general"). Throws std::invalid_argument on an unknown name.
+/// "barron" (also "adaptive", "general"). Throws std::invalid_argument on an unknown name. kernelName() also
+/// names kScaleMixture ("scale_mixture"), which is not selectable by name (it needs a fitted mixture).
 KernelType kernelTypeFromName(const std::string& name);
 std::string kernelName(KernelType type);
 /// All canonical names, e.g. for error messages and help texts.

@@ -44,6 +44,7 @@ std::string kernelName(KernelType type) {
     case KernelType::kWelsch: return "welsch";
     case KernelType::kPseudoHuber: return "pseudo_huber";
     case KernelType::kBarron: return "barron";
+    case KernelType::kScaleMixture: return "scale_mixture";
   }
   return "unknown";
 }
@@ -60,6 +61,7 @@ void validateKernelOptions(const RobustKernelOptions& options) {
   if (std::isnan(options.alpha)) {
     throw std::invalid_argument("robust kernel " + kernelName(options.type) + ": alpha is NaN");
   }
+  if (options.type == KernelType::kScaleMixture) validateScaleMixture(options.mixture);
 }
 
 RobustKernelOptions makeKernelOptions(const std::string& name, double alpha, double scale,
@@ -86,6 +88,7 @@ void evaluateKernel(const RobustKernelOptions& options, double s, double out[3])
     case KernelType::kBarron:
       evaluateBarron(s, BarronParameters{options.alpha, options.scale, options.barron_scaling}, out);
       return;
+    case KernelType::kScaleMixture: evaluateScaleMixture(s, options.mixture, out); return;
   }
   evaluateL2(s, out);
 }
