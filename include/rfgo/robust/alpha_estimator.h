@@ -45,6 +45,13 @@ struct AlphaEstimate {
   int evaluations = 0;                   ///< NLL evaluations spent
 };
 
+/// The residuals' robust spread 1.4826 · median |r| (the σ of a Gaussian with that median absolute value), at
+/// most `ceiling` when it is > 0 and at least 1e-6; the estimator standardizes the residuals by it before the
+/// α estimate. A ceiling of 1 (in whitened units: the variance model's own σ) keeps a window whose residuals
+/// are wider than the model says — dominated by NLOS, not a wider Gaussian — from being rescaled to look
+/// Gaussian, which would send α̂ to 2 (L2) exactly when the outliers are most. NaN residuals are skipped.
+double robustSpread(const std::vector<double>& residuals, double ceiling = 0.0);
+
 class AlphaEstimator {
  public:
   /// Builds the log-partition table. Throws std::invalid_argument for an empty range, a non-positive

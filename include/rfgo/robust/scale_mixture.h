@@ -47,6 +47,12 @@ struct ScaleMixtureFitOptions {
   double minimum_sigma = 0.02;       ///< floor of σ_in [whitened units]: residuals that coincide do not collapse it
   double minimum_sigma_ratio = 2.0;  ///< σ_out >= this · σ_in, so that the two components stay distinct
   double minimum_weight = 0.05;      ///< w is kept in [minimum_weight, 1 − minimum_weight]
+  /// > 0: ceiling of σ_in (e.g. 1, the variance model's own standard deviation: the line-of-sight population is
+  /// not allowed to be wider than the model says, so it cannot grow over an NLOS population); <= 0: none.
+  double maximum_inlier_sigma = 0.0;
+  /// Floor of σ_out [whitened units] (e.g. 2: an outlier is at least twice the variance model's noise, so that
+  /// the shoulders of a heterogeneous line-of-sight population are not taken for outliers); 0: none.
+  double minimum_outlier_sigma = 0.0;
 };
 
 struct ScaleMixtureFit {
@@ -56,8 +62,10 @@ struct ScaleMixtureFit {
   bool converged = false;  ///< the tolerance was reached within max_iterations
 };
 
-/// A starting point from the data alone: σ_in from the median absolute residual, σ_out from the RMS.
-ScaleMixture initialScaleMixture(const std::vector<double>& residuals);
+/// A starting point from the data alone: σ_in from the median absolute residual, σ_out from the RMS (at least
+/// 3σ_in); then put inside the bounds of `options`.
+ScaleMixture initialScaleMixture(const std::vector<double>& residuals,
+                                 const ScaleMixtureFitOptions& options = ScaleMixtureFitOptions());
 
 /// EM fit of the mixture to whitened residuals, starting from (and, with prior_residuals > 0, regularized
 /// towards) `previous`. Fewer than two finite residuals return `previous` unchanged.

@@ -35,6 +35,20 @@ double sumOfLosses(const std::vector<double>& z, double alpha) {
 
 }  // namespace
 
+double robustSpread(const std::vector<double>& residuals, double ceiling) {
+  std::vector<double> magnitudes;
+  magnitudes.reserve(residuals.size());
+  for (const double r : residuals) {
+    if (!std::isnan(r)) magnitudes.push_back(std::fabs(r));
+  }
+  if (magnitudes.empty()) return ceiling > 0.0 ? ceiling : 1.0;
+  const std::size_t middle = magnitudes.size() / 2;  // the upper median
+  std::nth_element(magnitudes.begin(), magnitudes.begin() + static_cast<std::ptrdiff_t>(middle), magnitudes.end());
+  double spread = std::max(1.4826 * magnitudes[middle], 1e-6);
+  if (ceiling > 0.0) spread = std::min(spread, ceiling);
+  return spread;
+}
+
 AlphaEstimator::AlphaEstimator(const AlphaEstimatorOptions& options) : options_(options) {
   if (!(options.alpha_max > options.alpha_min) || !std::isfinite(options.alpha_min) || !std::isfinite(options.alpha_max)) {
     throw std::invalid_argument("AlphaEstimator: need finite alpha_min < alpha_max");

@@ -48,8 +48,10 @@ double upperMedianOf(std::vector<double> values) {
 /// Keeps a mixture inside the fit's bounds (weight range, σ_in floor, σ_out / σ_in ratio).
 ScaleMixture bounded(ScaleMixture mixture, const ScaleMixtureFitOptions& options) {
   mixture.inlier_weight = std::clamp(mixture.inlier_weight, options.minimum_weight, 1.0 - options.minimum_weight);
+  if (options.maximum_inlier_sigma > 0.0) mixture.inlier_sigma = std::min(mixture.inlier_sigma, options.maximum_inlier_sigma);
   mixture.inlier_sigma = std::max(mixture.inlier_sigma, options.minimum_sigma);
-  mixture.outlier_sigma = std::max(mixture.outlier_sigma, options.minimum_sigma_ratio * mixture.inlier_sigma);
+  mixture.outlier_sigma = std::max({mixture.outlier_sigma, options.minimum_sigma_ratio * mixture.inlier_sigma,
+                                    options.minimum_outlier_sigma});
   return mixture;
 }
 
@@ -90,7 +92,7 @@ double inlierProbability(double squared_residual, const ScaleMixture& mixture) {
   return posterior;
 }
 
-ScaleMixture initialScaleMixture(const std::vector<double>& residuals) {
+ScaleMixture initialScaleMixture(const std::vector<double>& residuals, const ScaleMixtureFitOptions& options) {
   std::vector<double> magnitudes;
   double sum_of_squares = 0.0;
   for (const double r : residuals) {
@@ -104,7 +106,7 @@ ScaleMixture initialScaleMixture(const std::vector<double>& residuals) {
   mixture.inlier_sigma = std::max(1.4826 * upperMedianOf(magnitudes), 1e-3);
   mixture.outlier_sigma = std::max(std::sqrt(sum_of_squares / static_cast<double>(magnitudes.size())),
                                    3.0 * mixture.inlier_sigma);
-  return mixture;
+  return bounded(mixture, options);
 }
 
 ScaleMixtureFit fitScaleMixture(const std::vector<double>& residuals, const ScaleMixture& previous,

@@ -169,3 +169,43 @@ TEST(AlphaEstimator, AlternatingWithTheSolverRejectsOutliers) {
 
 }  // namespace
 }  // namespace rfgo::robust
+
+namespace rfgo::robust {
+namespace {
+
+TEST(RobustSpread, IsTheGaussianSigmaOfTheMedianAbsoluteResidualUpToItsCeiling) {
+  std::mt19937_64 generator(5);
+  std::normal_distribution<double> narrow(0.0, 0.5), wide(0.0, 3.0);
+  std::vector<double> pessimistic_model(20000), nlos_dominated(20000);
+  for (double& r : pessimistic_model) r = narrow(generator);
+  for (double& r : nlos_dominated) r = wide(generator);
+  EXPECT_NEAR(robustSpread(pessimistic_model), 0.5, 0.02);
+  EXPECT_NEAR(robustSpread(pessimistic_model, 1.0), 0.5, 0.02);  // below the ceiling: unchanged
+  EXPECT_NEAR(robustSpread(nlos_dominated), 3.0, 0.1);
+  EXPECT_DOUBLE_EQ(robustSpread(nlos_dominated, 1.0), 1.0);       // wider than the model: held at it
+  nlos_dominated.push_back(std::nan(""));
+  EXPECT_NEAR(robustSpread(nlos_dominated), 3.0, 0.1);             // NaN skipped
+  EXPECT_DOUBLE_EQ(robustSpread({}, 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(robustSpread({0.0, 0.0, 0.0}), 1e-6);           // floor
+}
+
+// The ceiling keeps the estimate robust on a window dominated by wide residuals: standardized to unit spread
+// (no ceiling) 60 % N(0, 3²) + 40 % N(0, 1) looks nearly Gaussian; held at the model's σ it does not.
+TEST(RobustSpread, CeilingKeepsAnOutlierDominatedWindowFromLookingGaussian) {
+  std::mt19937_64 generator(9);
+  std::normal_distribution<double> inlier(0.0, 1.0), outlier(0.0, 3.0);
+  std::bernoulli_distribution is_outlier(0.6);
+  std::vector<double> residuals(400);
+  for (double& r : residuals) r = is_outlier(generator) ? outlier(generator) : inlier(generator);
+  const AlphaEstimator estimator;
+  auto standardized = [&](double ceiling) {
+    std::vector<double> z = residuals;
+    const double spread = robustSpread(z, ceiling);
+    for (double& value : z) value /= spread;
+    return estimator.estimate(z, 1.2).alpha;
+  };
+  EXPECT_LT(standardized(1.0), standardized(0.0) - 1.0);
+}
+
+}  // namespace
+}  // namespace rfgo::robust

@@ -154,3 +154,28 @@ TEST(ScaleMixtureKernel, IsARobustLossKernelWithValidation) {
 
 }  // namespace
 }  // namespace rfgo::robust
+
+namespace rfgo::robust {
+namespace {
+
+TEST(ScaleMixtureFit, HeldInlierSigmaFitsOnlyTheOutlierShareAndSpread) {
+  // σ_in held at the variance model's 1 (what the estimator does by default): w and σ_out are still recovered.
+  const ScaleMixture truth{0.75, 1.0, 8.0};
+  const std::vector<double> residuals = mixtureResiduals(20000, truth, 21);
+  ScaleMixtureFitOptions options;
+  options.minimum_sigma = 1.0;
+  options.maximum_inlier_sigma = 1.0;
+  options.minimum_outlier_sigma = 2.0;
+  const ScaleMixtureFit fit = fitScaleMixture(residuals, initialScaleMixture(residuals, options), options);
+  EXPECT_DOUBLE_EQ(fit.mixture.inlier_sigma, 1.0);
+  EXPECT_NEAR(fit.mixture.inlier_weight, 0.75, 0.02);
+  EXPECT_NEAR(fit.mixture.outlier_sigma, 8.0, 0.3);
+  // No outliers at all: the outlier component sits at its floor of 2 model sigmas.
+  const std::vector<double> clean = mixtureResiduals(5000, ScaleMixture{0.999, 0.5, 1.0}, 4);
+  const ScaleMixtureFit clean_fit = fitScaleMixture(clean, initialScaleMixture(clean, options), options);
+  EXPECT_DOUBLE_EQ(clean_fit.mixture.outlier_sigma, 2.0);
+  EXPECT_DOUBLE_EQ(clean_fit.mixture.inlier_sigma, 1.0);
+}
+
+}  // namespace
+}  // namespace rfgo::robust
