@@ -18,12 +18,18 @@ robust:
     alpha: 2                                # Barron shape (2 = L2, 0 = Cauchy, -2 = Geman-McClure, -.inf = Welsch); other kernels ignore it; <= 2 or -.inf
     scale: 3                                # threshold / Barron c, in sigmas of the whitened residual; > 0
     barron_scaling: unit_curvature          # Barron only: unit_curvature (rho'(0) = 1, inliers keep 1/sigma^2) or paper (cost = the paper's zeta); unit_curvature, paper
-  # online Barron alpha
+  # online adaptation of the pseudorange loss
   adaptive:
-    enabled: false                          # re-estimate the Barron alpha after each solve (Chebrolu et al. 2021)
-    alpha_min: -4                           # lower end of the alpha search range; <= 2
-    alpha_max: 2                            # upper end of the alpha search range; <= 2
-    resolves: 1                             # solves per epoch with the new alpha (0: from the next epoch); >= 0
+    enabled: false                          # re-estimate the pseudorange loss from the window's residuals after each solve
+    method: truncated_likelihood            # truncated_likelihood: Barron alpha at the configured c (Chebrolu et al. 2021); scale_mixture: line-of-sight / outlier Gaussian mixture fitted by EM, its likelihood is the loss; truncated_likelihood, scale_mixture
+    alpha_min: -4                           # truncated_likelihood: lower end of the alpha search range; <= 2
+    alpha_max: 2                            # truncated_likelihood: upper end of the alpha search range; <= 2
+    maximum_spread: 1                       # truncated_likelihood: ceiling of the robust spread the residuals are standardized by, in sigmas of the variance model (0: none); >= 0
+    mixture_prior_residuals: 0              # scale_mixture: weight of the previous epoch's mixture, in residuals (0: none); >= 0
+    mixture_minimum_inlier_sigma: 1         # scale_mixture: floor of the line-of-sight sigma, in sigmas of the variance model; > 0
+    mixture_maximum_inlier_sigma: 1         # scale_mixture: ceiling of the line-of-sight sigma, in sigmas of the variance model (0: none); >= 0
+    mixture_minimum_outlier_sigma: 2        # scale_mixture: floor of the outlier sigma, in sigmas of the variance model (0: none); >= 0
+    resolves: 0                             # solves per epoch with the new loss (0: from the next epoch); >= 0
   downweight_threshold: 0.5                 # robust weight below which a signal counts as down-weighted; [0, 1]
   marginalization_minimum_weight: 0.1       # pseudoranges whose robust weight at the final estimate is below this are left out of the prior; [0, 1]
 # time-differenced carrier phase (TDCP)

@@ -32,7 +32,9 @@ uint16 cycle_slips_detected    # phase pairs refused by a cycle-slip check (loss
 # robust loss
 string loss_name               # "barron", "l2", "huber", "cauchy", "tukey", ...
 float64 robust_alpha           # [-] Barron shape alpha (NaN for other losses)
-float64 robust_scale           # [-] scale c in whitened units
+float64 robust_scale           # [-] scale c in whitened units (scale_mixture: the line-of-sight sigma)
+float64 robust_inlier_share    # [-] scale_mixture (adaptive): line-of-sight share of the residuals; NaN otherwise
+float64 robust_outlier_scale   # [-] scale_mixture (adaptive): sigma of the outlier component, whitened units; NaN otherwise
 
 # the estimate at the epoch
 float64[3] position_std_enu_m  # [m] 1-sigma in East, North, Up from the window's marginal covariance; NaN if not computed

@@ -411,6 +411,8 @@ rfgo::FusionStatus toFusionStatusMessage(const estimator::EpochSolution& solutio
   message.loss_name = solution.loss_name;
   message.robust_alpha = solution.robust_alpha;
   message.robust_scale = solution.robust_scale;
+  message.robust_inlier_share = solution.robust_inlier_share;
+  message.robust_outlier_scale = solution.robust_outlier_scale;
   for (int i = 0; i < 3; ++i) message.position_std_enu_m[i] = solution.position_std_enu_m(i);
   message.covariance_valid = solution.covariance_valid;
   message.horizontal_protection_level_m = solution.horizontal_protection_level_m;

@@ -311,6 +311,10 @@ TEST(MessageConversion, FusionStatusCarriesTheSolve) {
   solution.carrier_phases_used = 9;
   solution.cycle_slips_detected = 2;
   solution.robust_alpha = -0.75;
+  solution.loss_name = "scale_mixture";
+  solution.robust_scale = 0.6;
+  solution.robust_inlier_share = 0.7;
+  solution.robust_outlier_scale = 6.5;
   estimator::SatelliteResidualReport residual;
   residual.satellite = {gnss::Constellation::kBeidou, 14};
   residual.elevation_rad = geodesy::degToRad(30.0);
@@ -324,6 +328,10 @@ TEST(MessageConversion, FusionStatusCarriesTheSolve) {
   EXPECT_EQ(message.iterations, 7);
   EXPECT_EQ(message.satellites_used, 11);
   EXPECT_DOUBLE_EQ(message.robust_alpha, -0.75);
+  EXPECT_EQ(message.loss_name, "scale_mixture");
+  EXPECT_DOUBLE_EQ(message.robust_scale, 0.6);
+  EXPECT_DOUBLE_EQ(message.robust_inlier_share, 0.7);
+  EXPECT_DOUBLE_EQ(message.robust_outlier_scale, 6.5);
   ASSERT_EQ(message.residuals.size(), 1u);
   EXPECT_EQ(message.residuals[0].constellation, rfgo::RawObservation::CONSTELLATION_BEIDOU);
   EXPECT_NEAR(message.residuals[0].elevation_deg, 30.0, 1e-4);

@@ -139,7 +139,11 @@ struct EpochSolution {
   int carrier_phases_used = 0, cycle_slips_detected = 0;
   std::string loss_name;
   double robust_alpha = std::numeric_limits<double>::quiet_NaN();
-  double robust_scale = std::numeric_limits<double>::quiet_NaN();
+  double robust_scale = std::numeric_limits<double>::quiet_NaN();  ///< c; scale_mixture: σ_in [whitened units]
+  /// Adaptive scale_mixture (robust.adaptive.method): the fitted line-of-sight share w and the outlier
+  /// component's standard deviation σ_out [whitened units]; NaN for every other loss.
+  double robust_inlier_share = std::numeric_limits<double>::quiet_NaN();
+  double robust_outlier_scale = std::numeric_limits<double>::quiet_NaN();
   std::vector<SatelliteResidualReport> residuals;
 };
 

@@ -104,12 +104,38 @@ struct TimeOffsetEstimationOptions {
   double random_walk_std_s_per_sqrt_s = 0.002;
 };
 
-/// Online adaptation of the Barron shape α from the current whitened residuals.
+/// Online adaptation of the pseudorange loss to the current whitened residuals of the window.
 struct AdaptiveShapeOptions {
-  bool enabled = false;        ///< "barron adaptive": re-estimate α after each solve
-  double alpha_min = -4.0;     ///< search range of α (the paper's grid range)
+  /// How the loss adapts. kTruncatedLikelihood: the Barron α of Chebrolu et al. (alpha_estimator.h), one shape
+  /// for all residuals at the configured c. kScaleMixture: a line-of-sight / outlier Gaussian mixture fitted by
+  /// EM (scale_mixture.h) whose negative log-likelihood becomes the loss: shape and scale both from the data.
+  enum class Method { kTruncatedLikelihood, kScaleMixture };
+  bool enabled = false;        ///< re-estimate the loss after each solve
+  Method method = Method::kTruncatedLikelihood;
+  double alpha_min = -4.0;     ///< truncated_likelihood: search range of α (the paper's grid range)
   double alpha_max = 2.0;
-  int resolves = 1;            ///< solves with the updated α per epoch (0: apply from the next epoch)
+  /// truncated_likelihood: the residuals are standardized by their robust spread 1.4826·MAD, at most this
+  /// [whitened units] (robust::robustSpread). 1: the variance model's σ — a window wider than the model says is
+  /// NLOS-dominated and is not rescaled to look Gaussian (which sends α to 2 when the outliers are most).
+  /// 0: no ceiling.
+  double maximum_spread = 1.0;
+  /// scale_mixture: weight of the previous epoch's mixture in the fit, as a number of residuals (a window of 20
+  /// epochs holds 150-400); 0 lets every fit start from the previous one but not lean on it.
+  double mixture_prior_residuals = 0.0;
+  /// scale_mixture: bounds of the fit in sigmas of the variance model. The line-of-sight σ_in is estimated
+  /// within [mixture_minimum_inlier_sigma, mixture_maximum_inlier_sigma]; the default [1, 1] holds it at the
+  /// variance model's own σ, so that the loss never down-weights what the model calls ordinary noise and σ_in
+  /// cannot grow over an NLOS population in a window the outliers dominate; only the outlier share w and σ_out
+  /// are estimated. σ_out is at least mixture_minimum_outlier_sigma (2: an outlier is at least twice the
+  /// model's noise). A free σ_in (e.g. [0.02, 0]; 0: no ceiling) splits heterogeneous line-of-sight residuals
+  /// into two populations and down-weights the wider one (docs/benchmark.md).
+  double mixture_minimum_inlier_sigma = 1.0;
+  double mixture_maximum_inlier_sigma = 1.0;
+  double mixture_minimum_outlier_sigma = 2.0;
+  /// Solves with the updated loss per epoch. 0 (default): the loss estimated after an epoch's solve is used
+  /// from the next epoch on — the window changes by one epoch, and a second solve per epoch costs ~1.5× the
+  /// time (measured: the same accuracy on the simulated urban_canyon at resolves 0 and 1).
+  int resolves = 0;
 };
 
 /// Time-differenced carrier-phase (TDCP) factors between consecutive keyframes

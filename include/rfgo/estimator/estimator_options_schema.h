@@ -100,11 +100,33 @@ void visit(Visitor& v, TimeOffsetEstimationOptions& o) {
 template <typename Visitor>
 void visit(Visitor& v, AdaptiveShapeOptions& o) {
   using schema::Range;
-  v.flag("enabled", o.enabled, "re-estimate the Barron alpha after each solve (Chebrolu et al. 2021)");
-  v.number("alpha_min", o.alpha_min, "lower end of the alpha search range", Range::atMost(2.0));
-  v.number("alpha_max", o.alpha_max, "upper end of the alpha search range", Range::atMost(2.0));
-  v.integer("resolves", o.resolves, "solves per epoch with the new alpha (0: from the next epoch)", Range::atLeast(0));
+  static const schema::Choices<AdaptiveShapeOptions::Method> kMethods{
+      {"truncated_likelihood", AdaptiveShapeOptions::Method::kTruncatedLikelihood},
+      {"scale_mixture", AdaptiveShapeOptions::Method::kScaleMixture}};
+  v.flag("enabled", o.enabled, "re-estimate the pseudorange loss from the window's residuals after each solve");
+  v.choice("method", o.method,
+           "truncated_likelihood: Barron alpha at the configured c (Chebrolu et al. 2021); scale_mixture: "
+           "line-of-sight / outlier Gaussian mixture fitted by EM, its likelihood is the loss",
+           kMethods);
+  v.number("alpha_min", o.alpha_min, "truncated_likelihood: lower end of the alpha search range", Range::atMost(2.0));
+  v.number("alpha_max", o.alpha_max, "truncated_likelihood: upper end of the alpha search range", Range::atMost(2.0));
+  v.number("maximum_spread", o.maximum_spread,
+           "truncated_likelihood: ceiling of the robust spread the residuals are standardized by, in sigmas of "
+           "the variance model (0: none)",
+           Range::atLeast(0.0));
+  v.number("mixture_prior_residuals", o.mixture_prior_residuals,
+           "scale_mixture: weight of the previous epoch's mixture, in residuals (0: none)", Range::atLeast(0.0));
+  v.number("mixture_minimum_inlier_sigma", o.mixture_minimum_inlier_sigma,
+           "scale_mixture: floor of the line-of-sight sigma, in sigmas of the variance model", Range::positive());
+  v.number("mixture_maximum_inlier_sigma", o.mixture_maximum_inlier_sigma,
+           "scale_mixture: ceiling of the line-of-sight sigma, in sigmas of the variance model (0: none)",
+           Range::atLeast(0.0));
+  v.number("mixture_minimum_outlier_sigma", o.mixture_minimum_outlier_sigma,
+           "scale_mixture: floor of the outlier sigma, in sigmas of the variance model (0: none)", Range::atLeast(0.0));
+  v.integer("resolves", o.resolves, "solves per epoch with the new loss (0: from the next epoch)", Range::atLeast(0));
   v.check(o.alpha_min < o.alpha_max, "alpha_min", "must be below alpha_max");
+  v.check(o.mixture_maximum_inlier_sigma <= 0.0 || o.mixture_minimum_inlier_sigma <= o.mixture_maximum_inlier_sigma,
+          "mixture_minimum_inlier_sigma", "must not exceed mixture_maximum_inlier_sigma");
 }
 
 template <typename Visitor>
@@ -254,7 +276,7 @@ void visitWindowAndMeasurementKeys(Visitor& v, EstimatorOptions& o) {
   v.section("robust", "robust losses on the whitened residuals", [&](auto& r) {
     schema::nested(r, "pseudorange", "paper: Barron alpha -0.75, c 1.2", o.pseudorange_loss);
     schema::nested(r, "doppler", "", o.doppler_loss);
-    schema::nested(r, "adaptive", "online Barron alpha", o.adaptive_shape);
+    schema::nested(r, "adaptive", "online adaptation of the pseudorange loss", o.adaptive_shape);
     r.number("downweight_threshold", o.downweight_threshold, "robust weight below which a signal counts as down-weighted",
              Range::between(0.0, 1.0));
     r.number("marginalization_minimum_weight", o.marginalization_minimum_robust_weight,

@@ -36,20 +36,21 @@ void writeStatusCsvHeader(std::ostream& stream) {
   stream << "gps_week,gps_tow_s,state,valid,gnss_only,solve_time_s,covariance_time_s,iterations,initial_cost,final_cost,converged,"
             "window_keyframes,window_span_s,satellites_received,satellites_used,satellites_downweighted,"
             "carrier_phases_used,cycle_slips_detected,"
-            "loss,alpha,scale,imu_time_offset_s,imu_time_offset_estimated,covariance_valid,hpl_m,vpl_m,protection_level_alert,"
+            "loss,alpha,scale,inlier_share,outlier_scale,imu_time_offset_s,imu_time_offset_estimated,covariance_valid,hpl_m,vpl_m,protection_level_alert,"
             "state_reason\n";
 }
 
 void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& solution) {
   char numbers[512];
-  std::snprintf(numbers, sizeof(numbers), "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%d,%d,%s,%.4f,%.4f,%.6f,%d,%d,%.3f,%.3f,%d,",
+  std::snprintf(numbers, sizeof(numbers), "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%d,%d,%s,%.4f,%.4f,%.4f,%.4f,%.6f,%d,%d,%.3f,%.3f,%d,",
                 solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(),
                 estimator::estimatorStateName(solution.state).c_str(), solution.valid ? 1 : 0, solution.gnss_only ? 1 : 0,
                 solution.solve_time_s, solution.covariance_time_s, solution.iterations, solution.initial_cost, solution.final_cost,
                 solution.converged ? 1 : 0, solution.window_keyframes, solution.window_span_s,
                 solution.satellites_received, solution.satellites_used, solution.satellites_downweighted,
                 solution.carrier_phases_used, solution.cycle_slips_detected,
-                solution.loss_name.c_str(), solution.robust_alpha, solution.robust_scale, solution.imu_time_offset_s,
+                solution.loss_name.c_str(), solution.robust_alpha, solution.robust_scale, solution.robust_inlier_share,
+                solution.robust_outlier_scale, solution.imu_time_offset_s,
                 solution.imu_time_offset_estimated ? 1 : 0, solution.covariance_valid ? 1 : 0,
                 solution.horizontal_protection_level_m, solution.vertical_protection_level_m,
                 solution.protection_level_alert ? 1 : 0);

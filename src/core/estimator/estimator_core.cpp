@@ -30,7 +30,8 @@ EstimatorCore::EstimatorCore(const EstimatorOptions& options)
   if (options_.time_offset_estimation.enabled) {
     time_offset_prior_ = std::make_unique<TimeOffsetPriorFactor>(options_.time_offset_estimation.prior_std_s);
   }
-  if (options_.adaptive_shape.enabled) {
+  if (options_.adaptive_shape.enabled &&
+      options_.adaptive_shape.method == AdaptiveShapeOptions::Method::kTruncatedLikelihood) {
     robust::AlphaEstimatorOptions alpha_options;
     alpha_options.alpha_min = options_.adaptive_shape.alpha_min;
     alpha_options.alpha_max = options_.adaptive_shape.alpha_max;
@@ -39,25 +40,7 @@ EstimatorCore::EstimatorCore(const EstimatorOptions& options)
       pseudorange_loss_.setOptions(robust::makeKernelOptions("barron", 2.0, pseudorange_loss_.options().scale));
     }
   }
-}
-
-void EstimatorCore::updateAdaptiveShape() {
-  std::vector<double> whitened;
-  for (const auto& keyframe : window_) {
-    for (const UsedSignal& signal : keyframe->signals) {
-      const double residual = pseudorangeResidualMetres(*keyframe, signal);
-      whitened.push_back(residual / signal.measurement.pseudorange_sigma_m);
-    }
-  }
-  if (whitened.size() < 8) return;  // too few residuals to say anything about the shape
-  // Standardize by the residuals' robust spread (1.4826 * median |r|): a variance model that is too
-  // pessimistic (or optimistic) would otherwise push alpha towards 2 (or towards the lower bound).
-  std::vector<double> magnitudes(whitened.size());
-  for (std::size_t i = 0; i < whitened.size(); ++i) magnitudes[i] = std::abs(whitened[i]);
-  const double robust_sigma = std::max(1.4826 * upperMedian(magnitudes), 1e-6);
-  for (double& value : whitened) value /= robust_sigma;
-  const robust::AlphaEstimate estimate = alpha_estimator_->estimate(whitened, pseudorange_loss_.options().scale);
-  pseudorange_loss_.setAlpha(estimate.alpha);
+  // scale_mixture: the configured loss serves until the first fit (estimator_adaptive_loss.cpp).
 }
 
 void EstimatorCore::addImuSample(const imu::ImuSample& sensor_sample) {
@@ -74,11 +57,7 @@ EpochSolution EstimatorCore::processEpoch(const gnss::ObservationEpoch& epoch) {
   EpochSolution solution;
   solution.time = epoch.time;
   solution.satellites_received = static_cast<int>(epoch.satellites.size());
-  solution.loss_name = robust::kernelName(pseudorange_loss_.options().type);
-  solution.robust_scale = pseudorange_loss_.options().scale;
-  solution.robust_alpha = pseudorange_loss_.options().type == robust::KernelType::kBarron
-                              ? pseudorange_loss_.options().alpha
-                              : std::numeric_limits<double>::quiet_NaN();
+  describePseudorangeLoss(&solution);
   std::vector<gnss::PreparedMeasurement> prepared = gnss::computeSatellites(epoch, ephemerides_, options_.spp.measurement);
   const int with_satellite = static_cast<int>(std::count_if(prepared.begin(), prepared.end(),
                                                             [](const auto& m) { return m.satellite_valid; }));

@@ -123,8 +123,17 @@ class EstimatorCore {
   /// leave in a single epoch (covariance.satellite_bias_floor; estimator_covariance_floor.cpp).
   void applySatelliteBiasFloor();
   void marginalizeOldest();
-  /// Re-estimates the Barron shape from the whitened pseudorange residuals of the whole window.
+  /// Re-estimates the pseudorange loss from the whitened pseudorange residuals of the whole window
+  /// (robust.adaptive; estimator_adaptive_loss.cpp).
   void updateAdaptiveShape();
+  /// The whitened pseudorange residuals of every used signal of the window at the current state.
+  std::vector<double> windowWhitenedResiduals() const;
+  /// Chebrolu et al.: the Barron α at the configured c, from the residuals standardized by their spread.
+  void updateTruncatedLikelihoodAlpha(std::vector<double> whitened);
+  /// The line-of-sight / outlier mixture, refitted by EM from the previous one; becomes the loss.
+  void updateScaleMixture(const std::vector<double>& whitened);
+  /// The pseudorange loss in use (name, α, c, mixture share and outlier scale) into a solution.
+  void describePseudorangeLoss(EpochSolution* solution) const;
   void reinitialize(StatusReason reason, const std::string& detail);
   void fillSolution(const Keyframe& keyframe, EpochSolution* solution) const;
 
@@ -137,7 +146,9 @@ class EstimatorCore {
   PositionFixMotion position_fix_motion_;  ///< recent position fixes, for the heading of an alignment without raw epochs
   imu::OrientationManifold orientation_manifold_;
   HeadingGaugeManifold heading_gauge_manifold_;  ///< holds the yaw of a window at rest with the heading unknown
-  std::unique_ptr<robust::AlphaEstimator> alpha_estimator_;  ///< only with adaptive_shape.enabled
+  std::unique_ptr<robust::AlphaEstimator> alpha_estimator_;  ///< only with adaptive truncated_likelihood
+  /// adaptive scale_mixture: the last fitted mixture (the next fit starts from it), once there is one.
+  std::optional<robust::ScaleMixture> scale_mixture_;
   InitialAlignment alignment_;
   std::optional<geodesy::LocalEnuFrame> frame_;
   Eigen::Vector3d gravity_enu_ = Eigen::Vector3d(0.0, 0.0, -9.80665);

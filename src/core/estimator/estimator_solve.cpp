@@ -120,11 +120,7 @@ void EstimatorCore::reportNewestResiduals(EpochSolution* solution) const {
     if (report.robust_weight < options_.downweight_threshold) ++solution->satellites_downweighted;
   }
   reportNewestCarrierPhases(solution);
-  solution->loss_name = robust::kernelName(pseudorange_loss_.options().type);
-  solution->robust_scale = pseudorange_loss_.options().scale;
-  solution->robust_alpha = pseudorange_loss_.options().type == robust::KernelType::kBarron
-                               ? pseudorange_loss_.options().alpha
-                               : std::numeric_limits<double>::quiet_NaN();
+  describePseudorangeLoss(solution);
 }
 
 }  // namespace rfgo::estimator::internal

@@ -128,7 +128,11 @@ void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("cycle slips detected", last.cycle_slips_detected);
   status.add("solve time [s]", last.solve_time_s);
   status.add("covariance time [s]", last.covariance_time_s);
+  status.add("robust loss", last.loss_name);
   status.add("robust alpha", last.robust_alpha);
+  status.add("robust scale (inlier sigma for scale_mixture)", last.robust_scale);
+  status.add("robust inlier share (scale_mixture)", last.robust_inlier_share);
+  status.add("robust outlier scale (scale_mixture)", last.robust_outlier_scale);
   status.add("covariance valid", last.covariance_valid);
   status.add("horizontal protection level [m]", last.horizontal_protection_level_m);
   status.add("vertical protection level [m]", last.vertical_protection_level_m);

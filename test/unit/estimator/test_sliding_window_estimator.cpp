@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
+
 #include "rfgo/app/offline_replay.h"
 #include "rfgo/estimator/sliding_window_estimator.h"
 #include "synthetic_drive.h"
@@ -113,6 +115,43 @@ TEST(SlidingWindowEstimator, RobustLossResistsBiasedSatellites) {
   EXPECT_GT(l2.rms_horizontal_error_m, 1.0) << "the biased satellites must hurt the L2 solution";
   EXPECT_LT(barron.rms_horizontal_error_m, 0.6 * l2.rms_horizontal_error_m)
       << "L2 " << l2.rms_horizontal_error_m << " m, Barron " << barron.rms_horizontal_error_m << " m";
+}
+
+}  // namespace
+}  // namespace rfgo::estimator
+
+namespace rfgo::estimator {
+namespace {
+
+// The adaptive scale mixture (robust.adaptive.method scale_mixture) starts from a plain L2 loss here, so that
+// any robustness is its own: it must find the biased third of the satellites and report its mixture.
+TEST(SlidingWindowEstimator, AdaptiveScaleMixtureResistsBiasedSatellitesFromL2) {
+  test::SyntheticDrive drive;
+  drive.pseudorange_noise_m = 0.5;
+  drive.doppler_noise_hz = 0.1;
+  drive.biased_gps_prns = {1, 2, 5, 6, 9, 10, 13, 14, 17, 18, 21, 22};
+  drive.bias_m = 40.0;
+  drive.generate();
+  gnss::NavigationData navigation;
+  navigation.kepler = drive.ephemerides;
+  EstimatorOptions options = exactModelOptions(drive);
+  options.use_doppler = true;
+  options.pseudorange_loss = robust::makeKernelOptions("l2");
+  const TrackingErrors l2 = evaluate(drive, runReplay(drive.epochs, navigation, drive.imu, options), 5);
+  options.adaptive_shape.enabled = true;
+  options.adaptive_shape.method = AdaptiveShapeOptions::Method::kScaleMixture;
+  const ReplayResult replay = runReplay(drive.epochs, navigation, drive.imu, options);
+  const TrackingErrors mixture = evaluate(drive, replay, 5);
+  EXPECT_LT(mixture.rms_horizontal_error_m, 0.6 * l2.rms_horizontal_error_m)
+      << "L2 " << l2.rms_horizontal_error_m << " m, mixture " << mixture.rms_horizontal_error_m << " m";
+  const EpochSolution& last = replay.solutions.back();
+  EXPECT_EQ(last.loss_name, "scale_mixture");
+  EXPECT_TRUE(std::isnan(last.robust_alpha));
+  // The whitened inliers have σ 1 in this exact model; the 40 m biases are far outside.
+  EXPECT_NEAR(last.robust_scale, 1.0, 0.5);
+  EXPECT_GT(last.robust_outlier_scale, 5.0);
+  EXPECT_GT(last.robust_inlier_share, 0.5);
+  EXPECT_LT(last.robust_inlier_share, 0.95);
 }
 
 }  // namespace
