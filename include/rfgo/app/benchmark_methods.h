@@ -40,6 +40,8 @@ struct BenchmarkMethod {
   bool adaptive = false;                    ///< online α (sliding window)
   int window_size = 0;                      ///< 0: the configuration's
   bool carrier_phase = false;               ///< TDCP factors (sliding window); the paper's rows have none
+  /// With `adaptive`: how the loss adapts (the online Barron α, or the fitted line-of-sight / outlier mixture).
+  estimator::AdaptiveShapeOptions::Method adaptive_method = estimator::AdaptiveShapeOptions::Method::kTruncatedLikelihood;
 };
 
 /// The data every method runs on (already restricted to the evaluation span).

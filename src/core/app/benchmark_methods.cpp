@@ -144,6 +144,7 @@ estimator::EstimatorOptions methodOptions(const BenchmarkMethod& method, const e
   estimator::EstimatorOptions result = options;
   result.pseudorange_loss = robust::makeKernelOptions(method.loss, method.alpha, method.scale, options.pseudorange_loss.barron_scaling);
   result.adaptive_shape.enabled = method.adaptive;
+  if (method.adaptive) result.adaptive_shape.method = method.adaptive_method;
   if (method.window_size > 0) result.window_size = method.window_size;
   result.carrier_phase.enabled = method.carrier_phase;
   return result;
@@ -165,6 +166,8 @@ std::vector<BenchmarkMethod> paperMethods(const estimator::EstimatorOptions& opt
       {"FGO-Tukey", MethodKind::kSlidingWindow, "tukey", 2.0, c},
       {"RFGO", MethodKind::kSlidingWindow, "barron", alpha, c},
       {"RFGO adaptive", MethodKind::kSlidingWindow, "barron", alpha, c, true},
+      {"RFGO mixture", MethodKind::kSlidingWindow, "barron", alpha, c, true, 0, false,
+       estimator::AdaptiveShapeOptions::Method::kScaleMixture},
       {"SFGO N=10", MethodKind::kSlidingWindow, "l2", 2.0, c, false, 10},
       {"RFGO N=10", MethodKind::kSlidingWindow, "barron", alpha, c, false, 10},
       {"SFGO+TDCP", MethodKind::kSlidingWindow, "l2", 2.0, c, false, 0, true},
