@@ -26,7 +26,7 @@ robust:
     alpha_max: 2                            # truncated_likelihood: upper end of the alpha search range; <= 2
     maximum_spread: 1                       # truncated_likelihood: ceiling of the robust spread the residuals are standardized by, in sigmas of the variance model (0: none); >= 0
     mixture_prior_residuals: 0              # scale_mixture: weight of the previous epoch's mixture, in residuals (0: none); >= 0
-    mixture_minimum_inlier_sigma: 1         # scale_mixture: floor of the line-of-sight sigma, in sigmas of the variance model; > 0
+    mixture_minimum_inlier_sigma: 1         # scale_mixture: floor of the line-of-sight sigma, in sigmas of the variance model (wins over the ceiling); > 0
     mixture_maximum_inlier_sigma: 1         # scale_mixture: ceiling of the line-of-sight sigma, in sigmas of the variance model (0: none); >= 0
     mixture_minimum_outlier_sigma: 2        # scale_mixture: floor of the outlier sigma, in sigmas of the variance model (0: none); >= 0
     resolves: 0                             # solves per epoch with the new loss (0: from the next epoch); >= 0

@@ -123,7 +123,7 @@ struct AdaptiveShapeOptions {
   /// epochs holds 150-400); 0 lets every fit start from the previous one but not lean on it.
   double mixture_prior_residuals = 0.0;
   /// scale_mixture: bounds of the fit in sigmas of the variance model. The line-of-sight σ_in is estimated
-  /// within [mixture_minimum_inlier_sigma, mixture_maximum_inlier_sigma]; the default [1, 1] holds it at the
+  /// within [mixture_minimum_inlier_sigma, mixture_maximum_inlier_sigma] (the floor wins); the default [1, 1] holds it at the
   /// variance model's own σ, so that the loss never down-weights what the model calls ordinary noise and σ_in
   /// cannot grow over an NLOS population in a window the outliers dominate; only the outlier share w and σ_out
   /// are estimated. σ_out is at least mixture_minimum_outlier_sigma (2: an outlier is at least twice the

@@ -117,7 +117,8 @@ void visit(Visitor& v, AdaptiveShapeOptions& o) {
   v.number("mixture_prior_residuals", o.mixture_prior_residuals,
            "scale_mixture: weight of the previous epoch's mixture, in residuals (0: none)", Range::atLeast(0.0));
   v.number("mixture_minimum_inlier_sigma", o.mixture_minimum_inlier_sigma,
-           "scale_mixture: floor of the line-of-sight sigma, in sigmas of the variance model", Range::positive());
+           "scale_mixture: floor of the line-of-sight sigma, in sigmas of the variance model (wins over the ceiling)",
+           Range::positive());
   v.number("mixture_maximum_inlier_sigma", o.mixture_maximum_inlier_sigma,
            "scale_mixture: ceiling of the line-of-sight sigma, in sigmas of the variance model (0: none)",
            Range::atLeast(0.0));
@@ -125,8 +126,6 @@ void visit(Visitor& v, AdaptiveShapeOptions& o) {
            "scale_mixture: floor of the outlier sigma, in sigmas of the variance model (0: none)", Range::atLeast(0.0));
   v.integer("resolves", o.resolves, "solves per epoch with the new loss (0: from the next epoch)", Range::atLeast(0));
   v.check(o.alpha_min < o.alpha_max, "alpha_min", "must be below alpha_max");
-  v.check(o.mixture_maximum_inlier_sigma <= 0.0 || o.mixture_minimum_inlier_sigma <= o.mixture_maximum_inlier_sigma,
-          "mixture_minimum_inlier_sigma", "must not exceed mixture_maximum_inlier_sigma");
 }
 
 template <typename Visitor>

@@ -49,6 +49,7 @@ struct ScaleMixtureFitOptions {
   double minimum_weight = 0.05;      ///< w is kept in [minimum_weight, 1 − minimum_weight]
   /// > 0: ceiling of σ_in (e.g. 1, the variance model's own standard deviation: the line-of-sight population is
   /// not allowed to be wider than the model says, so it cannot grow over an NLOS population); <= 0: none.
+  /// minimum_sigma, the floor, wins over it (both 1: σ_in held at 1).
   double maximum_inlier_sigma = 0.0;
   /// Floor of σ_out [whitened units] (e.g. 2: an outlier is at least twice the variance model's noise, so that
   /// the shoulders of a heterogeneous line-of-sight population are not taken for outliers); 0: none.

@@ -30,7 +30,7 @@ void printUsage() {
       "  --config FILE        rfgo YAML configuration (config/rfgo.yaml format; default: built-in defaults)\n"
       "  --loss NAME          pseudorange loss: l2, huber, cauchy, tukey, geman_mcclure, welsch, barron\n"
       "  --alpha A --scale C  loss parameters (Barron alpha; scale in whitened units)\n"
-      "  --adaptive           estimate the Barron alpha online\n"
+      "  --adaptive           adapt the pseudorange loss online (robust.adaptive; its method from the config)\n"
       "  --window N           keyframes in the window\n"
       "  --linear-solver NAME sparse_normal_cholesky, dense_schur, sparse_schur, dense_qr\n"
       "  --no-doppler         no Doppler factors\n"
