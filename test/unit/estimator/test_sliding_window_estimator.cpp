@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
+
 #include "rfgo/app/offline_replay.h"
 #include "rfgo/estimator/sliding_window_estimator.h"
 #include "synthetic_drive.h"
@@ -113,6 +115,46 @@ TEST(SlidingWindowEstimator, RobustLossResistsBiasedSatellites) {
   EXPECT_GT(l2.rms_horizontal_error_m, 1.0) << "the biased satellites must hurt the L2 solution";
   EXPECT_LT(barron.rms_horizontal_error_m, 0.6 * l2.rms_horizontal_error_m)
       << "L2 " << l2.rms_horizontal_error_m << " m, Barron " << barron.rms_horizontal_error_m << " m";
+}
+
+}  // namespace
+}  // namespace rfgo::estimator
+
+namespace rfgo::estimator {
+namespace {
+
+// The adaptive scale mixture (robust.adaptive.method scale_mixture) from the configured Barron loss (which
+// serves until the first fit): it must keep the biased third of the satellites out and report its mixture.
+// (From a plain L2 start it does not recover: the L2 window spreads the 40 m biases over every residual, the
+// fit then gives the line-of-sight component a share of 0.06, and the error stays at 10 m against 12 m for L2.)
+TEST(SlidingWindowEstimator, AdaptiveScaleMixtureResistsBiasedSatellites) {
+  test::SyntheticDrive drive;
+  drive.pseudorange_noise_m = 0.5;
+  drive.doppler_noise_hz = 0.1;
+  drive.biased_gps_prns = {1, 2, 5, 6, 9, 10, 13, 14, 17, 18, 21, 22};
+  drive.bias_m = 40.0;
+  drive.generate();
+  gnss::NavigationData navigation;
+  navigation.kepler = drive.ephemerides;
+  EstimatorOptions options = exactModelOptions(drive);
+  options.use_doppler = true;
+  options.pseudorange_loss = robust::makeKernelOptions("l2");
+  const TrackingErrors l2 = evaluate(drive, runReplay(drive.epochs, navigation, drive.imu, options), 5);
+  options.pseudorange_loss = robust::makeKernelOptions("barron", -0.75, 1.2);
+  options.adaptive_shape.enabled = true;
+  options.adaptive_shape.method = AdaptiveShapeOptions::Method::kScaleMixture;
+  const ReplayResult replay = runReplay(drive.epochs, navigation, drive.imu, options);
+  const TrackingErrors mixture = evaluate(drive, replay, 5);
+  EXPECT_LT(mixture.rms_horizontal_error_m, 0.6 * l2.rms_horizontal_error_m)
+      << "L2 " << l2.rms_horizontal_error_m << " m, mixture " << mixture.rms_horizontal_error_m << " m";
+  const EpochSolution& last = replay.solutions.back();
+  EXPECT_EQ(last.loss_name, "scale_mixture");
+  EXPECT_TRUE(std::isnan(last.robust_alpha));
+  // The whitened inliers have σ 1 in this exact model; the 40 m biases are far outside.
+  EXPECT_NEAR(last.robust_scale, 1.0, 0.5);
+  EXPECT_GT(last.robust_outlier_scale, 5.0);
+  EXPECT_GT(last.robust_inlier_share, 0.5);
+  EXPECT_LT(last.robust_inlier_share, 0.95);
 }
 
 }  // namespace
