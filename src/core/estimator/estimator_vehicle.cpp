@@ -54,7 +54,6 @@ void EstimatorCore::reportVehicleConstraints(EpochSolution* solution) const {
   const Keyframe& newest = *window_.back();
   const KeyframeBlocks& b = newest.blocks;
   if (options_.vehicle.wheel_speed.enabled) solution->odometer_scale = b.odometer_scale[0];
-  OdometerGeometry geometry;
   if (newest.wheel_speed_factor) {
     solution->wheel_speed_used = true;
     solution->wheel_speed_m_per_s = newest.wheel_speed_factor->measuredSpeed();
