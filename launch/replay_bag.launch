@@ -15,7 +15,7 @@
   <!-- a bag with NavSatFix fixes and no raw GNSS: its fix topic, played into rfgo_node's gnss/navsatfix -->
   <arg name="navsatfix_topic" default=""/>
   <arg name="ublox_sfrbx_topic" default="/ublox/rxmsfrb"/>
-  <!-- the bag's wheel odometry topic (rfgo_make_bag --wheel-speed writes /wheel/odometry); empty: none -->
+  <!-- the bag's wheel odometry topic (rfgo_make_bag's wheel-speed option writes /wheel/odometry); empty: none -->
   <arg name="wheel_odometry_topic" default=""/>
   <arg name="wheel_odometry_type" default="odometry"/>
   <param name="use_sim_time" value="true"/>

@@ -1,7 +1,6 @@
 <launch>
-  <!-- UrbanNav playback (docs/ros_inputs.md): a bag made by
-         rfgo_make_bag --merge-bag UrbanNav.bag --obs OBS --nav NAV --copy-topic /imu/data \
-                       --copy-topic /novatel_data/inspvax -o merged.bag
+  <!-- UrbanNav playback (docs/ros_inputs.md): a bag made by rfgo_make_bag in its merge mode (the UrbanNav bag's
+       /imu/data and /novatel_data/inspvax with the GNSS of the RINEX files; the command is in docs/ros_inputs.md)
        played on simulated time to rfgo_node (IMU from /imu/data), with rviz, and the outputs recorded together
        with the SPAN reference, for rfgo_bag_to_trajectory and rfgo_eval. -->
   <arg name="bag"/>
