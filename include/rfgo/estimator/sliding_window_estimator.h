@@ -52,8 +52,8 @@ class SlidingWindowEstimator {
   /// one are rejected and counted (rejectedImuSamples()).
   void addImuSample(const imu::ImuSample& sensor_sample);
   /// A wheel-speed sample (GNSS time, vehicle/wheel_speed.h) for the wheel-speed factors (vehicle.wheel_speed).
-  /// Samples not after the newest one, or not finite, are rejected and counted (rejectedWheelSpeedSamples()).
-  void addWheelSpeedSample(const vehicle::WheelSpeedSample& sample);
+  /// Returns false for a sample not after the newest one, or not finite: rejected.
+  bool addWheelSpeedSample(const vehicle::WheelSpeedSample& sample);
 
   /// Processes one GNSS epoch.
   EpochSolution processEpoch(const gnss::ObservationEpoch& epoch);
@@ -79,7 +79,6 @@ class SlidingWindowEstimator {
   EstimatorState state() const;
   const EstimatorOptions& options() const;
   std::size_t rejectedImuSamples() const;
-  std::size_t rejectedWheelSpeedSamples() const;
 
  private:
   std::unique_ptr<internal::EstimatorCore> core_;

@@ -283,9 +283,7 @@ void EpochSequencer::process(std::vector<EpochSolution>* outputs) {
 bool EpochSequencer::addWheelSpeed(const vehicle::WheelSpeedSample& sample) {
   vehicle::WheelSpeedSample shifted = sample;
   shifted.time_s += wheel_speed_time_offset_s_;
-  const std::size_t rejected_before = estimator_->rejectedWheelSpeedSamples();
-  estimator_->addWheelSpeedSample(shifted);
-  const bool accepted = estimator_->rejectedWheelSpeedSamples() == rejected_before;
+  const bool accepted = estimator_->addWheelSpeedSample(shifted);
   if (!accepted) ++dropped_wheel_speed_samples_;
   return accepted;
 }

@@ -34,8 +34,8 @@ class EstimatorCore {
   const gnss::EphemerisStore& ephemeridesView() const { return ephemerides_; }
   void addImuSample(const imu::ImuSample& sensor_sample);
   /// A wheel-speed sample (GNSS time); kept for the keyframes' wheel-speed factors (estimator_vehicle.cpp).
-  void addWheelSpeedSample(const vehicle::WheelSpeedSample& sample);
-  std::size_t rejectedWheelSpeedSamples() const { return wheel_speed_buffer_.rejectedSamples(); }
+  /// False when the buffer rejects it (not after the newest sample, not finite).
+  bool addWheelSpeedSample(const vehicle::WheelSpeedSample& sample);
   EpochSolution processEpoch(const gnss::ObservationEpoch& epoch);
   /// A missing epoch of the grid: with a vehicle constraint on and vehicle.keyframes_in_outages, a keyframe
   /// without GNSS that the constraints and the IMU place; otherwise (or before alignment) predictAt().

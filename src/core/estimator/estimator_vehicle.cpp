@@ -7,7 +7,7 @@
 
 namespace rfgo::estimator::internal {
 
-void EstimatorCore::addWheelSpeedSample(const vehicle::WheelSpeedSample& sample) { wheel_speed_buffer_.add(sample); }
+bool EstimatorCore::addWheelSpeedSample(const vehicle::WheelSpeedSample& sample) { return wheel_speed_buffer_.add(sample); }
 
 void EstimatorCore::attachVehicleFactors(const std::vector<imu::ImuSample>& samples, const Keyframe& previous,
                                          Keyframe* keyframe) const {

@@ -31,13 +31,12 @@ void SlidingWindowEstimator::setIonosphere(const gnss::IonosphereCoefficients& c
   core_->ephemerides().setIonosphere(coefficients);
 }
 void SlidingWindowEstimator::addImuSample(const imu::ImuSample& sensor_sample) { core_->addImuSample(sensor_sample); }
-void SlidingWindowEstimator::addWheelSpeedSample(const vehicle::WheelSpeedSample& sample) {
-  core_->addWheelSpeedSample(sample);
+bool SlidingWindowEstimator::addWheelSpeedSample(const vehicle::WheelSpeedSample& sample) {
+  return core_->addWheelSpeedSample(sample);
 }
 EpochSolution SlidingWindowEstimator::processMissingEpoch(const gnss::GnssTime& time, double nominal_interval_s) {
   return core_->processMissingEpoch(time, nominal_interval_s);
 }
-std::size_t SlidingWindowEstimator::rejectedWheelSpeedSamples() const { return core_->rejectedWheelSpeedSamples(); }
 EpochSolution SlidingWindowEstimator::processEpoch(const gnss::ObservationEpoch& epoch) { return core_->processEpoch(epoch); }
 EpochSolution SlidingWindowEstimator::processPositionFix(const PositionFix& fix) { return core_->processPositionFix(fix); }
 EpochSolution SlidingWindowEstimator::predict(const gnss::GnssTime& time, double nominal_interval_s,
