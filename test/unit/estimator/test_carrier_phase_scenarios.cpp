@@ -16,6 +16,7 @@
 #include "rfgo/eval/error_metrics.h"
 #include "rfgo/eval/trajectory_io.h"
 #include "scenario_variant.h"
+#include "simulated_replay.h"
 #include "test_support.h"
 
 namespace rfgo::estimator {
@@ -35,21 +36,11 @@ struct ScenarioRun {
 };
 
 ScenarioRun replay(const test::SimulatedDataset& dataset, bool carrier_phase) {
-  EstimatorOptions options =
-      app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
+  EstimatorOptions options = test::simulatedDriveOptions();
   options.carrier_phase.enabled = carrier_phase;
-  app::ReplayInputs inputs;
-  inputs.observation_path = dataset.observation_file.string();
-  inputs.navigation_paths = {dataset.navigation_file.string()};
-  inputs.imu_path = dataset.imu_file.string();
   ScenarioRun run;
-  run.replay = app::runReplay(inputs, options);
-  InputReport report;
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(dataset.truth_file.string(), &report);
-  eval::MatchOptions match_options;
-  match_options.reference_step_s = 1.0;
-  run.metrics = eval::computeMetrics("run", eval::matchToReference(app::toTrajectory(run.replay.solutions, "run"), truth,
-                                                                     match_options));
+  run.replay = app::runReplay(test::replayInputsOf(dataset), options);
+  run.metrics = eval::computeMetrics("run", test::matchToTruth(dataset, run.replay.solutions));
   return run;
 }
 

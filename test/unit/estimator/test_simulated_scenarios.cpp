@@ -11,16 +11,13 @@
 #include "rfgo/app/configuration_loader.h"
 #include "rfgo/eval/error_metrics.h"
 #include "rfgo/eval/trajectory_io.h"
+#include "simulated_replay.h"
 #include "test_support.h"
 
 namespace rfgo::estimator {
 namespace {
-using app::ReplayInputs;
 using app::ReplayResult;
 using app::runReplay;
-using app::toTrajectory;
-
-namespace fs = std::filesystem;
 
 struct ScenarioRun {
   eval::MethodMetrics metrics;
@@ -40,22 +37,12 @@ gnss::GnssTime firstMotion(const test::SimulatedDataset& dataset) {
 
 ScenarioRun run(const test::SimulatedDataset& dataset, const std::string& loss,
                 std::optional<gnss::GnssTime> score_from = std::nullopt) {
-  EstimatorOptions options =
-      app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
+  EstimatorOptions options = test::simulatedDriveOptions();
   options.pseudorange_loss = robust::makeKernelOptions(loss, options.pseudorange_loss.alpha, options.pseudorange_loss.scale,
                                                        options.pseudorange_loss.barron_scaling);
-  ReplayInputs inputs;
-  inputs.observation_path = dataset.observation_file.string();
-  inputs.navigation_paths = {dataset.navigation_file.string()};
-  inputs.imu_path = dataset.imu_file.string();
   ScenarioRun result;
-  result.replay = runReplay(inputs, options);
-  InputReport report;
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(dataset.truth_file.string(), &report);
-  eval::MatchOptions match_options;
-  match_options.reference_step_s = 1.0;  // score the 1 Hz solutions against the 10 Hz truth on its 1 s grid
-  match_options.start_time = score_from;
-  result.match = eval::matchToReference(toTrajectory(result.replay.solutions, loss), truth, match_options);
+  result.replay = runReplay(test::replayInputsOf(dataset), options);
+  result.match = test::matchToTruth(dataset, result.replay.solutions, loss, score_from);
   result.metrics = eval::computeMetrics(loss, result.match);
   return result;
 }

@@ -8,7 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "../scenario_variant.h"
+#include "scenario_variant.h"
+#include "simulated_replay.h"
 #include "rfgo/app/configuration_loader.h"
 #include "rfgo/app/offline_replay.h"
 #include "rfgo/app/solution_trajectory.h"
@@ -32,28 +33,17 @@ struct OutageRun {
 };
 
 EstimatorOptions driveOptions(Constraints constraints) {
-  EstimatorOptions options =
-      app::loadRfgoConfiguration((fs::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string()).estimator;
+  EstimatorOptions options = test::simulatedDriveOptions();  // with rfgo_sim's odometer (vehicle section)
   options.vehicle.non_holonomic.enabled = constraints != Constraints::kNone;
   options.vehicle.wheel_speed.enabled = constraints == Constraints::kWheelSpeedAndNonHolonomic;
-  options.vehicle.odometer_lever_arm_body_m = Eigen::Vector3d(0.0, 0.0, -1.5);  // rfgo_sim's odometer
   return options;
 }
 
 OutageRun run(const test::SimulatedDataset& dataset, Constraints constraints, double outage_start_s, double outage_end_s,
               const EstimatorOptions& options) {
-  app::ReplayInputs inputs;
-  inputs.observation_path = dataset.observation_file.string();
-  inputs.navigation_paths = {dataset.navigation_file.string()};
-  inputs.imu_path = dataset.imu_file.string();
-  if (constraints == Constraints::kWheelSpeedAndNonHolonomic) inputs.wheel_speed_path = (dataset.directory / "wheel_speed.csv").string();
   OutageRun result;
-  result.replay = app::runReplay(inputs, options);
-  InputReport report;
-  const eval::Trajectory truth = eval::readRfgoTrajectoryCsv(dataset.truth_file.string(), &report);
-  eval::MatchOptions match_options;
-  match_options.reference_step_s = 1.0;
-  result.match = eval::matchToReference(app::toTrajectory(result.replay.solutions, "run"), truth, match_options);
+  result.replay = app::runReplay(test::replayInputsOf(dataset, constraints == Constraints::kWheelSpeedAndNonHolonomic), options);
+  result.match = test::matchToTruth(dataset, result.replay.solutions);
   const eval::MethodMetrics metrics = eval::computeMetrics("run", result.match);
   result.rmse_2d_m = metrics.horizontal.rmse_m;
   result.max_2d_m = metrics.horizontal.max_m;
