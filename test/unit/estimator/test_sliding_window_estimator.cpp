@@ -97,15 +97,21 @@ TEST(SlidingWindowEstimator, TracksAnExactDrive) {
   EXPECT_NEAR(last.receiver_clock_drift_m_per_s, drive.receiver_clock_drift_m_per_s, 0.01);
 }
 
-TEST(SlidingWindowEstimator, RobustLossResistsBiasedSatellites) {
+// A synthetic drive with about a third of the GPS satellites (12 PRNs) biased by 40 m, and its navigation data.
+test::SyntheticDrive biasedThirdDrive(gnss::NavigationData* navigation) {
   test::SyntheticDrive drive;
   drive.pseudorange_noise_m = 0.5;
   drive.doppler_noise_hz = 0.1;
-  drive.biased_gps_prns = {1, 2, 5, 6, 9, 10, 13, 14, 17, 18, 21, 22};  // about a third of the GPS satellites
+  drive.biased_gps_prns = {1, 2, 5, 6, 9, 10, 13, 14, 17, 18, 21, 22};
   drive.bias_m = 40.0;
   drive.generate();
+  navigation->kepler = drive.ephemerides;
+  return drive;
+}
+
+TEST(SlidingWindowEstimator, RobustLossResistsBiasedSatellites) {
   gnss::NavigationData navigation;
-  navigation.kepler = drive.ephemerides;
+  const test::SyntheticDrive drive = biasedThirdDrive(&navigation);
   EstimatorOptions options = exactModelOptions(drive);
   options.use_doppler = true;
   options.pseudorange_loss = robust::makeKernelOptions("l2");
@@ -117,25 +123,14 @@ TEST(SlidingWindowEstimator, RobustLossResistsBiasedSatellites) {
       << "L2 " << l2.rms_horizontal_error_m << " m, Barron " << barron.rms_horizontal_error_m << " m";
 }
 
-}  // namespace
-}  // namespace rfgo::estimator
-
-namespace rfgo::estimator {
-namespace {
 
 // The adaptive scale mixture (robust.adaptive.method scale_mixture) from the configured Barron loss (which
 // serves until the first fit): it must keep the biased third of the satellites out and report its mixture.
 // (From a plain L2 start it does not recover: the L2 window spreads the 40 m biases over every residual, the
 // fit then gives the line-of-sight component a share of 0.06, and the error stays at 10 m against 12 m for L2.)
 TEST(SlidingWindowEstimator, AdaptiveScaleMixtureResistsBiasedSatellites) {
-  test::SyntheticDrive drive;
-  drive.pseudorange_noise_m = 0.5;
-  drive.doppler_noise_hz = 0.1;
-  drive.biased_gps_prns = {1, 2, 5, 6, 9, 10, 13, 14, 17, 18, 21, 22};
-  drive.bias_m = 40.0;
-  drive.generate();
   gnss::NavigationData navigation;
-  navigation.kepler = drive.ephemerides;
+  const test::SyntheticDrive drive = biasedThirdDrive(&navigation);
   EstimatorOptions options = exactModelOptions(drive);
   options.use_doppler = true;
   options.pseudorange_loss = robust::makeKernelOptions("l2");
