@@ -32,7 +32,9 @@ uint16 cycle_slips_detected    # phase pairs refused by a cycle-slip check (loss
 # robust loss
 string loss_name               # "barron", "l2", "huber", "cauchy", "tukey", ...
 float64 robust_alpha           # [-] Barron shape alpha (NaN for other losses)
-float64 robust_scale           # [-] scale c in whitened units
+float64 robust_scale           # [-] scale c in whitened units (scale_mixture: the line-of-sight sigma)
+float64 robust_inlier_share    # [-] scale_mixture (adaptive): line-of-sight share of the residuals; NaN otherwise
+float64 robust_outlier_scale   # [-] scale_mixture (adaptive): sigma of the outlier component, whitened units; NaN otherwise
 
 # the estimate at the epoch
 float64[3] position_std_enu_m  # [m] 1-sigma in East, North, Up from the window's marginal covariance; NaN if not computed
@@ -53,6 +55,13 @@ uint8 TIME_OFFSET_KEPT_CONFIGURED = 4  # no motion, flat or ambiguous correlatio
 uint8 time_offset_acquisition_state
 string time_offset_acquisition # what the acquisition found, or why it kept the configured offset
 string imu_mounting            # the mounting check: confirmed, wrong (with the imu_to_body_rpy_deg to use) or applied
+
+# vehicle constraints (section vehicle:)
+bool wheel_speed_used          # the epoch's keyframe has a wheel-speed factor
+bool non_holonomic_used        # ... a non-holonomic constraint
+float64 odometer_scale         # [-] estimated odometer scale (true = scale * measured); NaN without the wheel speed
+float64 wheel_speed_residual_m_per_s   # [m/s] forward speed minus scale * measured at the solution; NaN if unused
+float64 lateral_velocity_m_per_s       # [m/s] lateral velocity at the odometer at the solution; NaN if unused
 
 # the node (rfgo_node)
 bool imu_only                  # an IMU-only output (GNSS gap), not a processed epoch

@@ -411,10 +411,17 @@ rfgo::FusionStatus toFusionStatusMessage(const estimator::EpochSolution& solutio
   message.loss_name = solution.loss_name;
   message.robust_alpha = solution.robust_alpha;
   message.robust_scale = solution.robust_scale;
+  message.robust_inlier_share = solution.robust_inlier_share;
+  message.robust_outlier_scale = solution.robust_outlier_scale;
   for (int i = 0; i < 3; ++i) message.position_std_enu_m[i] = solution.position_std_enu_m(i);
   message.covariance_valid = solution.covariance_valid;
   message.horizontal_protection_level_m = solution.horizontal_protection_level_m;
   message.vertical_protection_level_m = solution.vertical_protection_level_m;
+  message.wheel_speed_used = solution.wheel_speed_used;
+  message.non_holonomic_used = solution.non_holonomic_used;
+  message.odometer_scale = solution.odometer_scale;
+  message.wheel_speed_residual_m_per_s = solution.wheel_speed_residual_m_per_s;
+  message.lateral_velocity_m_per_s = solution.lateral_velocity_m_per_s;
   message.protection_level_alert = solution.protection_level_alert;
   message.imu_time_offset_s = solution.imu_time_offset_s;
   message.imu_time_offset_estimated = solution.imu_time_offset_estimated;

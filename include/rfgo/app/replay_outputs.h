@@ -7,6 +7,7 @@
 /// deterministic: offline_replay.h).
 
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -49,8 +50,14 @@ struct ReplaySummary {
   double imu_time_offset_s = 0.0;
   double imu_time_offset_std_s = std::numeric_limits<double>::quiet_NaN();
   std::string time_offset_acquisition, imu_mounting;
+  /// Vehicle constraints: outputs with a wheel-speed / non-holonomic factor, keyframes placed in GNSS outages by
+  /// them, and the last odometer scale reported (NaN without the wheel speed).
+  std::size_t wheel_speed_used = 0, non_holonomic_used = 0, vehicle_constrained_outage_keyframes = 0;
+  double final_odometer_scale = std::numeric_limits<double>::quiet_NaN();
 };
 ReplaySummary summarizeReplay(const ReplayResult& result);
+/// Adds one output's vehicle-constraint counts to `summary`.
+void countVehicleConstraints(const estimator::EpochSolution& solution, ReplaySummary* summary);
 
 /// Writes the files of writeReplayOutputs() one solution at a time, so that a replay's memory does not grow
 /// with its length (rfgo_replay streams: offline_replay.h, streamReplay). The rfgo CSV has the velocity,
@@ -71,7 +78,7 @@ class ReplayOutputWriter {
  private:
   std::string prefix_;
   std::size_t carrier_phases_used_ = 0, cycle_slips_detected_ = 0;
-  ReplaySummary calibration_;  ///< the calibration fields of the last output
+  ReplaySummary calibration_and_vehicle_;  ///< the calibration fields of the last output, the vehicle counts
   std::ofstream pos_, status_, csv_, residuals_, tum_;
   bool with_residuals_;
   std::unique_ptr<eval::RfgoCsvStreamWriter> csv_writer_;

@@ -144,9 +144,20 @@ estimator::EstimatorOptions methodOptions(const BenchmarkMethod& method, const e
   estimator::EstimatorOptions result = options;
   result.pseudorange_loss = robust::makeKernelOptions(method.loss, method.alpha, method.scale, options.pseudorange_loss.barron_scaling);
   result.adaptive_shape.enabled = method.adaptive;
+  if (method.adaptive) result.adaptive_shape.method = method.adaptive_method;
   if (method.window_size > 0) result.window_size = method.window_size;
   result.carrier_phase.enabled = method.carrier_phase;
+  result.vehicle.non_holonomic.enabled = method.non_holonomic;
+  result.vehicle.wheel_speed.enabled = method.wheel_speed;
   return result;
+}
+
+std::vector<BenchmarkMethod> vehicleMethods(const estimator::EstimatorOptions& options) {
+  const double c = options.pseudorange_loss.scale;
+  const double alpha = options.pseudorange_loss.alpha;
+  const auto fixed = estimator::AdaptiveShapeOptions::Method::kTruncatedLikelihood;  // not adaptive: unused
+  return {{"RFGO+NHC", MethodKind::kSlidingWindow, "barron", alpha, c, false, 0, false, fixed, true, false},
+          {"RFGO+wheel+NHC", MethodKind::kSlidingWindow, "barron", alpha, c, false, 0, false, fixed, true, true}};
 }
 
 std::vector<BenchmarkMethod> paperMethods(const estimator::EstimatorOptions& options, bool with_batch) {
@@ -165,6 +176,8 @@ std::vector<BenchmarkMethod> paperMethods(const estimator::EstimatorOptions& opt
       {"FGO-Tukey", MethodKind::kSlidingWindow, "tukey", 2.0, c},
       {"RFGO", MethodKind::kSlidingWindow, "barron", alpha, c},
       {"RFGO adaptive", MethodKind::kSlidingWindow, "barron", alpha, c, true},
+      {"RFGO mixture", MethodKind::kSlidingWindow, "barron", alpha, c, true, 0, false,
+       estimator::AdaptiveShapeOptions::Method::kScaleMixture},
       {"SFGO N=10", MethodKind::kSlidingWindow, "l2", 2.0, c, false, 10},
       {"RFGO N=10", MethodKind::kSlidingWindow, "barron", alpha, c, false, 10},
       {"SFGO+TDCP", MethodKind::kSlidingWindow, "l2", 2.0, c, false, 0, true},
@@ -204,7 +217,8 @@ MethodRun runMethod(const BenchmarkMethod& method, const BenchmarkData& data, co
       window_options.loosely_coupled.enabled = method.kind == MethodKind::kLooselyCoupled;
       const auto started = Clock::now();
       ReplayResult replay = runReplay(data.epochs, data.navigation, data.imu_samples, window_options,
-                                      timedProgress(&run.epoch_time_s, progress));
+                                      timedProgress(&run.epoch_time_s, progress),
+                                      method.wheel_speed ? data.wheel_speed : std::vector<vehicle::WheelSpeedSample>{});
       run.total_time_s = secondsSince(started);
       run.solutions = std::move(replay.solutions);
       return run;

@@ -36,25 +36,30 @@ void writeStatusCsvHeader(std::ostream& stream) {
   stream << "gps_week,gps_tow_s,state,valid,gnss_only,solve_time_s,covariance_time_s,iterations,initial_cost,final_cost,converged,"
             "window_keyframes,window_span_s,satellites_received,satellites_used,satellites_downweighted,"
             "carrier_phases_used,cycle_slips_detected,"
-            "loss,alpha,scale,imu_time_offset_s,imu_time_offset_estimated,imu_time_offset_std_s,time_offset_acquisition,"
-            "covariance_valid,hpl_m,vpl_m,protection_level_alert,state_reason\n";
+            "loss,alpha,scale,inlier_share,outlier_scale,imu_time_offset_s,imu_time_offset_estimated,imu_time_offset_std_s,"
+            "time_offset_acquisition,covariance_valid,hpl_m,vpl_m,protection_level_alert,wheel_speed_used,non_holonomic_used,"
+            "wheel_speed_m_per_s,wheel_speed_residual_m_per_s,lateral_velocity_m_per_s,odometer_scale,state_reason\n";
 }
 
 void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& solution) {
-  char numbers[512];
+  char numbers[704];
   std::snprintf(numbers, sizeof(numbers),
-                "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%d,%d,%s,%.4f,%.4f,%.6f,%d,%.6f,%s,%d,%.3f,%.3f,%d,",
+                "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%d,%d,%s,%.4f,%.4f,%.4f,%.4f,%.6f,%d,%.6f,%s,"
+                "%d,%.3f,%.3f,%d,%d,%d,%.4f,%.4f,%.4f,%.5f,",
                 solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(),
                 estimator::estimatorStateName(solution.state).c_str(), solution.valid ? 1 : 0, solution.gnss_only ? 1 : 0,
                 solution.solve_time_s, solution.covariance_time_s, solution.iterations, solution.initial_cost, solution.final_cost,
                 solution.converged ? 1 : 0, solution.window_keyframes, solution.window_span_s,
                 solution.satellites_received, solution.satellites_used, solution.satellites_downweighted,
                 solution.carrier_phases_used, solution.cycle_slips_detected,
-                solution.loss_name.c_str(), solution.robust_alpha, solution.robust_scale, solution.imu_time_offset_s,
-                solution.imu_time_offset_estimated ? 1 : 0, solution.imu_time_offset_std_s,
+                solution.loss_name.c_str(), solution.robust_alpha, solution.robust_scale, solution.robust_inlier_share,
+                solution.robust_outlier_scale, solution.imu_time_offset_s, solution.imu_time_offset_estimated ? 1 : 0,
+                solution.imu_time_offset_std_s,
                 estimator::timeOffsetAcquisitionStateName(solution.time_offset_acquisition_state).c_str(),
                 solution.covariance_valid ? 1 : 0, solution.horizontal_protection_level_m,
-                solution.vertical_protection_level_m, solution.protection_level_alert ? 1 : 0);
+                solution.vertical_protection_level_m, solution.protection_level_alert ? 1 : 0,
+                solution.wheel_speed_used ? 1 : 0, solution.non_holonomic_used ? 1 : 0, solution.wheel_speed_m_per_s,
+                solution.wheel_speed_residual_m_per_s, solution.lateral_velocity_m_per_s, solution.odometer_scale);
   // The reason is free text of any length: written as a quoted CSV field, quotes doubled.
   std::string reason;
   for (const char c : solution.state_reason) reason += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -123,6 +128,14 @@ void writePosFile(std::ostream& stream, const std::vector<estimator::EpochSoluti
   for (const estimator::EpochSolution& solution : solutions) writePosFileRecord(stream, solution);
 }
 
+void countVehicleConstraints(const estimator::EpochSolution& solution, ReplaySummary* summary) {
+  summary->wheel_speed_used += solution.wheel_speed_used ? 1 : 0;
+  summary->non_holonomic_used += solution.non_holonomic_used ? 1 : 0;
+  summary->vehicle_constrained_outage_keyframes +=
+      solution.status_reason == estimator::StatusReason::kGnssOutageVehicleConstrained ? 1 : 0;
+  if (std::isfinite(solution.odometer_scale)) summary->final_odometer_scale = solution.odometer_scale;
+}
+
 ReplaySummary summarizeReplay(const ReplayResult& result) {
   ReplaySummary summary;
   summary.outputs = result.solutions.size();
@@ -134,6 +147,7 @@ ReplaySummary summarizeReplay(const ReplayResult& result) {
     summary.imu_mounting = solution.imu_mounting;
     summary.carrier_phases_used += static_cast<std::size_t>(solution.carrier_phases_used);
     summary.cycle_slips_detected += static_cast<std::size_t>(solution.cycle_slips_detected);
+    countVehicleConstraints(solution, &summary);
     if (!solution.valid) continue;
     ++summary.valid;
     if (fused(solution) && solution.solve_time_s > 0.0) solve_times.push_back(solution.solve_time_s);
@@ -170,12 +184,13 @@ ReplayOutputWriter::~ReplayOutputWriter() = default;
 
 void ReplayOutputWriter::write(const estimator::EpochSolution& solution) {
   ++outputs_;
-  calibration_.imu_time_offset_s = solution.imu_time_offset_s;
-  calibration_.imu_time_offset_std_s = solution.imu_time_offset_std_s;
-  calibration_.time_offset_acquisition = solution.time_offset_acquisition;
-  calibration_.imu_mounting = solution.imu_mounting;
+  calibration_and_vehicle_.imu_time_offset_s = solution.imu_time_offset_s;
+  calibration_and_vehicle_.imu_time_offset_std_s = solution.imu_time_offset_std_s;
+  calibration_and_vehicle_.time_offset_acquisition = solution.time_offset_acquisition;
+  calibration_and_vehicle_.imu_mounting = solution.imu_mounting;
   carrier_phases_used_ += static_cast<std::size_t>(solution.carrier_phases_used);
   cycle_slips_detected_ += static_cast<std::size_t>(solution.cycle_slips_detected);
+  countVehicleConstraints(solution, &calibration_and_vehicle_);
   writeStatusCsvRow(status_, solution);
   if (with_residuals_) writeResidualsCsvRows(residuals_, solution);
   if (!solution.valid) return;
@@ -199,7 +214,7 @@ ReplaySummary ReplayOutputWriter::finish() {
     if (!*stream) throw InputError(InputIssue{prefix_, 0, "", "writing an output file failed (disk full?)"});
     stream->close();
   }
-  ReplaySummary summary = calibration_;
+  ReplaySummary summary = calibration_and_vehicle_;
   summary.outputs = outputs_;
   summary.valid = valid_;
   summary.carrier_phases_used = carrier_phases_used_;

@@ -40,12 +40,26 @@ void EpochSequencer::keepProcessed(const PendingEpoch& input) {
   }
 }
 
+void EpochSequencer::keepWheelSpeed(const vehicle::WheelSpeedSample& shifted) {
+  if (!calibration_.recording()) {
+    wheel_speed_history_.clear();
+    return;
+  }
+  wheel_speed_history_.push_back(shifted);
+  const double keep_s = estimator_options_.time_offset_acquisition.restart_replay_s + imuLeadIn(estimator_options_);
+  while (!wheel_speed_history_.empty() && wheel_speed_history_.front().time_s < shifted.time_s - keep_s) {
+    wheel_speed_history_.pop_front();
+  }
+}
+
 void EpochSequencer::applyCalibration(const CalibrationChange& change, EpochSolution* latest) {
   const double shift_s = change.imu_time_offset_s - imu_time_offset_s_;
   imu_time_offset_s_ = change.imu_time_offset_s;
   estimator_options_.imu_time_offset_s = change.imu_time_offset_s;
   estimator_options_.imu_to_body_rotation = change.imu_to_body_rotation;
   rebuildEstimator();
+  // The wheel speed is on its own clock (vehicle.wheel_speed.time_offset_s): given again unchanged.
+  for (const vehicle::WheelSpeedSample& sample : wheel_speed_history_) estimator_->addWheelSpeedSample(sample);
   for (imu::ImuSample& sample : held_imu_) sample.time_s += shift_s;
   for (imu::ImuSample& sample : jumped_imu_) sample.time_s += shift_s;
   std::deque<imu::ImuSample> imu = std::move(forwarded_history_);

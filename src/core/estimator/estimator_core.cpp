@@ -24,13 +24,15 @@ EstimatorCore::EstimatorCore(const EstimatorOptions& options)
       doppler_loss_(options.doppler_loss),
       carrier_phase_loss_(options.carrier_phase.loss),
       position_fix_loss_(options.position_fix.loss),
+      non_holonomic_loss_(options.vehicle.non_holonomic.loss),
       position_fix_motion_(options.position_fix.heading_baseline_s),
       alignment_(options.initialization, options.antenna_lever_arm_body_m),
       imu_buffer_(options.imu_to_body_rotation) {
   if (options_.time_offset_estimation.enabled) {
     time_offset_prior_ = std::make_unique<TimeOffsetPriorFactor>(options_.time_offset_estimation.prior_std_s);
   }
-  if (options_.adaptive_shape.enabled) {
+  if (options_.adaptive_shape.enabled &&
+      options_.adaptive_shape.method == AdaptiveShapeOptions::Method::kTruncatedLikelihood) {
     robust::AlphaEstimatorOptions alpha_options;
     alpha_options.alpha_min = options_.adaptive_shape.alpha_min;
     alpha_options.alpha_max = options_.adaptive_shape.alpha_max;
@@ -39,25 +41,7 @@ EstimatorCore::EstimatorCore(const EstimatorOptions& options)
       pseudorange_loss_.setOptions(robust::makeKernelOptions("barron", 2.0, pseudorange_loss_.options().scale));
     }
   }
-}
-
-void EstimatorCore::updateAdaptiveShape() {
-  std::vector<double> whitened;
-  for (const auto& keyframe : window_) {
-    for (const UsedSignal& signal : keyframe->signals) {
-      const double residual = pseudorangeResidualMetres(*keyframe, signal);
-      whitened.push_back(residual / signal.measurement.pseudorange_sigma_m);
-    }
-  }
-  if (whitened.size() < 8) return;  // too few residuals to say anything about the shape
-  // Standardize by the residuals' robust spread (1.4826 * median |r|): a variance model that is too
-  // pessimistic (or optimistic) would otherwise push alpha towards 2 (or towards the lower bound).
-  std::vector<double> magnitudes(whitened.size());
-  for (std::size_t i = 0; i < whitened.size(); ++i) magnitudes[i] = std::abs(whitened[i]);
-  const double robust_sigma = std::max(1.4826 * upperMedian(magnitudes), 1e-6);
-  for (double& value : whitened) value /= robust_sigma;
-  const robust::AlphaEstimate estimate = alpha_estimator_->estimate(whitened, pseudorange_loss_.options().scale);
-  pseudorange_loss_.setAlpha(estimate.alpha);
+  // scale_mixture: the configured loss serves until the first fit (estimator_adaptive_loss.cpp).
 }
 
 void EstimatorCore::addImuSample(const imu::ImuSample& sensor_sample) {
@@ -74,11 +58,7 @@ EpochSolution EstimatorCore::processEpoch(const gnss::ObservationEpoch& epoch) {
   EpochSolution solution;
   solution.time = epoch.time;
   solution.satellites_received = static_cast<int>(epoch.satellites.size());
-  solution.loss_name = robust::kernelName(pseudorange_loss_.options().type);
-  solution.robust_scale = pseudorange_loss_.options().scale;
-  solution.robust_alpha = pseudorange_loss_.options().type == robust::KernelType::kBarron
-                              ? pseudorange_loss_.options().alpha
-                              : std::numeric_limits<double>::quiet_NaN();
+  describePseudorangeLoss(&solution);
   std::vector<gnss::PreparedMeasurement> prepared = gnss::computeSatellites(epoch, ephemerides_, options_.spp.measurement);
   const int with_satellite = static_cast<int>(std::count_if(prepared.begin(), prepared.end(),
                                                             [](const auto& m) { return m.satellite_valid; }));
@@ -187,6 +167,10 @@ void EstimatorCore::addInitialPrior(const AlignmentResult& alignment) {
       Eigen::Vector3d::Constant(init.gyro_bias_std_rad_per_s);
   add(first.blocks.imu_biases, 6, nullptr, bias_sigmas);
   add(first.blocks.clock_drift_m_per_s, 1, nullptr, Eigen::VectorXd::Constant(1, init.clock_drift_std_m_per_s));
+  if (options_.vehicle.wheel_speed.enabled) {
+    first.blocks.odometer_scale[0] = 1.0;
+    add(first.blocks.odometer_scale, 1, nullptr, Eigen::VectorXd::Constant(1, options_.vehicle.wheel_speed.initial_scale_std));
+  }
   // The receiver clock's reference: the first constellation (in enum order) with a clock in the fix.
   reference_clock_ = -1;
   for (int s = 0; s < gnss::kConstellationCount; ++s) {

@@ -19,6 +19,7 @@
 #include "rfgo/imu/orientation_manifold.h"
 #include "rfgo/robust/alpha_estimator.h"
 #include "rfgo/robust/robust_loss.h"
+#include "rfgo/vehicle/wheel_speed.h"
 #include "estimator_state_machine.h"
 #include "position_fix_motion.h"
 #include "window_problem.h"
@@ -32,7 +33,13 @@ class EstimatorCore {
   gnss::EphemerisStore& ephemerides() { return ephemerides_; }
   const gnss::EphemerisStore& ephemeridesView() const { return ephemerides_; }
   void addImuSample(const imu::ImuSample& sensor_sample);
+  /// A wheel-speed sample (GNSS time); kept for the keyframes' wheel-speed factors (estimator_vehicle.cpp).
+  /// False when the buffer rejects it (not after the newest sample, not finite).
+  bool addWheelSpeedSample(const vehicle::WheelSpeedSample& sample);
   EpochSolution processEpoch(const gnss::ObservationEpoch& epoch);
+  /// A missing epoch of the grid: with a vehicle constraint on and vehicle.keyframes_in_outages, a keyframe
+  /// without GNSS that the constraints and the IMU place; otherwise (or before alignment) predictAt().
+  EpochSolution processMissingEpoch(const gnss::GnssTime& time, double nominal_interval_s);
   /// One position fix (position_fix.h), through the same alignment, tracking and health checks as an
   /// epoch (estimator_position_fix.cpp).
   EpochSolution processPositionFix(const PositionFix& fix);
@@ -123,8 +130,17 @@ class EstimatorCore {
   /// leave in a single epoch (covariance.satellite_bias_floor; estimator_covariance_floor.cpp).
   void applySatelliteBiasFloor();
   void marginalizeOldest();
-  /// Re-estimates the Barron shape from the whitened pseudorange residuals of the whole window.
+  /// Re-estimates the pseudorange loss from the whitened pseudorange residuals of the whole window
+  /// (robust.adaptive; estimator_adaptive_loss.cpp).
   void updateAdaptiveShape();
+  /// The whitened pseudorange residuals of every used signal of the window at the current state.
+  std::vector<double> windowWhitenedResiduals() const;
+  /// Chebrolu et al.: the Barron α at the configured c, from the residuals standardized by their spread.
+  void updateTruncatedLikelihoodAlpha(std::vector<double> whitened);
+  /// The line-of-sight / outlier mixture, refitted by EM from the previous one; becomes the loss.
+  void updateScaleMixture(const std::vector<double>& whitened);
+  /// The pseudorange loss in use (name, α, c, mixture share and outlier scale) into a solution.
+  void describePseudorangeLoss(EpochSolution* solution) const;
   void reinitialize(StatusReason reason, const std::string& detail);
   void fillSolution(const Keyframe& keyframe, EpochSolution* solution) const;
 
@@ -134,10 +150,14 @@ class EstimatorCore {
   robust::RobustLoss doppler_loss_;
   robust::RobustLoss carrier_phase_loss_;
   robust::RobustLoss position_fix_loss_;
+  robust::RobustLoss non_holonomic_loss_;
+  vehicle::WheelSpeedBuffer wheel_speed_buffer_;  ///< GNSS time
   PositionFixMotion position_fix_motion_;  ///< recent position fixes, for the heading of an alignment without raw epochs
   imu::OrientationManifold orientation_manifold_;
   HeadingGaugeManifold heading_gauge_manifold_;  ///< holds the yaw of a window at rest with the heading unknown
-  std::unique_ptr<robust::AlphaEstimator> alpha_estimator_;  ///< only with adaptive_shape.enabled
+  std::unique_ptr<robust::AlphaEstimator> alpha_estimator_;  ///< only with adaptive truncated_likelihood
+  /// adaptive scale_mixture: the last fitted mixture (the next fit starts from it), once there is one.
+  std::optional<robust::ScaleMixture> scale_mixture_;
   InitialAlignment alignment_;
   std::optional<geodesy::LocalEnuFrame> frame_;
   Eigen::Vector3d gravity_enu_ = Eigen::Vector3d(0.0, 0.0, -9.80665);
@@ -154,6 +174,12 @@ class EstimatorCore {
   /// the interval and the estimated speed is below static_speed_threshold_m_per_s at both ends.
   void attachStandstillFactors(const std::vector<imu::ImuSample>& samples, const Keyframe& previous,
                                Keyframe* keyframe) const;
+  /// The wheel-speed factor (with a sample near the keyframe), the odometer-scale random walk and the
+  /// non-holonomic factor of `keyframe`, as vehicle.* asks (estimator_vehicle.cpp).
+  void attachVehicleFactors(const std::vector<imu::ImuSample>& samples, const Keyframe& previous,
+                            Keyframe* keyframe) const;
+  /// The newest keyframe's vehicle constraints at the solution, into `solution`.
+  void reportVehicleConstraints(EpochSolution* solution) const;
   /// Reference constellation of the shared receiver clock (ClockModel::kSharedClockWithInterSystemBias),
   /// chosen at alignment; -1 with independent clocks or before alignment.
   int reference_clock_ = -1;

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "rfgo/app/configuration_loader.h"
 #include "rfgo/common/geodesy.h"
 #include "rfgo/estimator/epoch_solution.h"
 #include "rfgo/eval/trajectory_io.h"
@@ -54,12 +53,6 @@ inline SimulatedDrive simulateDrive(const std::string& scenario) {
   for (const eval::TrajectoryPoint& point : truth.points) drive.truth[std::llround(point.time.gpsSeconds() * 10.0)] = point;
   removeSimulatedDataset(dataset);
   return drive;
-}
-
-/// The estimator options of config/sim_drive.yaml (the configuration of the simulated drives).
-inline estimator::EstimatorOptions simulatedDriveOptions() {
-  return app::loadRfgoConfiguration((std::filesystem::path(RFGO_SOURCE_DIR) / "config" / "sim_drive.yaml").string())
-      .estimator;
 }
 
 /// The open-sky drive, simulated once per test binary.

@@ -18,6 +18,7 @@
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/spp.h"
 #include "simulated_drive.h"
+#include "simulated_replay.h"
 
 namespace rfgo::estimator {
 namespace {

@@ -15,6 +15,7 @@
 #include "rfgo/estimator/mounting_detection.h"
 #include "rfgo/estimator/startup_calibration.h"
 #include "simulated_drive.h"
+#include "simulated_replay.h"
 
 namespace rfgo::estimator {
 namespace {
