@@ -128,6 +128,10 @@ struct TimeOffsetAcquisitionOptions {
   /// cover: a body that turns and sways against its course, lever-arm motion, IMU noise.
   double course_rate_std_floor_rad_per_s = 0.02;
   double acceleration_std_floor_m_per_s2 = 0.05;
+  /// A vehicle's GNSS course leads its heading in turns by its side slip (slip angle = k times the lateral
+  /// acceleration), which would bias the course-rate term by k times the speed. k is estimated with the offset
+  /// with this prior 1-sigma (cars: 0.1 ... 0.5 deg per m/s^2); 0: no slip term [rad per m/s^2].
+  double side_slip_gradient_std_rad_per_m_per_s2 = 0.01;
   double evaluation_period_s = 5.0;  ///< the search runs every this much GNSS time while acquiring [s]
   /// Without a decision this long after the first GNSS velocity, the configured offset is kept [s].
   double maximum_duration_s = 300.0;

@@ -127,6 +127,9 @@ void visit(Visitor& v, TimeOffsetAcquisitionOptions& o) {
            "floor on one interval's course-rate sigma [rad/s]", Range::positive());
   v.number("acceleration_std_floor_m_per_s2", o.acceleration_std_floor_m_per_s2,
            "floor on one interval's acceleration sigma [m/s^2]", Range::positive());
+  v.number("side_slip_gradient_std_rad_per_m_per_s2", o.side_slip_gradient_std_rad_per_m_per_s2,
+           "prior 1-sigma of the side-slip gradient estimated with the offset; 0: no slip term [rad per m/s^2]",
+           Range::nonNegative());
   v.number("evaluation_period_s", o.evaluation_period_s, "the search runs every this much GNSS time [s]", Range::positive());
   v.number("maximum_duration_s", o.maximum_duration_s, "no decision after this: the configured offset is kept [s]",
            Range::positive());

@@ -31,7 +31,30 @@ struct IntervalTerm {
   bool steady_vertical = false;  ///< the vertical is from steady intervals: the acceleration term holds
   double course_rate_rad_per_s = 0.0, course_rate_std = 0.0;
   double acceleration_m_per_s2 = 0.0, acceleration_std = 0.0;
+  /// Rate of the lateral acceleration (speed times course rate) from the neighbouring intervals, the regressor
+  /// of the side slip's share of the course rate [m/s^3]; 0 where a neighbour is missing.
+  double lateral_jerk_m_per_s3 = 0.0;
 };
+
+/// A vehicle's side slip grows with its lateral acceleration (slip angle = k a_lat), so its GNSS course turns
+/// by k d(a_lat)/dt more than its heading: at a steady speed v a shift of the yaw rate by k v, which would bias
+/// the course-rate term by k v (0.035 s at 8 m/s and 0.25 deg per m/s^2). The regressor of k per interval.
+void addLateralJerk(std::vector<IntervalTerm>* terms, double interval_s) {
+  std::vector<double> lateral(terms->size(), 0.0);
+  for (std::size_t i = 0; i < terms->size(); ++i) {
+    const GnssMotionInterval& interval = (*terms)[i].interval;
+    const double speed = 0.5 * (interval.start_velocity_enu_m_per_s.head<2>().norm() + interval.end_velocity_enu_m_per_s.head<2>().norm());
+    lateral[i] = speed * (*terms)[i].course_rate_rad_per_s;
+  }
+  for (std::size_t i = 1; i + 1 < terms->size(); ++i) {
+    IntervalTerm& term = (*terms)[i];
+    const IntervalTerm& before = (*terms)[i - 1];
+    const IntervalTerm& after = (*terms)[i + 1];
+    const double span_s = 0.5 * (after.interval.start_s + after.interval.end_s - before.interval.start_s - before.interval.end_s);
+    if (!term.moving || !before.moving || !after.moving || span_s <= 0.0 || span_s > 3.0 * interval_s) continue;
+    term.lateral_jerk_m_per_s3 = (lateral[i + 1] - lateral[i - 1]) / span_s;
+  }
+}
 
 std::vector<IntervalTerm> intervalTerms(const CalibrationRecord& record, const TimeOffsetAcquisitionOptions& options) {
   std::vector<IntervalTerm> terms;
@@ -58,13 +81,16 @@ std::vector<IntervalTerm> intervalTerms(const CalibrationRecord& record, const T
     }
     terms.push_back(term);
   }
+  addLateralJerk(&terms, options.interval_s);
   return terms;
 }
 
-/// J(correction) and the number of its terms; `signal_only`: the cost of a zero IMU signal.
+/// J(correction) and the number of its terms; `signal_only`: the cost of a zero IMU signal (no slip either).
+/// The slip gradient k (addLateralJerk) is profiled out of the course-rate residuals c - w - k j with its prior
+/// N(0, slip_std^2): their sum of squares less S_jc^2 / (S_jj + 1 / slip_std^2).
 double cost(const CalibrationRecord& record, const std::vector<IntervalTerm>& terms, double correction_s,
-            bool signal_only, int* count) {
-  double total = 0.0;
+            bool signal_only, double slip_std, int* count) {
+  double total = 0.0, s_jc = 0.0, s_jj = 0.0;
   *count = 0;
   for (const IntervalTerm& term : terms) {
     Eigen::Vector3d rate = Eigen::Vector3d::Zero(), force = Eigen::Vector3d::Zero();
@@ -81,9 +107,13 @@ double cost(const CalibrationRecord& record, const std::vector<IntervalTerm>& te
     if (!term.moving) continue;
     const double yaw_rate = signal_only ? 0.0 : rate.dot(term.sensor_up);
     const double course_residual = (term.course_rate_rad_per_s - yaw_rate) / term.course_rate_std;
+    const double regressor = term.lateral_jerk_m_per_s3 / term.course_rate_std;
     total += course_residual * course_residual;
+    s_jc += regressor * course_residual;
+    s_jj += regressor * regressor;
     ++*count;
   }
+  if (!signal_only && slip_std > 0.0) total -= s_jc * s_jc / (s_jj + 1.0 / (slip_std * slip_std));
   return total;
 }
 
@@ -111,7 +141,7 @@ TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const T
   std::vector<int> counts;
   for (int k = -steps; k <= steps; ++k) {
     int count = 0;
-    costs.push_back(cost(record, terms, k * options.search_step_s, false, &count));
+    costs.push_back(cost(record, terms, k * options.search_step_s, false, options.side_slip_gradient_std_rad_per_m_per_s2, &count));
     counts.push_back(count);
   }
   // Candidates with fewer terms (the IMU does not cover every interval) are compared on their mean cost.
@@ -127,7 +157,7 @@ TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const T
   const double minimum_cost = second_difference > 0.0 ? centre - (left - right) * (left - right) / (8.0 * second_difference) : centre;
   result.residuals = full;
   int signal_count = 0;
-  const double signal_cost = cost(record, terms, 0.0, true, &signal_count);
+  const double signal_cost = cost(record, terms, 0.0, true, 0.0, &signal_count);
   result.explained_fraction = signal_cost > 0.0 ? 1.0 - std::max(minimum_cost, 0.0) / signal_cost : 0.0;
   const auto separation = static_cast<std::size_t>(std::ceil(options.ambiguity_separation_s / options.search_step_s));
   const double reduced_chi_square = std::max(1.0, minimum_cost / std::max(1, full - 1));

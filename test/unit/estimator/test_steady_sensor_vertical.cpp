@@ -85,20 +85,58 @@ TEST(SteadySensorVertical, IsTheTrueVerticalWhereThePlainMeanTilts) {
   EXPECT_GT(worst_plain_deg, 2.0);
 }
 
-TEST(TimeOffsetSearchTerms, EachTermAloneFindsZeroOnSynchronisedData) {
+/// The simulated car slips in turns (slip angle 0.25 deg per m/s^2 of lateral acceleration, the simulator's
+/// route default): its GNSS course leads its heading by about that gradient times the speed. The lead the
+/// course rate alone should find: the gradient times the mean speed of the turning intervals (weighted by the
+/// squared course rate, as the cost weighs them) [s].
+double courseLeadOfTheSlip(const CalibrationRecord& record, double interval_s) {
+  const double gradient_rad_per_m_per_s2 = 0.25 * M_PI / 180.0;
+  double weighted_speed = 0.0, weight = 0.0;
+  for (const GnssMotionInterval& interval : record.intervals(interval_s)) {
+    if (interval.minimumHorizontalSpeed() < 0.5) continue;
+    const double rate_squared = interval.courseRate() * interval.courseRate();
+    weighted_speed += rate_squared * interval.minimumHorizontalSpeed();
+    weight += rate_squared;
+  }
+  return weight > 0.0 ? gradient_rad_per_m_per_s2 * weighted_speed / weight : std::nan("");
+}
+
+TimeOffsetSearchResult searchWith(const CalibrationRecord& record, const std::string& terms, bool slip_term) {
+  TimeOffsetAcquisitionOptions options = driveOptions().time_offset_acquisition;
+  // A term is switched off by a sigma floor so large that its residuals weigh nothing.
+  if (terms == "acceleration") options.course_rate_std_floor_rad_per_s = 1e3;
+  if (terms == "course rate") options.acceleration_std_floor_m_per_s2 = 1e3;
+  if (!slip_term) options.side_slip_gradient_std_rad_per_m_per_s2 = 0.0;
+  return searchTimeOffset(record, options);
+}
+
+TEST(TimeOffsetSearchTerms, EachTermFindsZeroOnSynchronisedDataButTheCourseRateAloneTheSlip) {
   ASSERT_FALSE(openSky().epochs.empty());
   for (const bool true_velocities : {true, false}) {
     const CalibrationRecord synchronised = record(true_velocities);
+    const double lead_s = courseLeadOfTheSlip(synchronised, driveOptions().time_offset_acquisition.interval_s);
     for (const char* terms : {"both", "acceleration", "course rate"}) {
-      TimeOffsetAcquisitionOptions options = driveOptions().time_offset_acquisition;
-      // A term is switched off by a sigma floor so large that its residuals weigh nothing.
-      if (std::string(terms) == "acceleration") options.course_rate_std_floor_rad_per_s = 1e3;
-      if (std::string(terms) == "course rate") options.acceleration_std_floor_m_per_s2 = 1e3;
-      const TimeOffsetSearchResult result = searchTimeOffset(synchronised, options);
-      std::printf("%s velocities, %s: correction %+.4f s +- %.4f s\n", true_velocities ? "true" : "single-point", terms,
-                  result.correction_s, result.std_s);
-      EXPECT_NEAR(result.correction_s, 0.0, 0.010) << terms << (true_velocities ? ", true velocities" : "");
+      const TimeOffsetSearchResult result = searchWith(synchronised, terms, true);
+      std::printf("%s velocities, %s: correction %+.4f s +- %.4f s (slip lead %.4f s)\n",
+                  true_velocities ? "true" : "single-point", terms, result.correction_s, result.std_s, lead_s);
+      // Alone, the course rate cannot tell the slip's lead from an offset (at a steady speed both are a shift).
+      const double expected_s = std::string(terms) == "course rate" ? lead_s : 0.0;
+      EXPECT_NEAR(result.correction_s, expected_s, 0.010) << terms << (true_velocities ? ", true velocities" : "");
     }
+  }
+}
+
+// With the acceleration term to fix the offset, the slip term takes the slip's lead out of the course rate.
+TEST(TimeOffsetSearchTerms, TheSlipTermTakesTheSlipOutOfTheCombinedSearch) {
+  ASSERT_FALSE(openSky().epochs.empty());
+  for (const bool true_velocities : {true, false}) {
+    const CalibrationRecord synchronised = record(true_velocities);
+    const TimeOffsetSearchResult with_slip = searchWith(synchronised, "both", true);
+    const TimeOffsetSearchResult without_slip = searchWith(synchronised, "both", false);
+    std::printf("%s velocities, both terms: %+.4f s with the slip term, %+.4f s without\n",
+                true_velocities ? "true" : "single-point", with_slip.correction_s, without_slip.correction_s);
+    EXPECT_LT(std::abs(with_slip.correction_s), 0.005);
+    EXPECT_LT(std::abs(with_slip.correction_s), 0.6 * std::abs(without_slip.correction_s));
   }
 }
 
