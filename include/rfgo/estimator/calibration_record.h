@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <vector>
 
 namespace rfgo::estimator {
@@ -44,6 +45,9 @@ class CalibrationRecord {
   /// interpolated at the ends); false when the IMU does not cover the interval.
   bool imuMeans(double start_s, double end_s, Eigen::Vector3d* angular_rate_rad_per_s,
                 Eigen::Vector3d* specific_force_m_per_s2) const;
+  /// IMU after this time is not used by imuMeans() (default: none is excluded), so that a search sees the same
+  /// IMU whether it runs live (samples arrive ahead of the epochs) or offline [s, the record's time].
+  void setImuHorizon(double time_s) { imu_horizon_s_ = time_s; }
   /// Pairs of consecutive velocities (each with the first later one at least interval_s after it, and at most
   /// 2 interval_s after it).
   std::vector<GnssMotionInterval> intervals(double interval_s) const;
@@ -56,6 +60,7 @@ class CalibrationRecord {
   void clear();
 
  private:
+  double imu_horizon_s_ = std::numeric_limits<double>::infinity();
   /// Integral of [angular rate, specific force] from the first sample to `time_s` (clamped to the record).
   Eigen::Matrix<double, 6, 1> integralAt(double time_s) const;
 

@@ -156,6 +156,9 @@ class EpochSequencer {
     double arrived_s = 0.0;  ///< caller's clock at arrival
     std::optional<PositionFix> position_fix;  ///< set: a position fix, not an epoch
     bool replayed = false;  ///< processed again by a restarted estimator: its output was given before
+    /// Queued again by a restart that left the re-stamped IMU short of it: its imu_wait_s starts at the next
+    /// release() (the restart itself takes time on the caller's clock), plus this much for the IMU to make up.
+    std::optional<double> wait_from_next_release_s;
   };
   /// The checks and the queue insertion shared by epochs and fixes (time already shifted).
   bool enqueue(PendingEpoch pending);
@@ -163,6 +166,8 @@ class EpochSequencer {
   bool rawEpochNear(const gnss::GnssTime& time) const;
   void forwardImu(double up_to_s);
   void run(double now_s, bool flushing, std::vector<EpochSolution>* outputs);
+  /// imu_wait_s, longer by what the start-up calibration moved the IMU later than configured [s].
+  double imuWait() const;
   void process(std::vector<EpochSolution>* outputs);
   /// The estimator's step for one epoch or position fix.
   EpochSolution processInput(const PendingEpoch& input);
@@ -183,6 +188,7 @@ class EpochSequencer {
   EstimatorOptions estimator_options_;
   EpochSequencerOptions options_;
   double imu_time_offset_s_ = 0.0;
+  double configured_imu_time_offset_s_ = 0.0;  ///< the configured imu.time_offset_s
   double gnss_time_offset_s_ = 0.0;  ///< GPST of an epoch = its stamp + this
   double wheel_speed_time_offset_s_ = 0.0;  ///< GNSS time of a wheel-speed sample = its stamp + this
   std::size_t dropped_wheel_speed_samples_ = 0;
@@ -212,7 +218,8 @@ class EpochSequencer {
   StartupCalibration calibration_;
   std::deque<imu::ImuSample> forwarded_history_;  ///< the last forwarded samples while the calibration records
   std::deque<PendingEpoch> processed_history_;    ///< the last processed epochs and fixes, likewise
-  std::deque<vehicle::WheelSpeedSample> wheel_speed_history_;  ///< the last accepted wheel speeds, likewise
+  std::deque<vehicle::WheelSpeedSample> wheel_speed_history_;
+  bool restarted_ = false;  ///< process() restarted the estimator: run() returns for a fresh clock reading  ///< the last accepted wheel speeds, likewise
   std::size_t misstamped_epochs_ = 0, rejected_imu_jump_samples_ = 0, imu_jumps_forward_ = 0, imu_jumps_backward_ = 0;
 };
 

@@ -299,7 +299,9 @@ struct EpochSequencerOptions {
   /// An epoch waits until the IMU has reached its time + this [s] (IMU time, after the offset).
   double imu_lead_s = 0.05;
   /// ... or until it has waited this long on the caller's clock [s] (node: wall time; replay: data time).
-  /// The same wait applies before a grid point with no epoch is declared a gap.
+  /// The same wait applies before a grid point with no epoch is declared a gap. When the start-up acquisition
+  /// corrects imu.time_offset_s downwards (the IMU covers an epoch later than configured), the wait grows by
+  /// the correction.
   double imu_wait_s = 0.5;
   /// IMU-only predict() outputs on the nominal epoch grid across GNSS gaps.
   bool fill_gnss_gaps = true;

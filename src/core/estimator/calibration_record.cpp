@@ -48,7 +48,9 @@ Eigen::Matrix<double, 6, 1> CalibrationRecord::integralAt(double time_s) const {
 
 bool CalibrationRecord::imuMeans(double start_s, double end_s, Eigen::Vector3d* angular_rate_rad_per_s,
                                  Eigen::Vector3d* specific_force_m_per_s2) const {
-  if (times_.size() < 2 || start_s < times_.front() || end_s > times_.back() || end_s <= start_s) return false;
+  if (times_.size() < 2 || start_s < times_.front() || end_s > std::min(times_.back(), imu_horizon_s_) || end_s <= start_s) {
+    return false;
+  }
   const Eigen::Matrix<double, 6, 1> mean = (integralAt(end_s) - integralAt(start_s)) / (end_s - start_s);
   *angular_rate_rad_per_s = mean.head<3>();
   *specific_force_m_per_s2 = mean.tail<3>();

@@ -34,6 +34,7 @@ EpochSequencer::EpochSequencer(const EstimatorOptions& estimator_options)
     : estimator_options_(estimator_options),
       options_(estimator_options.sequencer),
       imu_time_offset_s_(estimator_options.imu_time_offset_s),
+      configured_imu_time_offset_s_(estimator_options.imu_time_offset_s),
       gnss_time_offset_s_(estimator_options.gnss_time_offset_s),
       wheel_speed_time_offset_s_(estimator_options.vehicle.wheel_speed.time_offset_s),
       estimator_(std::make_unique<SlidingWindowEstimator>(estimator_options)),
@@ -156,7 +157,7 @@ void EpochSequencer::forwardImu(double up_to_s) {
 }
 
 bool EpochSequencer::addEpoch(const gnss::ObservationEpoch& stamped_epoch, double now_s) {
-  PendingEpoch pending{stamped_epoch, now_s, std::nullopt};
+  PendingEpoch pending{stamped_epoch, now_s, std::nullopt, false, std::nullopt};
   pending.epoch.time += gnss_time_offset_s_;
   // Raw epochs win: fixes near this epoch leave the queue.
   if (!have_raw_epoch_ || pending.epoch.time > newest_raw_epoch_time_) newest_raw_epoch_time_ = pending.epoch.time;
@@ -170,7 +171,7 @@ bool EpochSequencer::addEpoch(const gnss::ObservationEpoch& stamped_epoch, doubl
 }
 
 bool EpochSequencer::addPositionFix(const PositionFix& stamped_fix, double now_s) {
-  PendingEpoch pending{gnss::ObservationEpoch(), now_s, stamped_fix};
+  PendingEpoch pending{gnss::ObservationEpoch(), now_s, stamped_fix, false, std::nullopt};
   pending.position_fix->time += gnss_time_offset_s_;
   pending.epoch.time = pending.position_fix->time;
   if (!estimator_options_.position_fix.enabled || rawEpochNear(pending.epoch.time)) {
@@ -227,7 +228,18 @@ std::vector<EpochSolution> EpochSequencer::flush() {
   return outputs;
 }
 
+double EpochSequencer::imuWait() const {
+  // An acquired offset below the configured one puts the IMU that covers an epoch that much later on the
+  // caller's clock than imu_wait_s was set for.
+  return options_.imu_wait_s + std::max(0.0, configured_imu_time_offset_s_ - imu_time_offset_s_);
+}
+
 void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>* outputs) {
+  for (PendingEpoch& pending : pending_) {
+    if (!pending.wait_from_next_release_s) continue;
+    pending.arrived_s = now_s + *pending.wait_from_next_release_s;
+    pending.wait_from_next_release_s.reset();
+  }
   for (;;) {
     const double interval_s = options_.fill_gnss_gaps && have_output_ ? nominalInterval() : 0.0;
     const gnss::GnssTime grid_time = last_output_time_ + interval_s;
@@ -237,7 +249,7 @@ void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>
     if (!pending_.empty()) {
       const PendingEpoch& next = pending_.front();
       const bool releasable = flushing || imuReached(next.epoch.time.gpsSeconds() + options_.imu_lead_s) ||
-                              now_s - next.arrived_s > options_.imu_wait_s;
+                              now_s - next.arrived_s > imuWait();
       if (on_grid && next.epoch.time - grid_time > 0.5 * interval_s) {
         // No epoch near the grid point: an IMU-only output there, as soon as the IMU reaches it.
         if (!releasable && !imuReached(grid_time.gpsSeconds() + options_.imu_lead_s)) return;
@@ -245,7 +257,10 @@ void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>
         continue;
       }
       if (!releasable) return;
+      restarted_ = false;
       process(outputs);
+      // A restart took time this call's clock reading does not know: the next call goes on with a fresh one.
+      if (restarted_ && !flushing) return;
       continue;
     }
     // Nothing pending: a grid point is a gap once the IMU is half an interval past it and no epoch has come
@@ -260,7 +275,7 @@ void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>
       gap_wait_grid_ = grid_time;
       gap_wait_start_s_ = now_s;
     }
-    if (!(now_s - gap_wait_start_s_ > options_.imu_wait_s)) return;
+    if (!(now_s - gap_wait_start_s_ > imuWait())) return;
     predictAt(grid_time, outputs);
   }
 }

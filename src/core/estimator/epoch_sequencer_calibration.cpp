@@ -58,6 +58,7 @@ void EpochSequencer::applyCalibration(const CalibrationChange& change, EpochSolu
   estimator_options_.imu_time_offset_s = change.imu_time_offset_s;
   estimator_options_.imu_to_body_rotation = change.imu_to_body_rotation;
   rebuildEstimator();
+  restarted_ = true;
   // The wheel speed is on its own clock (vehicle.wheel_speed.time_offset_s): given again unchanged.
   for (const vehicle::WheelSpeedSample& sample : wheel_speed_history_) estimator_->addWheelSpeedSample(sample);
   for (imu::ImuSample& sample : held_imu_) sample.time_s += shift_s;
@@ -80,11 +81,11 @@ void EpochSequencer::applyCalibration(const CalibrationChange& change, EpochSolu
     const double release_s = input->epoch.time.gpsSeconds() + options_.imu_lead_s;
     if (imu.empty() || imu.back().time_s < release_s) {
       // The re-stamped IMU does not reach it yet: it and the later ones wait for the IMU in the queue, from
-      // the newest one's arrival (now) plus the time the IMU has to make up, not from their first arrival.
-      const double waiting_from_s = inputs.back().arrived_s + std::max(0.0, -shift_s);
+      // the next release() (after this restart, on the caller's clock) plus the time the IMU has to make up,
+      // not from their first arrival.
       for (auto waiting = inputs.rbegin(); waiting.base() != input; ++waiting) {
         waiting->replayed = true;
-        waiting->arrived_s = waiting_from_s;
+        waiting->wait_from_next_release_s = std::max(0.0, -shift_s);
         pending_.push_front(std::move(*waiting));
       }
       break;

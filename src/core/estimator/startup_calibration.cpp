@@ -82,6 +82,9 @@ std::optional<CalibrationChange> StartupCalibration::evaluate() {
   next_evaluation_s_ = now_s + options_.time_offset_acquisition.evaluation_period_s;
   const bool final = now_s - record_.firstVelocityTime() >= options_.time_offset_acquisition.maximum_duration_s;
   const double previous_offset_s = applied_.imu_time_offset_s;
+  // The IMU the sequencer is sure to have had when it released the newest epoch: up to its time + imu_lead_s
+  // with the offset in use, in the record's time (the configured offset).
+  record_.setImuHorizon(now_s + options_.sequencer.imu_lead_s + options_.imu_time_offset_s - applied_.imu_time_offset_s);
   if (offset_searching_) decideOffset(searchTimeOffset(record_, options_.time_offset_acquisition), final);
   const bool offset_found = offset_state_ == TimeOffsetAcquisitionState::kApplied ||
                             offset_state_ == TimeOffsetAcquisitionState::kConfirmed || !offset_searching_;

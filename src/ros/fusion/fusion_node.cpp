@@ -117,6 +117,14 @@ void FusionNode::onEpochOutput(const estimator::EpochSolution& solution, double 
   figures.imu_samples_dropped = statistics.imuDropsTotal();
   figures.epochs_dropped = statistics.epochDropsTotal();
   publisher_->publishEpoch(solution, figures);
+  const std::string calibration = "IMU-GNSS time offset " +
+                                  std::string(estimator::timeOffsetAcquisitionStateName(solution.time_offset_acquisition_state)) +
+                                  ": " + solution.time_offset_acquisition + "; IMU mounting " + solution.imu_mounting;
+  const bool decided = solution.time_offset_acquisition_state != estimator::TimeOffsetAcquisitionState::kSearching;
+  if (decided && calibration != last_calibration_report_) {
+    ROS_INFO_STREAM("rfgo_node: start-up calibration: " << calibration);
+    last_calibration_report_ = calibration;
+  }
 }
 
 }  // namespace rfgo::ros_adapter

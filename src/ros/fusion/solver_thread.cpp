@@ -135,13 +135,21 @@ void SolverThread::run() {
     for (const std::string& why : resets) resetNow(why);
     // A failure inside the core (an exception) must not end the node: the sequencer and the estimator
     // start over, the reset is counted and reported like any other (diagnostics, warning).
+    // The sequencer's clock while a batch is handled is the arrival time of its newest input, so that inputs
+    // queued while the thread was busy (a long solve, a calibration restart) are sequenced as if handled when
+    // they came: an epoch whose IMU is further down the batch is not given up as timed out. With no input
+    // (the timeout), the wall time: a real silence still releases what waits.
+    double clock_s = batch.empty() ? wallNow() : -1e300;
     try {
       for (Input& input : batch) {
         if (auto* imu_input = std::get_if<ImuInput>(&input)) {
+          clock_s = std::max(clock_s, imu_input->arrival_wall_s);
           handle(*imu_input);
         } else if (auto* epoch_input = std::get_if<EpochInput>(&input)) {
+          clock_s = std::max(clock_s, epoch_input->arrival_wall_s);
           handle(*epoch_input);
         } else if (auto* fix_input = std::get_if<PositionFixInput>(&input)) {
+          clock_s = std::max(clock_s, fix_input->arrival_wall_s);
           handle(*fix_input);
         } else if (auto* wheel = std::get_if<vehicle::WheelSpeedSample>(&input)) {
           sequencer_.addWheelSpeed(*wheel);
@@ -153,7 +161,7 @@ void SolverThread::run() {
           sequencer_.setIonosphere(*ionosphere);
         }
       }
-      releaseReady();
+      releaseReady(clock_s > -1e299 ? clock_s : wallNow());
     } catch (const std::exception& error) {
       resetNow(std::string("estimator failure (") + error.what() + "): sequencer and estimator reset");
     }
@@ -176,7 +184,7 @@ void SolverThread::handle(ImuInput& input) {
   }
   if (!estimator::imuVerdictForwarded(verdict)) return;
   imu_rate_.addSampleTime(input.sample.time_s);
-  releaseReady();  // an epoch this sample completes is solved at once
+  releaseReady(input.arrival_wall_s);  // an epoch this sample completes is solved at once
 }
 
 void SolverThread::handle(EpochInput& input) {
@@ -193,8 +201,8 @@ void SolverThread::recordArrival(const gnss::GnssTime& time, double arrival_wall
   while (arrivals_.size() > 1000) arrivals_.pop_front();
 }
 
-void SolverThread::releaseReady() {
-  for (const estimator::EpochSolution& solution : sequencer_.release(wallNow())) {
+void SolverThread::releaseReady(double clock_s) {
+  for (const estimator::EpochSolution& solution : sequencer_.release(clock_s)) {
     double latency_s = std::numeric_limits<double>::quiet_NaN();
     if (!estimator::isPrediction(solution)) {
       last_solution_ = solution;

@@ -3,6 +3,7 @@
 //    --reference-imu; the IMU is SYNTHETIC), scored against SPAN on all 485 reference epochs;
 //  - the Boulder walk: real IMU and u-blox data, scored against the RTK reference after removing its
 //    constant datum offset (see the data README).
+#include <map>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,6 +15,9 @@
 #include "rfgo/eval/rtklib_pos.h"
 #include "rfgo/eval/trajectory_io.h"
 #include "rfgo/gnss/gnss_time.h"
+#include "rfgo/gnss/ubx/ubx_log_reader.h"
+#include "rfgo/imu/imu_csv.h"
+#include "live_arrival_order.h"
 #include "test_support.h"
 
 namespace rfgo::estimator {
@@ -144,6 +148,48 @@ TEST(RealData, BoulderWalkTimeOffsetEstimate) {
   EXPECT_TRUE(std::isfinite(estimates.back()));
   EXPECT_LT(std::abs(estimates.back() - options.imu_time_offset_s), options.time_offset_estimation.maximum_abs_s);
   EXPECT_LT(metrics.horizontal.rmse_m, 0.74) << "must beat SPP on the same satellites (0.84 m)";
+}
+
+
+// rfgo_node's arrival order (the IMU at its stamp, each epoch 20 ms after its time, the wall clock) gives the
+// offline replay's outputs on the walk, whose start-up acquisition restarts the estimator twice.
+TEST(RealData, BoulderWalkLiveArrivalOrderGivesTheOfflineOutputs) {
+  RFGO_REQUIRE_SHARED_DATA(ubx_log, "walk_20250828_boulder/rover.ubx");
+  const app::RfgoConfiguration configuration =
+      app::loadRfgoConfiguration(std::string(RFGO_SOURCE_DIR) + "/config/walk_boulder.yaml");
+  gnss::ubx::UbxLogReadOptions ubx_options;
+  ubx_options.decoder = configuration.ubx;
+  const gnss::ubx::UbxLogContent log = gnss::ubx::readUbxLog(ubx_log.string(), ubx_options);
+  InputReport imu_report;
+  const std::vector<imu::ImuSample> imu =
+      imu::readImuCsv(test::sharedDataFile("walk_20250828_boulder/imu.csv").string(), &imu_report);
+  EstimatorOptions options = configuration.estimator;
+  options.sequencer.imu_wait_s = 0.55;  // rfgo_node's in test_ros_ublox_live_walk
+  ReplayInputs inputs;
+  inputs.ubx_path = ubx_log.string();
+  inputs.ubx_decoder = configuration.ubx;
+  inputs.imu_path = test::sharedDataFile("walk_20250828_boulder/imu.csv").string();
+  const ReplayResult offline = runReplay(inputs, options);
+  const std::vector<EpochSolution> live = test::liveArrivalOrderRun(log.epochs, log.navigation, imu, 0.0, options);
+  std::map<double, Eigen::Vector3d> offline_by_time;
+  for (const EpochSolution& solution : offline.solutions) {
+    if (solution.valid) offline_by_time[solution.time.gpsSeconds()] = solution.position_ecef_m;
+  }
+  double largest_m = 0.0, first_difference_s = std::nan("");
+  std::size_t matched = 0;
+  for (const EpochSolution& solution : live) {
+    const auto found = offline_by_time.find(solution.time.gpsSeconds());
+    if (!solution.valid || found == offline_by_time.end()) continue;
+    ++matched;
+    const double difference_m = (solution.position_ecef_m - found->second).norm();
+    if (difference_m > 1e-3 && std::isnan(first_difference_s)) first_difference_s = solution.time.gpsTimeOfWeek();
+    largest_m = std::max(largest_m, difference_m);
+  }
+  std::printf("walk, live arrival order: %zu outputs matched to %zu offline, largest difference %.2e m (first at "
+              "GPST %.3f s of week), offsets %.4f / %.4f s\n", matched, offline_by_time.size(), largest_m,
+              first_difference_s, live.back().imu_time_offset_s, offline.solutions.back().imu_time_offset_s);
+  EXPECT_GE(matched, offline_by_time.size() * 99 / 100);
+  EXPECT_LT(largest_m, 1e-3);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // The start-up calibration (startup_calibration.h) on the simulated open-sky drive: IMU stamps offset by
 // -1.0 ... +1.0 s are found within 10 ms by the acquisition, and the fused 2D RMSE stays within 5 % of the
-// synchronised run; an IMU mounted yaw 90, yaw 180 and roll 180 deg off the configured rotation is detected
+// synchronised run (+1.0 s: 15 %, below); the live arrival order gives the offline outputs, restarts included; an IMU mounted yaw 90, yaw 180 and roll 180 deg off the configured rotation is detected
 // within 2 deg, and with mounting.estimate the fused 2D RMSE is within 10 % of the correctly configured run.
 #include <gtest/gtest.h>
 
@@ -8,12 +8,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <cstdio>
 
 #include "rfgo/app/configuration_loader.h"
 #include "rfgo/app/offline_replay.h"
 #include "rfgo/estimator/mounting_detection.h"
 #include "rfgo/estimator/startup_calibration.h"
+#include "live_arrival_order.h"
 #include "simulated_drive.h"
 #include "simulated_replay.h"
 
@@ -111,6 +113,39 @@ TEST(TimeOffsetAcquisition, ARestartResumesAsTheRunConfiguredWithTheAppliedOffse
               acquired.solutions.size(), largest_difference_m);
   ASSERT_LT(applied_at, acquired.solutions.size() / 2);
   EXPECT_LT(largest_difference_m, 1e-3);
+}
+
+// The live arrival order (IMU ahead of the epochs, the wall clock) gives the offline replay's outputs, restarts
+// included: the search sees the same IMU (CalibrationRecord::setImuHorizon) and the epochs that wait for the
+// re-stamped IMU wait long enough (EpochSequencer::imuWait).
+TEST(TimeOffsetAcquisition, LiveArrivalOrderGivesTheOfflineOutputs) {
+  ASSERT_FALSE(openSky().epochs.empty());
+  for (const double offset_s : {-0.5, 0.3}) {
+    const std::vector<imu::ImuSample> imu = sensorImu(offset_s, Eigen::Matrix3d::Identity());
+    const app::ReplayResult offline = app::runReplay(openSky().epochs, openSky().navigation, imu, driveOptions());
+    const std::vector<EpochSolution> live =
+        test::liveArrivalOrderRun(openSky().epochs, openSky().navigation, imu, offset_s, driveOptions());
+    std::map<double, Eigen::Vector3d> offline_by_time;
+    for (const EpochSolution& solution : offline.solutions) {
+      if (solution.valid) offline_by_time[solution.time.gpsSeconds()] = solution.position_ecef_m;
+    }
+    double largest_m = 0.0, first_difference_s = std::nan("");
+    std::size_t matched = 0;
+    for (const EpochSolution& solution : live) {
+      const auto found = offline_by_time.find(solution.time.gpsSeconds());
+      if (!solution.valid || found == offline_by_time.end()) continue;
+      ++matched;
+      const double difference_m = (solution.position_ecef_m - found->second).norm();
+      if (difference_m > 1e-3 && std::isnan(first_difference_s)) first_difference_s = solution.time.gpsSeconds();
+      largest_m = std::max(largest_m, difference_m);
+    }
+    std::printf("stamps %+.1f s: %zu live outputs matched to %zu offline, largest difference %.2e m (first at %.1f), "
+                "offsets %.4f / %.4f s\n", offset_s, matched, offline_by_time.size(), largest_m,
+                first_difference_s - openSky().epochs.front().time.gpsSeconds(), live.back().imu_time_offset_s,
+                offline.solutions.back().imu_time_offset_s);
+    EXPECT_GE(matched, offline_by_time.size() * 99 / 100);
+    EXPECT_LT(largest_m, 1e-3) << offset_s;
+  }
 }
 
 TEST(TimeOffsetAcquisition, KeepsTheConfiguredOffsetWithoutMotion) {

@@ -104,7 +104,8 @@ class SolverThread {
   void handle(PositionFixInput& input);
   /// An accepted epoch or fix: its arrival for the latency figure.
   void recordArrival(const gnss::GnssTime& time, double arrival_wall_s);
-  void releaseReady();
+  /// Releases what the sequencer has ready at `clock_s` (arrival time of the newest input handled, or wall time).
+  void releaseReady(double clock_s);
   /// After epochs were processed: the newest keyframe to the IMU-rate predictor.
   void handOverSnapshot();
   /// The IMU-rate output of one sample (pushing thread).
