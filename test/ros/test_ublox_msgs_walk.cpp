@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <cstdint>
 #include <mutex>
 
 #include "rfgo/GlonassEphemeris.h"
@@ -64,6 +65,18 @@ class RosoutWatch {
     std::lock_guard<std::mutex> lock(mutex_);
     return text_;
   }
+  /// Waits up to 10 s until `count` nodes (this one included) publish to /rosout here: a warning a node logs before this watch is
+  /// connected to it is not seen.
+  bool waitForPublishers(std::uint32_t count) {
+    for (const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(10.0); ros::WallTime::now() < end;) {
+      if (subscriber_.getNumPublishers() >= count) {
+        std::printf("/rosout publishers seen: %u\n", subscriber_.getNumPublishers());
+        return true;
+      }
+      ros::WallDuration(0.05).sleep();
+    }
+    return false;
+  }
 
  private:
   std::mutex mutex_;
@@ -97,6 +110,7 @@ TEST(UbloxMsgs, TypesHaveTheDriversNamesAndMd5Sums) {
 TEST(UbloxMsgs, RefusesWrongClassAndWrongLengthNamingTopicAndField) {
   ros::NodeHandle node;
   RosoutWatch rosout(node);
+  ASSERT_TRUE(rosout.waitForPublishers(3)) << "this test and the two rfgo_ublox_node instances do not all log to /rosout yet";
   {  // An SFRBX on the RAWX topic: the wrong class.
     ros::Publisher wrong = node.advertise<ublox_msgs::RxmSFRBX>("/bad/rxmraw", 1, true);
     ublox_msgs::RxmSFRBX message;
