@@ -176,6 +176,7 @@ imu:
     course_rate_std_floor_rad_per_s: 0.02   # floor on one interval's course-rate sigma [rad/s]; > 0
     acceleration_std_floor_m_per_s2: 0.05   # floor on one interval's acceleration sigma [m/s^2]; > 0
     side_slip_gradient_std_rad_per_m_per_s2: 0.01  # prior 1-sigma of the side-slip gradient estimated with the offset; 0: no slip term [rad per m/s^2]; >= 0
+    term_agreement_sigmas: 4                # the gyro's (course rate) and the accelerometer's (acceleration) corrections alone must agree within this many sigma, else the configured offset is kept; 0: not checked; >= 0
     evaluation_period_s: 5                  # the search runs every this much GNSS time [s]; > 0
     maximum_duration_s: 300                 # no decision after this: the configured offset is kept [s]; > 0
     acquisition_std_s: 0.05                 # a correction is applied once its 1-sigma is below this [s]; > 0

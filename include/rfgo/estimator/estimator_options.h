@@ -132,6 +132,10 @@ struct TimeOffsetAcquisitionOptions {
   /// acceleration), which would bias the course-rate term by k times the speed. k is estimated with the offset
   /// with this prior 1-sigma (cars: 0.1 ... 0.5 deg per m/s^2); 0: no slip term [rad per m/s^2].
   double side_slip_gradient_std_rad_per_m_per_s2 = 0.01;
+  /// The course-rate term alone (gyro) and the acceleration term alone (accelerometer) must agree within this
+  /// many sigma of their difference, else no single offset fits the IMU and the configured one is kept (an IMU
+  /// whose channels are stamped apart); 0: not checked.
+  double term_agreement_sigmas = 4.0;
   double evaluation_period_s = 5.0;  ///< the search runs every this much GNSS time while acquiring [s]
   /// Without a decision this long after the first GNSS velocity, the configured offset is kept [s].
   double maximum_duration_s = 300.0;

@@ -130,6 +130,9 @@ void visit(Visitor& v, TimeOffsetAcquisitionOptions& o) {
   v.number("side_slip_gradient_std_rad_per_m_per_s2", o.side_slip_gradient_std_rad_per_m_per_s2,
            "prior 1-sigma of the side-slip gradient estimated with the offset; 0: no slip term [rad per m/s^2]",
            Range::nonNegative());
+  v.number("term_agreement_sigmas", o.term_agreement_sigmas,
+           "the gyro's (course rate) and the accelerometer's (acceleration) corrections alone must agree within this "
+           "many sigma, else the configured offset is kept; 0: not checked", Range::nonNegative());
   v.number("evaluation_period_s", o.evaluation_period_s, "the search runs every this much GNSS time [s]", Range::positive());
   v.number("maximum_duration_s", o.maximum_duration_s, "no decision after this: the configured offset is kept [s]",
            Range::positive());

@@ -10,6 +10,7 @@
 /// curvature gives the sigma: sigma^2 = 2 / J'' times the reduced chi-square (at least 1) and the overlap
 /// of the intervals (interval_s over the spacing of their starts).
 
+#include <limits>
 #include <string>
 
 #include "rfgo/estimator/calibration_record.h"
@@ -25,6 +26,9 @@ enum class TimeOffsetSearchVerdict {
   kFlat,        ///< the best correction explains less than minimum_explained_fraction of the signal
   kAmbiguous,   ///< another local minimum costs nearly as little
   kOutOfRange,  ///< the minimum is beyond +-search_range_s (by more than a grid step)
+  /// The course-rate term alone (the gyro) and the acceleration term alone (the accelerometer) find
+  /// corrections further apart than term_agreement_sigmas: no one offset fits both (channels stamped apart).
+  kInconsistent,
 };
 const char* timeOffsetSearchVerdictName(TimeOffsetSearchVerdict verdict);
 
@@ -37,10 +41,16 @@ struct TimeOffsetSearchResult {
   double ambiguity_sigmas = 0.0;
   int moving_intervals = 0;
   int residuals = 0;                ///< terms of J
+  /// Each term alone, where it has a minimum of its own (a found or uncertain search), else NaN [s].
+  double acceleration_correction_s = std::numeric_limits<double>::quiet_NaN();
+  double acceleration_std_s = std::numeric_limits<double>::quiet_NaN();
+  double course_rate_correction_s = std::numeric_limits<double>::quiet_NaN();
+  double course_rate_std_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Searches the correction over +-options.search_range_s (the grid runs two steps further, so that a minimum
-/// at the end of the range is refined like any other).
+/// at the end of the range is refined like any other). A found or uncertain minimum is checked against each
+/// term searched alone (kInconsistent).
 TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const TimeOffsetAcquisitionOptions& options);
 
 }  // namespace rfgo::estimator

@@ -23,9 +23,9 @@ std::string timeOffsetAcquisitionStateName(TimeOffsetAcquisitionState state) {
 
 namespace {
 
-std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
+std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
   char text[256];
-  std::snprintf(text, sizeof(text), pattern, a, b, c);
+  std::snprintf(text, sizeof(text), pattern, a, b, c, d);
   return text;
 }
 
@@ -100,8 +100,22 @@ void StartupCalibration::decideOffset(const TimeOffsetSearchResult& search, bool
                                    search.std_s, 100.0 * search.explained_fraction);
   offset_searching_ = !final;
   if (search.verdict != TimeOffsetSearchVerdict::kFound) {
-    const std::string why = timeOffsetSearchVerdictName(search.verdict);
+    std::string why = timeOffsetSearchVerdictName(search.verdict);
+    if (search.verdict == TimeOffsetSearchVerdict::kInconsistent) {
+      why += format(" (gyro alone %+.3f s +- %.3f s, accelerometer alone %+.3f s +- %.3f s)", search.course_rate_correction_s,
+                    search.course_rate_std_s, search.acceleration_correction_s, search.acceleration_std_s);
+    }
     const std::string detail = why + (search.verdict == TimeOffsetSearchVerdict::kNoMotion ? "" : " (" + found + ")");
+    if (search.verdict == TimeOffsetSearchVerdict::kInconsistent && offset_state_ == TimeOffsetAcquisitionState::kApplied) {
+      // What was applied rested on evidence the two channels no longer share: back to the configured offset,
+      // for good (no one offset fits this IMU).
+      offset_text_ = format("kept the configured offset (%.3f s withdrawn): ", applied_.imu_time_offset_s) + detail;
+      applied_.imu_time_offset_s = options_.imu_time_offset_s;
+      offset_std_s_ = std::numeric_limits<double>::quiet_NaN();
+      offset_state_ = TimeOffsetAcquisitionState::kKeptConfigured;
+      offset_searching_ = false;
+      return;
+    }
     if (offset_state_ == TimeOffsetAcquisitionState::kSearching || offset_state_ == TimeOffsetAcquisitionState::kKeptConfigured) {
       offset_text_ = (final ? "kept the configured offset: " : "searching: ") + detail;
       if (final) offset_state_ = TimeOffsetAcquisitionState::kKeptConfigured;

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace rfgo::estimator {
@@ -17,6 +20,7 @@ const char* timeOffsetSearchVerdictName(TimeOffsetSearchVerdict verdict) {
     case TimeOffsetSearchVerdict::kFlat: return "flat correlation";
     case TimeOffsetSearchVerdict::kAmbiguous: return "ambiguous correlation";
     case TimeOffsetSearchVerdict::kOutOfRange: return "minimum beyond the search range";
+    case TimeOffsetSearchVerdict::kInconsistent: return "the gyro and the accelerometer disagree";
   }
   return "?";
 }
@@ -85,11 +89,14 @@ std::vector<IntervalTerm> intervalTerms(const CalibrationRecord& record, const T
   return terms;
 }
 
+/// Which residuals a search uses.
+enum class Terms { kBoth, kAcceleration, kCourseRate };
+
 /// J(correction) and the number of its terms; `signal_only`: the cost of a zero IMU signal (no slip either).
 /// The slip gradient k (addLateralJerk) is profiled out of the course-rate residuals c - w - k j with its prior
 /// N(0, slip_std^2): their sum of squares less S_jc^2 / (S_jj + 1 / slip_std^2).
 double cost(const CalibrationRecord& record, const std::vector<IntervalTerm>& terms, double correction_s,
-            bool signal_only, double slip_std, int* count) {
+            bool signal_only, double slip_std, Terms which, int* count) {
   double total = 0.0, s_jc = 0.0, s_jj = 0.0;
   *count = 0;
   for (const IntervalTerm& term : terms) {
@@ -98,13 +105,13 @@ double cost(const CalibrationRecord& record, const std::vector<IntervalTerm>& te
         !record.imuMeans(term.interval.start_s - correction_s, term.interval.end_s - correction_s, &rate, &force)) {
       continue;
     }
-    if (term.steady_vertical) {
+    if (term.steady_vertical && which != Terms::kCourseRate) {
       const double horizontal_force = signal_only ? 0.0 : (force - force.dot(term.sensor_up) * term.sensor_up).norm();
       const double acceleration_residual = (term.acceleration_m_per_s2 - horizontal_force) / term.acceleration_std;
       total += acceleration_residual * acceleration_residual;
       ++*count;
     }
-    if (!term.moving) continue;
+    if (!term.moving || which == Terms::kAcceleration) continue;
     const double yaw_rate = signal_only ? 0.0 : rate.dot(term.sensor_up);
     const double course_residual = (term.course_rate_rad_per_s - yaw_rate) / term.course_rate_std;
     const double regressor = term.lateral_jerk_m_per_s3 / term.course_rate_std;
@@ -128,11 +135,10 @@ double bestOtherMinimum(const std::vector<double>& costs, std::size_t best, std:
   return other;
 }
 
-}  // namespace
-
-TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const TimeOffsetAcquisitionOptions& options) {
+/// The search with the residuals of `which` (searchTimeOffset() without the agreement of the two terms).
+TimeOffsetSearchResult searchTerms(const CalibrationRecord& record, const std::vector<IntervalTerm>& terms,
+                                   const TimeOffsetAcquisitionOptions& options, Terms which) {
   TimeOffsetSearchResult result;
-  const std::vector<IntervalTerm> terms = intervalTerms(record, options);
   result.moving_intervals = static_cast<int>(std::count_if(terms.begin(), terms.end(), [](const IntervalTerm& t) { return t.moving; }));
   if (result.moving_intervals < options.minimum_moving_intervals) return result;
   // Two grid points beyond the range, so that a minimum at its end is refined by a parabola like any other.
@@ -141,7 +147,7 @@ TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const T
   std::vector<int> counts;
   for (int k = -steps; k <= steps; ++k) {
     int count = 0;
-    costs.push_back(cost(record, terms, k * options.search_step_s, false, options.side_slip_gradient_std_rad_per_m_per_s2, &count));
+    costs.push_back(cost(record, terms, k * options.search_step_s, false, options.side_slip_gradient_std_rad_per_m_per_s2, which, &count));
     counts.push_back(count);
   }
   // Candidates with fewer terms (the IMU does not cover every interval) are compared on their mean cost.
@@ -157,7 +163,7 @@ TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const T
   const double minimum_cost = second_difference > 0.0 ? centre - (left - right) * (left - right) / (8.0 * second_difference) : centre;
   result.residuals = full;
   int signal_count = 0;
-  const double signal_cost = cost(record, terms, 0.0, true, 0.0, &signal_count);
+  const double signal_cost = cost(record, terms, 0.0, true, 0.0, which, &signal_count);
   result.explained_fraction = signal_cost > 0.0 ? 1.0 - std::max(minimum_cost, 0.0) / signal_cost : 0.0;
   const auto separation = static_cast<std::size_t>(std::ceil(options.ambiguity_separation_s / options.search_step_s));
   const double reduced_chi_square = std::max(1.0, minimum_cost / std::max(1, full - 1));
@@ -178,6 +184,35 @@ TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const T
     result.verdict = TimeOffsetSearchVerdict::kUncertain;
   } else {
     result.verdict = TimeOffsetSearchVerdict::kFound;
+  }
+  return result;
+}
+
+/// A term alone: its correction and sigma when it has a sharp enough minimum of its own, else nullopt.
+std::optional<std::pair<double, double>> termAlone(const CalibrationRecord& record, const std::vector<IntervalTerm>& terms,
+                                                   const TimeOffsetAcquisitionOptions& options, Terms which) {
+  const TimeOffsetSearchResult alone = searchTerms(record, terms, options, which);
+  if (alone.verdict != TimeOffsetSearchVerdict::kFound && alone.verdict != TimeOffsetSearchVerdict::kUncertain) return std::nullopt;
+  return std::make_pair(alone.correction_s, alone.std_s);
+}
+
+}  // namespace
+
+TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const TimeOffsetAcquisitionOptions& options) {
+  const std::vector<IntervalTerm> terms = intervalTerms(record, options);
+  TimeOffsetSearchResult result = searchTerms(record, terms, options, Terms::kBoth);
+  if (result.verdict != TimeOffsetSearchVerdict::kFound && result.verdict != TimeOffsetSearchVerdict::kUncertain) return result;
+  // The course rate checks the gyro, the acceleration the accelerometer: one offset must fit both.
+  const auto acceleration = termAlone(record, terms, options, Terms::kAcceleration);
+  const auto course_rate = termAlone(record, terms, options, Terms::kCourseRate);
+  if (acceleration) std::tie(result.acceleration_correction_s, result.acceleration_std_s) = *acceleration;
+  if (course_rate) std::tie(result.course_rate_correction_s, result.course_rate_std_s) = *course_rate;
+  // Where a term has no minimum of its own yet, the other one decides alone (the startup calibration
+  // withdraws an applied offset when a later search finds the two inconsistent).
+  if (acceleration && course_rate && options.term_agreement_sigmas > 0.0 &&
+      std::abs(acceleration->first - course_rate->first) >
+          options.term_agreement_sigmas * std::hypot(acceleration->second, course_rate->second)) {
+    result.verdict = TimeOffsetSearchVerdict::kInconsistent;
   }
   return result;
 }

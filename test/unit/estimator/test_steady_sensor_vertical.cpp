@@ -26,13 +26,17 @@ namespace {
 EstimatorOptions driveOptions() { return test::simulatedDriveOptions(); }
 const test::SimulatedDrive& openSky() { return test::openSkyDrive(); }
 
-/// The drive's IMU and, at each epoch, its true velocity (`true_velocities`) or its single-point velocity.
-CalibrationRecord record(bool true_velocities) {
+/// The drive's IMU and, at each epoch, its true velocity (`true_velocities`) or its single-point velocity;
+/// with `gyro_lead_samples`, each sample carries the angular rate of that many samples later.
+CalibrationRecord record(bool true_velocities, std::size_t gyro_lead_samples = 0) {
   const EstimatorOptions options = driveOptions();
   gnss::EphemerisStore ephemerides(options.ephemeris);
   ephemerides.add(openSky().navigation);
   CalibrationRecord result;
-  for (const imu::ImuSample& s : openSky().imu) result.addImu(s.time_s, s.angular_rate_rad_per_s, s.specific_force_m_per_s2);
+  const std::vector<imu::ImuSample>& imu = openSky().imu;
+  for (std::size_t i = 0; i + gyro_lead_samples < imu.size(); ++i) {
+    result.addImu(imu[i].time_s, imu[i + gyro_lead_samples].angular_rate_rad_per_s, imu[i].specific_force_m_per_s2);
+  }
   for (const gnss::ObservationEpoch& epoch : openSky().epochs) {
     const eval::TrajectoryPoint* truth = openSky().truthAt(epoch.time);
     if (true_velocities) {
@@ -138,6 +142,22 @@ TEST(TimeOffsetSearchTerms, TheSlipTermTakesTheSlipOutOfTheCombinedSearch) {
     EXPECT_LT(std::abs(with_slip.correction_s), 0.005);
     EXPECT_LT(std::abs(with_slip.correction_s), 0.6 * std::abs(without_slip.correction_s));
   }
+}
+
+
+// An IMU whose gyro channel is stamped 0.5 s before its accelerometer (each sample's rate from 50 samples
+// later, 100 Hz): the course rate alone finds the gyro's offset, the acceleration alone the accelerometer's,
+// and no single offset fits both.
+TEST(TimeOffsetSearchTerms, AGyroStampedApartFromTheAccelerometerIsInconsistent) {
+  ASSERT_FALSE(openSky().epochs.empty());
+  const CalibrationRecord split = record(true, 50);
+  const TimeOffsetSearchResult result = searchTimeOffset(split, driveOptions().time_offset_acquisition);
+  std::printf("gyro 0.5 s before the accelerometer: %s; gyro alone %+.3f s +- %.3f s, accelerometer alone %+.3f s +- %.3f s\n",
+              timeOffsetSearchVerdictName(result.verdict), result.course_rate_correction_s, result.course_rate_std_s,
+              result.acceleration_correction_s, result.acceleration_std_s);
+  EXPECT_EQ(result.verdict, TimeOffsetSearchVerdict::kInconsistent);
+  EXPECT_NEAR(result.course_rate_correction_s, 0.5 + 0.033, 0.03);  // with the slip's lead (above)
+  EXPECT_NEAR(result.acceleration_correction_s, 0.0, 0.02);
 }
 
 }  // namespace
