@@ -136,8 +136,11 @@ double bestOtherMinimum(const std::vector<double>& costs, std::size_t best, std:
 }
 
 /// The search with the residuals of `which` (searchTimeOffset() without the agreement of the two terms).
+/// `rise_sigmas`, if given: on the grid (from -range - 2 steps), how many sigma each correction's cost lies
+/// above the minimum, sqrt((J - J_min) / chi-square scale).
 TimeOffsetSearchResult searchTerms(const CalibrationRecord& record, const std::vector<IntervalTerm>& terms,
-                                   const TimeOffsetAcquisitionOptions& options, Terms which) {
+                                   const TimeOffsetAcquisitionOptions& options, Terms which,
+                                   std::vector<double>* rise_sigmas = nullptr) {
   TimeOffsetSearchResult result;
   result.moving_intervals = static_cast<int>(std::count_if(terms.begin(), terms.end(), [](const IntervalTerm& t) { return t.moving; }));
   if (result.moving_intervals < options.minimum_moving_intervals) return result;
@@ -173,6 +176,10 @@ TimeOffsetSearchResult searchTerms(const CalibrationRecord& record, const std::v
   result.ambiguity_sigmas = std::isfinite(other) ? std::sqrt(std::max(0.0, other - minimum_cost) / (reduced_chi_square * overlap))
                                                  : std::numeric_limits<double>::infinity();
   result.std_s = curvature > 0.0 ? std::sqrt(2.0 / curvature * reduced_chi_square * overlap) : 1e300;
+  if (rise_sigmas) {
+    rise_sigmas->clear();
+    for (const double c : costs) rise_sigmas->push_back(std::sqrt(std::max(0.0, c - minimum_cost) / (reduced_chi_square * overlap)));
+  }
   if (result.explained_fraction < options.minimum_explained_fraction) {
     result.verdict = TimeOffsetSearchVerdict::kFlat;
   } else if (result.ambiguity_sigmas < options.ambiguity_sigmas) {
@@ -188,12 +195,28 @@ TimeOffsetSearchResult searchTerms(const CalibrationRecord& record, const std::v
   return result;
 }
 
-/// A term alone: its correction and sigma when it has a sharp enough minimum of its own, else nullopt.
-std::optional<std::pair<double, double>> termAlone(const CalibrationRecord& record, const std::vector<IntervalTerm>& terms,
-                                                   const TimeOffsetAcquisitionOptions& options, Terms which) {
-  const TimeOffsetSearchResult alone = searchTerms(record, terms, options, which);
-  if (alone.verdict != TimeOffsetSearchVerdict::kFound && alone.verdict != TimeOffsetSearchVerdict::kUncertain) return std::nullopt;
-  return std::make_pair(alone.correction_s, alone.std_s);
+/// A term alone: its correction and sigma when it has a minimum of its own (else NaN), and how many sigma its
+/// cost at `correction_s` lies above its minimum (0 when the term has no data to say).
+struct TermCheck {
+  double correction_s = std::numeric_limits<double>::quiet_NaN(), std_s = std::numeric_limits<double>::quiet_NaN();
+  double rejection_sigmas = 0.0;
+};
+TermCheck checkTerm(const CalibrationRecord& record, const std::vector<IntervalTerm>& terms,
+                    const TimeOffsetAcquisitionOptions& options, Terms which, double correction_s) {
+  std::vector<double> rise;
+  const TimeOffsetSearchResult alone = searchTerms(record, terms, options, which, &rise);
+  TermCheck check;
+  if (alone.verdict == TimeOffsetSearchVerdict::kFound || alone.verdict == TimeOffsetSearchVerdict::kUncertain) {
+    check.correction_s = alone.correction_s;
+    check.std_s = alone.std_s;
+  }
+  if (rise.size() < 2) return check;
+  const int steps = static_cast<int>(rise.size() / 2);
+  const double position = std::clamp(correction_s / options.search_step_s + steps, 0.0, static_cast<double>(rise.size() - 1));
+  const std::size_t below = std::min(static_cast<std::size_t>(position), rise.size() - 2);
+  const double fraction = position - static_cast<double>(below);
+  check.rejection_sigmas = (1.0 - fraction) * rise[below] + fraction * rise[below + 1];
+  return check;
 }
 
 }  // namespace
@@ -202,16 +225,17 @@ TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const T
   const std::vector<IntervalTerm> terms = intervalTerms(record, options);
   TimeOffsetSearchResult result = searchTerms(record, terms, options, Terms::kBoth);
   if (result.verdict != TimeOffsetSearchVerdict::kFound && result.verdict != TimeOffsetSearchVerdict::kUncertain) return result;
-  // The course rate checks the gyro, the acceleration the accelerometer: one offset must fit both.
-  const auto acceleration = termAlone(record, terms, options, Terms::kAcceleration);
-  const auto course_rate = termAlone(record, terms, options, Terms::kCourseRate);
-  if (acceleration) std::tie(result.acceleration_correction_s, result.acceleration_std_s) = *acceleration;
-  if (course_rate) std::tie(result.course_rate_correction_s, result.course_rate_std_s) = *course_rate;
-  // Where a term has no minimum of its own yet, the other one decides alone (the startup calibration
-  // withdraws an applied offset when a later search finds the two inconsistent).
-  if (acceleration && course_rate && options.term_agreement_sigmas > 0.0 &&
-      std::abs(acceleration->first - course_rate->first) >
-          options.term_agreement_sigmas * std::hypot(acceleration->second, course_rate->second)) {
+  // The course rate checks the gyro, the acceleration the accelerometer: one offset must fit both. A term
+  // rejects the combined correction when its own cost there lies more than term_agreement_sigmas above its
+  // minimum (it need not have a sharp minimum of its own to say so).
+  const TermCheck acceleration = checkTerm(record, terms, options, Terms::kAcceleration, result.correction_s);
+  const TermCheck course_rate = checkTerm(record, terms, options, Terms::kCourseRate, result.correction_s);
+  result.acceleration_correction_s = acceleration.correction_s;
+  result.acceleration_std_s = acceleration.std_s;
+  result.course_rate_correction_s = course_rate.correction_s;
+  result.course_rate_std_s = course_rate.std_s;
+  if (options.term_agreement_sigmas > 0.0 &&
+      std::max(acceleration.rejection_sigmas, course_rate.rejection_sigmas) > options.term_agreement_sigmas) {
     result.verdict = TimeOffsetSearchVerdict::kInconsistent;
   }
   return result;
