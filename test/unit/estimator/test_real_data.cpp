@@ -152,7 +152,8 @@ TEST(RealData, BoulderWalkTimeOffsetEstimate) {
 
 
 // rfgo_node's arrival order (the IMU at its stamp, each epoch 20 ms after its time, the wall clock) gives the
-// offline replay's outputs on the walk, whose start-up acquisition restarts the estimator twice.
+// offline replay's outputs on the walk, whose start-up calibration restarts the estimator three times (two offsets
+// applied, then withdrawn).
 TEST(RealData, BoulderWalkLiveArrivalOrderGivesTheOfflineOutputs) {
   RFGO_REQUIRE_SHARED_DATA(ubx_log, "walk_20250828_boulder/rover.ubx");
   const app::RfgoConfiguration configuration =
@@ -171,25 +172,13 @@ TEST(RealData, BoulderWalkLiveArrivalOrderGivesTheOfflineOutputs) {
   inputs.imu_path = test::sharedDataFile("walk_20250828_boulder/imu.csv").string();
   const ReplayResult offline = runReplay(inputs, options);
   const std::vector<EpochSolution> live = test::liveArrivalOrderRun(log.epochs, log.navigation, imu, 0.0, options);
-  std::map<double, Eigen::Vector3d> offline_by_time;
-  for (const EpochSolution& solution : offline.solutions) {
-    if (solution.valid) offline_by_time[solution.time.gpsSeconds()] = solution.position_ecef_m;
-  }
-  double largest_m = 0.0, first_difference_s = std::nan("");
-  std::size_t matched = 0;
-  for (const EpochSolution& solution : live) {
-    const auto found = offline_by_time.find(solution.time.gpsSeconds());
-    if (!solution.valid || found == offline_by_time.end()) continue;
-    ++matched;
-    const double difference_m = (solution.position_ecef_m - found->second).norm();
-    if (difference_m > 1e-3 && std::isnan(first_difference_s)) first_difference_s = solution.time.gpsTimeOfWeek();
-    largest_m = std::max(largest_m, difference_m);
-  }
+  const test::LiveAgainstOffline compared = test::compareLiveToOffline(live, offline.solutions);
   std::printf("walk, live arrival order: %zu outputs matched to %zu offline, largest difference %.2e m (first at "
-              "GPST %.3f s of week), offsets %.4f / %.4f s\n", matched, offline_by_time.size(), largest_m,
-              first_difference_s, live.back().imu_time_offset_s, offline.solutions.back().imu_time_offset_s);
-  EXPECT_GE(matched, offline_by_time.size() * 99 / 100);
-  EXPECT_LT(largest_m, 1e-3);
+              "GPST %.3f s), offsets %.4f / %.4f s\n", compared.matched, compared.offline_valid,
+              compared.largest_difference_m, compared.first_difference_time_s, live.back().imu_time_offset_s,
+              offline.solutions.back().imu_time_offset_s);
+  EXPECT_GE(compared.matched, compared.offline_valid * 99 / 100);
+  EXPECT_LT(compared.largest_difference_m, 1e-3);
 }
 
 }  // namespace

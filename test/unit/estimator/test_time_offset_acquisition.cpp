@@ -125,26 +125,12 @@ TEST(TimeOffsetAcquisition, LiveArrivalOrderGivesTheOfflineOutputs) {
     const app::ReplayResult offline = app::runReplay(openSky().epochs, openSky().navigation, imu, driveOptions());
     const std::vector<EpochSolution> live =
         test::liveArrivalOrderRun(openSky().epochs, openSky().navigation, imu, offset_s, driveOptions());
-    std::map<double, Eigen::Vector3d> offline_by_time;
-    for (const EpochSolution& solution : offline.solutions) {
-      if (solution.valid) offline_by_time[solution.time.gpsSeconds()] = solution.position_ecef_m;
-    }
-    double largest_m = 0.0, first_difference_s = std::nan("");
-    std::size_t matched = 0;
-    for (const EpochSolution& solution : live) {
-      const auto found = offline_by_time.find(solution.time.gpsSeconds());
-      if (!solution.valid || found == offline_by_time.end()) continue;
-      ++matched;
-      const double difference_m = (solution.position_ecef_m - found->second).norm();
-      if (difference_m > 1e-3 && std::isnan(first_difference_s)) first_difference_s = solution.time.gpsSeconds();
-      largest_m = std::max(largest_m, difference_m);
-    }
-    std::printf("stamps %+.1f s: %zu live outputs matched to %zu offline, largest difference %.2e m (first at %.1f), "
-                "offsets %.4f / %.4f s\n", offset_s, matched, offline_by_time.size(), largest_m,
-                first_difference_s - openSky().epochs.front().time.gpsSeconds(), live.back().imu_time_offset_s,
-                offline.solutions.back().imu_time_offset_s);
-    EXPECT_GE(matched, offline_by_time.size() * 99 / 100);
-    EXPECT_LT(largest_m, 1e-3) << offset_s;
+    const test::LiveAgainstOffline compared = test::compareLiveToOffline(live, offline.solutions);
+    std::printf("stamps %+.1f s: %zu live outputs matched to %zu offline, largest difference %.2e m, offsets "
+                "%.4f / %.4f s\n", offset_s, compared.matched, compared.offline_valid, compared.largest_difference_m,
+                live.back().imu_time_offset_s, offline.solutions.back().imu_time_offset_s);
+    EXPECT_GE(compared.matched, compared.offline_valid * 99 / 100);
+    EXPECT_LT(compared.largest_difference_m, 1e-3) << offset_s;
   }
 }
 
