@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,11 @@ struct ReplaySummary {
   std::size_t outputs = 0, valid = 0;
   double solve_time_median_s = 0.0, solve_time_p99_s = 0.0;  ///< fused (RUNNING/DEGRADED) solves; NaN if none
   std::size_t carrier_phases_used = 0, cycle_slips_detected = 0;  ///< sums over the outputs (TDCP)
+  /// The last output's IMU-GNSS offset [s], the acquisition's sigma [s] (NaN: none), what the start-up
+  /// acquisition and the mounting check found (EpochSolution::time_offset_acquisition, imu_mounting).
+  double imu_time_offset_s = 0.0;
+  double imu_time_offset_std_s = std::numeric_limits<double>::quiet_NaN();
+  std::string time_offset_acquisition, imu_mounting;
   /// Vehicle constraints: outputs with a wheel-speed / non-holonomic factor, keyframes placed in GNSS outages by
   /// them, and the last odometer scale reported (NaN without the wheel speed).
   std::size_t wheel_speed_used = 0, non_holonomic_used = 0, vehicle_constrained_outage_keyframes = 0;
@@ -72,7 +78,7 @@ class ReplayOutputWriter {
  private:
   std::string prefix_;
   std::size_t carrier_phases_used_ = 0, cycle_slips_detected_ = 0;
-  ReplaySummary vehicle_counts_;  ///< the vehicle-constraint fields only
+  ReplaySummary calibration_and_vehicle_;  ///< the calibration fields of the last output, the vehicle counts
   std::ofstream pos_, status_, csv_, residuals_, tum_;
   bool with_residuals_;
   std::unique_ptr<eval::RfgoCsvStreamWriter> csv_writer_;

@@ -40,7 +40,16 @@
 ///   (SlidingWindowEstimator::processMissingEpoch()), so the constraints bridge the outage; an epoch that
 ///   arrives later for a time at or before that keyframe is dropped as late.
 /// - End of input (flush()): everything pending is released in order, without waiting.
-/// - reset(): back to the state after construction, keeping the navigation data.
+/// - Start-up calibration (startup_calibration.h): the IMU and the epochs are recorded from the start; when the
+///   time-offset acquisition or the mounting check asks for a change, the estimator is rebuilt with it (offset,
+///   rotation), the IMU samples not yet forwarded are re-stamped, and the inputs of the last
+///   time_offset_acquisition.restart_replay_s (IMU re-stamped, epochs and fixes) are processed again by the
+///   new estimator, in order and without outputs, except that the epoch which asked for the change gets the new
+///   estimator's output. An input the re-stamped IMU does not reach yet (an offset made smaller) waits in the
+///   queue and is processed, again without an output, when it does. Every output carries the calibration's
+///   state (EpochSolution::time_offset_acquisition, imu_mounting).
+/// - reset(): back to the state after construction, keeping the navigation data (and the calibration, but not
+///   the inputs kept for a restart).
 
 #include <cstddef>
 #include <deque>
@@ -54,6 +63,7 @@
 #include "rfgo/estimator/estimator_options.h"
 #include "rfgo/estimator/position_fix.h"
 #include "rfgo/estimator/sliding_window_estimator.h"
+#include "rfgo/estimator/startup_calibration.h"
 #include "rfgo/gnss/ephemeris.h"
 #include "rfgo/gnss/observation.h"
 #include "rfgo/imu/imu_sample.h"
@@ -134,6 +144,9 @@ class EpochSequencer {
   double newestForwardedImuTime() const { return newest_forwarded_imu_s_; }
   /// The newest IMU time received (GNSS time, after the offset) [s]; -1e300 before any.
   double newestImuTime() const { return held_imu_.empty() ? newest_forwarded_imu_s_ : held_imu_.back().time_s; }
+  /// The IMU-GNSS offset applied to the stamps now (the configured one, or the start-up acquisition's) [s].
+  double imuTimeOffset() const { return imu_time_offset_s_; }
+  const StartupCalibration& calibration() const { return calibration_; }
   /// The nominal epoch interval in use [s]; <= 0 while not yet known.
   double nominalInterval() const;
 
@@ -142,6 +155,10 @@ class EpochSequencer {
     gnss::ObservationEpoch epoch;  ///< for a position fix: only its time
     double arrived_s = 0.0;  ///< caller's clock at arrival
     std::optional<PositionFix> position_fix;  ///< set: a position fix, not an epoch
+    bool replayed = false;  ///< processed again by a restarted estimator: its output was given before
+    /// Queued again by a restart that left the re-stamped IMU short of it: its imu_wait_s starts at the next
+    /// release() (the restart itself takes time on the caller's clock), plus this much for the IMU to make up.
+    std::optional<double> wait_from_next_release_s;
   };
   /// The checks and the queue insertion shared by epochs and fixes (time already shifted).
   bool enqueue(PendingEpoch pending);
@@ -149,16 +166,29 @@ class EpochSequencer {
   bool rawEpochNear(const gnss::GnssTime& time) const;
   void forwardImu(double up_to_s);
   void run(double now_s, bool flushing, std::vector<EpochSolution>* outputs);
+  /// imu_wait_s, longer by what the start-up calibration moved the IMU later than configured [s].
+  double imuWait() const;
   void process(std::vector<EpochSolution>* outputs);
+  /// The estimator's step for one epoch or position fix.
+  EpochSolution processInput(const PendingEpoch& input);
   void predictAt(const gnss::GnssTime& time, std::vector<EpochSolution>* outputs);
   bool imuReached(double time_s) const { return newest_forwarded_imu_s_ >= time_s; }
 
   ImuVerdict addInOrder(const imu::ImuSample& shifted);
   void rebuildEstimator();
+  /// Restarts the estimator with the calibration's change and processes the kept inputs again
+  /// (epoch_sequencer_calibration.cpp); `latest`, the output of the newest kept input, is replaced by the new
+  /// estimator's when that input could be processed again at once.
+  void applyCalibration(const CalibrationChange& change, EpochSolution* latest);
+  /// Keeps a forwarded sample, and a processed input, for applyCalibration() while the calibration records.
+  void keepForwarded(const imu::ImuSample& shifted);
+  void keepProcessed(const PendingEpoch& input);
+  void keepWheelSpeed(const vehicle::WheelSpeedSample& shifted);
 
   EstimatorOptions estimator_options_;
   EpochSequencerOptions options_;
   double imu_time_offset_s_ = 0.0;
+  double configured_imu_time_offset_s_ = 0.0;  ///< the configured imu.time_offset_s
   double gnss_time_offset_s_ = 0.0;  ///< GPST of an epoch = its stamp + this
   double wheel_speed_time_offset_s_ = 0.0;  ///< GNSS time of a wheel-speed sample = its stamp + this
   std::size_t dropped_wheel_speed_samples_ = 0;
@@ -185,6 +215,11 @@ class EpochSequencer {
   bool have_raw_epoch_ = false;
   gnss::GnssTime newest_raw_epoch_time_;  ///< the newest raw epoch that arrived (GNSS time)
   std::size_t ignored_position_fixes_ = 0, processed_position_fixes_ = 0;
+  StartupCalibration calibration_;
+  std::deque<imu::ImuSample> forwarded_history_;  ///< the last forwarded samples while the calibration records
+  std::deque<PendingEpoch> processed_history_;    ///< the last processed epochs and fixes, likewise
+  std::deque<vehicle::WheelSpeedSample> wheel_speed_history_;
+  bool restarted_ = false;  ///< process() restarted the estimator: run() returns for a fresh clock reading  ///< the last accepted wheel speeds, likewise
   std::size_t misstamped_epochs_ = 0, rejected_imu_jump_samples_ = 0, imu_jumps_forward_ = 0, imu_jumps_backward_ = 0;
 };
 

@@ -34,9 +34,11 @@ EpochSequencer::EpochSequencer(const EstimatorOptions& estimator_options)
     : estimator_options_(estimator_options),
       options_(estimator_options.sequencer),
       imu_time_offset_s_(estimator_options.imu_time_offset_s),
+      configured_imu_time_offset_s_(estimator_options.imu_time_offset_s),
       gnss_time_offset_s_(estimator_options.gnss_time_offset_s),
       wheel_speed_time_offset_s_(estimator_options.vehicle.wheel_speed.time_offset_s),
-      estimator_(std::make_unique<SlidingWindowEstimator>(estimator_options)) {}
+      estimator_(std::make_unique<SlidingWindowEstimator>(estimator_options)),
+      calibration_(estimator_options) {}
 
 double EpochSequencer::nominalInterval() const {
   if (options_.nominal_epoch_interval_s > 0.0) return options_.nominal_epoch_interval_s;
@@ -85,9 +87,13 @@ void EpochSequencer::reset() {
   recent_spacings_s_.clear();
   gap_wait_running_ = false;
   have_raw_epoch_ = false;
+  forwarded_history_.clear();
+  processed_history_.clear();
+  wheel_speed_history_.clear();
 }
 
 ImuVerdict EpochSequencer::addImu(const imu::ImuSample& sample) {
+  calibration_.addImu(sample);
   imu::ImuSample shifted = sample;
   shifted.time_s += imu_time_offset_s_;
   ++imu_samples_since_epoch_;
@@ -145,12 +151,13 @@ void EpochSequencer::forwardImu(double up_to_s) {
   while (!held_imu_.empty() && held_imu_.front().time_s <= up_to_s) {
     newest_forwarded_imu_s_ = held_imu_.front().time_s;
     estimator_->addImuSample(held_imu_.front());
+    keepForwarded(held_imu_.front());
     held_imu_.pop_front();
   }
 }
 
 bool EpochSequencer::addEpoch(const gnss::ObservationEpoch& stamped_epoch, double now_s) {
-  PendingEpoch pending{stamped_epoch, now_s, std::nullopt};
+  PendingEpoch pending{stamped_epoch, now_s, std::nullopt, false, std::nullopt};
   pending.epoch.time += gnss_time_offset_s_;
   // Raw epochs win: fixes near this epoch leave the queue.
   if (!have_raw_epoch_ || pending.epoch.time > newest_raw_epoch_time_) newest_raw_epoch_time_ = pending.epoch.time;
@@ -164,7 +171,7 @@ bool EpochSequencer::addEpoch(const gnss::ObservationEpoch& stamped_epoch, doubl
 }
 
 bool EpochSequencer::addPositionFix(const PositionFix& stamped_fix, double now_s) {
-  PendingEpoch pending{gnss::ObservationEpoch(), now_s, stamped_fix};
+  PendingEpoch pending{gnss::ObservationEpoch(), now_s, stamped_fix, false, std::nullopt};
   pending.position_fix->time += gnss_time_offset_s_;
   pending.epoch.time = pending.position_fix->time;
   if (!estimator_options_.position_fix.enabled || rawEpochNear(pending.epoch.time)) {
@@ -221,7 +228,18 @@ std::vector<EpochSolution> EpochSequencer::flush() {
   return outputs;
 }
 
+double EpochSequencer::imuWait() const {
+  // An acquired offset below the configured one puts the IMU that covers an epoch that much later on the
+  // caller's clock than imu_wait_s was set for.
+  return options_.imu_wait_s + std::max(0.0, configured_imu_time_offset_s_ - imu_time_offset_s_);
+}
+
 void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>* outputs) {
+  for (PendingEpoch& pending : pending_) {
+    if (!pending.wait_from_next_release_s) continue;
+    pending.arrived_s = now_s + *pending.wait_from_next_release_s;
+    pending.wait_from_next_release_s.reset();
+  }
   for (;;) {
     const double interval_s = options_.fill_gnss_gaps && have_output_ ? nominalInterval() : 0.0;
     const gnss::GnssTime grid_time = last_output_time_ + interval_s;
@@ -231,7 +249,7 @@ void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>
     if (!pending_.empty()) {
       const PendingEpoch& next = pending_.front();
       const bool releasable = flushing || imuReached(next.epoch.time.gpsSeconds() + options_.imu_lead_s) ||
-                              now_s - next.arrived_s > options_.imu_wait_s;
+                              now_s - next.arrived_s > imuWait();
       if (on_grid && next.epoch.time - grid_time > 0.5 * interval_s) {
         // No epoch near the grid point: an IMU-only output there, as soon as the IMU reaches it.
         if (!releasable && !imuReached(grid_time.gpsSeconds() + options_.imu_lead_s)) return;
@@ -239,7 +257,10 @@ void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>
         continue;
       }
       if (!releasable) return;
+      restarted_ = false;
       process(outputs);
+      // A restart took time this call's clock reading does not know: the next call goes on with a fresh one.
+      if (restarted_ && !flushing) return;
       continue;
     }
     // Nothing pending: a grid point is a gap once the IMU is half an interval past it and no epoch has come
@@ -254,30 +275,42 @@ void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>
       gap_wait_grid_ = grid_time;
       gap_wait_start_s_ = now_s;
     }
-    if (!(now_s - gap_wait_start_s_ > options_.imu_wait_s)) return;
+    if (!(now_s - gap_wait_start_s_ > imuWait())) return;
     predictAt(grid_time, outputs);
   }
 }
 
 void EpochSequencer::process(std::vector<EpochSolution>* outputs) {
-  const gnss::ObservationEpoch epoch = std::move(pending_.front().epoch);
-  const std::optional<PositionFix> position_fix = std::move(pending_.front().position_fix);
+  PendingEpoch input = std::move(pending_.front());
   pending_.pop_front();
+  if (input.replayed) {  // for a restarted estimator, after its IMU came: the output was given before
+    processInput(input);
+    keepProcessed(input);
+    return;
+  }
+  const gnss::GnssTime time = input.epoch.time;
   if (have_processed_) {
-    recent_spacings_s_.push_back(epoch.time - last_processed_time_);
+    recent_spacings_s_.push_back(time - last_processed_time_);
     if (recent_spacings_s_.size() > kSpacingHistory) recent_spacings_s_.pop_front();
   }
-  if (position_fix) {
-    outputs->push_back(estimator_->processPositionFix(*position_fix));
+  if (!input.position_fix) calibration_.addEpoch(input.epoch, estimator_->ephemerides());
+  outputs->push_back(processInput(input));
+  keepProcessed(input);
+  if (input.position_fix) {
     ++processed_position_fixes_;
-  } else {
-    outputs->push_back(estimator_->processEpoch(epoch));
+  } else if (const std::optional<CalibrationChange> change = calibration_.evaluate()) {
+    applyCalibration(*change, &outputs->back());
   }
+  calibration_.annotate(&outputs->back());
   ++processed_epochs_;
   have_processed_ = true;
-  last_processed_time_ = epoch.time;
-  if (!have_output_ || epoch.time > last_output_time_) last_output_time_ = epoch.time;
+  last_processed_time_ = time;
+  if (!have_output_ || time > last_output_time_) last_output_time_ = time;
   have_output_ = true;
+}
+
+EpochSolution EpochSequencer::processInput(const PendingEpoch& input) {
+  return input.position_fix ? estimator_->processPositionFix(*input.position_fix) : estimator_->processEpoch(input.epoch);
 }
 
 bool EpochSequencer::addWheelSpeed(const vehicle::WheelSpeedSample& sample) {
@@ -285,12 +318,14 @@ bool EpochSequencer::addWheelSpeed(const vehicle::WheelSpeedSample& sample) {
   shifted.time_s += wheel_speed_time_offset_s_;
   const bool accepted = estimator_->addWheelSpeedSample(shifted);
   if (!accepted) ++dropped_wheel_speed_samples_;
+  if (accepted) keepWheelSpeed(shifted);
   return accepted;
 }
 
 void EpochSequencer::predictAt(const gnss::GnssTime& time, std::vector<EpochSolution>* outputs) {
   // A gap: the epoch at `time` is missing (a keyframe there with the vehicle constraints, else a prediction).
   outputs->push_back(estimator_->processMissingEpoch(time, nominalInterval()));
+  calibration_.annotate(&outputs->back());
   ++predictions_;
   last_output_time_ = time;
 }

@@ -55,4 +55,10 @@ inline SimulatedDrive simulateDrive(const std::string& scenario) {
   return drive;
 }
 
+/// The open-sky drive, simulated once per test binary.
+inline const SimulatedDrive& openSkyDrive() {
+  static const SimulatedDrive drive = simulateDrive("open_sky");
+  return drive;
+}
+
 }  // namespace rfgo::test

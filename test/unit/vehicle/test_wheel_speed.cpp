@@ -97,7 +97,9 @@ TEST(WheelSpeedSynthesis, ScaleErrorStandstillAndSideSlip) {
   for (const WheelSpeedSample& sample : samples) {
     const sim::VehicleState state = planned.trajectory.state(sample.time_s);
     const double truth = sim::trueOdometerSpeed(state, options.odometer_lever_arm_body_m);
-    if (std::abs(truth) > 1.0) EXPECT_NEAR(sample.forward_speed_m_per_s / truth, 1.0 + options.scale_error, 1e-9);
+    if (std::abs(truth) > 1.0) {
+      EXPECT_NEAR(sample.forward_speed_m_per_s / truth, 1.0 + options.scale_error, 1e-9);
+    }
     const Eigen::Vector3d body = state.rotation_enu_body.transpose() * state.velocity_enu_m_per_s;
     largest_lateral = std::max(largest_lateral, std::abs(body.y()));
   }
