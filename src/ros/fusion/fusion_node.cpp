@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdio>
+
 #include "rfgo/app/configuration_loader.h"
 #include "rfgo/ros/precomputed_conversion.h"
 
@@ -117,13 +119,19 @@ void FusionNode::onEpochOutput(const estimator::EpochSolution& solution, double 
   figures.imu_samples_dropped = statistics.imuDropsTotal();
   figures.epochs_dropped = statistics.epochDropsTotal();
   publisher_->publishEpoch(solution, figures);
-  const std::string calibration = "IMU-GNSS time offset " +
-                                  std::string(estimator::timeOffsetAcquisitionStateName(solution.time_offset_acquisition_state)) +
-                                  ": " + solution.time_offset_acquisition + "; IMU mounting " + solution.imu_mounting;
-  const bool decided = solution.time_offset_acquisition_state != estimator::TimeOffsetAcquisitionState::kSearching;
-  if (decided && calibration != last_calibration_report_) {
-    ROS_INFO_STREAM("rfgo_node: start-up calibration: " << calibration);
-    last_calibration_report_ = calibration;
+  // Logged once per decision: a new state, offset or mounting verdict (not the refining figures in between).
+  const std::string state = estimator::timeOffsetAcquisitionStateName(solution.time_offset_acquisition_state);
+  const std::string mounting_verdict = solution.imu_mounting.substr(0, solution.imu_mounting.find(':'));
+  char offset[32];
+  std::snprintf(offset, sizeof(offset), "%.3f", solution.imu_time_offset_s);
+  const std::string decision = state + " " + offset + " " + mounting_verdict;
+  const bool decided = solution.time_offset_acquisition_state != estimator::TimeOffsetAcquisitionState::kSearching ||
+                       mounting_verdict != "checking";
+  if (decided && decision != last_calibration_report_) {
+    ROS_INFO_STREAM("rfgo_node: start-up calibration: IMU-GNSS time offset " << state << ": "
+                                                                             << solution.time_offset_acquisition
+                                                                             << "; IMU mounting " << solution.imu_mounting);
+    last_calibration_report_ = decision;
   }
 }
 

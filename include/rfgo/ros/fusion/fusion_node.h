@@ -93,7 +93,7 @@ class FusionNode {
 
   InputMonitor imu_monitor_, gnss_monitor_, ephemeris_monitor_, navsatfix_monitor_, wheel_monitor_;
   std::size_t last_wheel_out_of_order_drops_ = 0;  ///< reported to the wheel monitor
-  /// The start-up calibration's last reported state and change (solver thread only): logged when it changes.
+  /// The start-up calibration's last logged decision: state, offset, mounting verdict (solver thread only).
   std::string last_calibration_report_;
   std::size_t last_ignored_position_fixes_ = 0;  ///< reported to the NavSatFix monitor
   std::size_t last_imu_duplicate_drops_ = 0, last_imu_out_of_order_drops_ = 0;  ///< reported to the monitors
