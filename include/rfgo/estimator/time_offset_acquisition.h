@@ -41,7 +41,8 @@ struct TimeOffsetSearchResult {
   double ambiguity_sigmas = 0.0;
   int moving_intervals = 0;
   int residuals = 0;                ///< terms of J
-  /// Each term alone, where it has a minimum of its own (a found or uncertain search), else NaN [s].
+  /// Each term alone, where it has a minimum of its own (a found or uncertain search), else NaN (also when
+  /// term_agreement_sigmas is 0: not searched) [s].
   double acceleration_correction_s = std::numeric_limits<double>::quiet_NaN();
   double acceleration_std_s = std::numeric_limits<double>::quiet_NaN();
   double course_rate_correction_s = std::numeric_limits<double>::quiet_NaN();

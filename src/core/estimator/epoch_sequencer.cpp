@@ -317,8 +317,11 @@ bool EpochSequencer::addWheelSpeed(const vehicle::WheelSpeedSample& sample) {
   vehicle::WheelSpeedSample shifted = sample;
   shifted.time_s += wheel_speed_time_offset_s_;
   const bool accepted = estimator_->addWheelSpeedSample(shifted);
-  if (!accepted) ++dropped_wheel_speed_samples_;
-  if (accepted) keepWheelSpeed(shifted);
+  if (accepted) {
+    keepWheelSpeed(shifted);
+  } else {
+    ++dropped_wheel_speed_samples_;
+  }
   return accepted;
 }
 

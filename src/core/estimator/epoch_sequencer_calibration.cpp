@@ -3,6 +3,7 @@
 #include "rfgo/estimator/epoch_sequencer.h"
 
 #include <algorithm>
+#include <deque>
 #include <iterator>
 
 namespace rfgo::estimator {
@@ -13,18 +14,23 @@ namespace {
 double imuLeadIn(const EstimatorOptions& options) {
   return options.initialization.accelerometer_averaging_s + options.time_offset_acquisition.search_range_s + 1.0;
 }
+/// While `recording`: appends `sample` to `history` and drops what is more than keep_s older than it (the
+/// samples carry time_s); else empties it.
+template <typename Sample>
+void keepRecent(bool recording, double keep_s, const Sample& sample, std::deque<Sample>* history) {
+  if (!recording) {
+    history->clear();
+    return;
+  }
+  history->push_back(sample);
+  while (!history->empty() && history->front().time_s < sample.time_s - keep_s) history->pop_front();
+}
 }  // namespace
 
 void EpochSequencer::keepForwarded(const imu::ImuSample& shifted) {
-  if (!calibration_.recording()) {
-    forwarded_history_.clear();
-    return;
-  }
-  forwarded_history_.push_back(shifted);
-  const double keep_s = estimator_options_.time_offset_acquisition.restart_replay_s + imuLeadIn(estimator_options_);
-  while (!forwarded_history_.empty() && forwarded_history_.front().time_s < shifted.time_s - keep_s) {
-    forwarded_history_.pop_front();
-  }
+  keepRecent(calibration_.recording(),
+             estimator_options_.time_offset_acquisition.restart_replay_s + imuLeadIn(estimator_options_), shifted,
+             &forwarded_history_);
 }
 
 void EpochSequencer::keepProcessed(const PendingEpoch& input) {
@@ -41,15 +47,9 @@ void EpochSequencer::keepProcessed(const PendingEpoch& input) {
 }
 
 void EpochSequencer::keepWheelSpeed(const vehicle::WheelSpeedSample& shifted) {
-  if (!calibration_.recording()) {
-    wheel_speed_history_.clear();
-    return;
-  }
-  wheel_speed_history_.push_back(shifted);
-  const double keep_s = estimator_options_.time_offset_acquisition.restart_replay_s + imuLeadIn(estimator_options_);
-  while (!wheel_speed_history_.empty() && wheel_speed_history_.front().time_s < shifted.time_s - keep_s) {
-    wheel_speed_history_.pop_front();
-  }
+  keepRecent(calibration_.recording(),
+             estimator_options_.time_offset_acquisition.restart_replay_s + imuLeadIn(estimator_options_), shifted,
+             &wheel_speed_history_);
 }
 
 void EpochSequencer::applyCalibration(const CalibrationChange& change, EpochSolution* latest) {

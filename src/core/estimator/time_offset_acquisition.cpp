@@ -135,6 +135,12 @@ double bestOtherMinimum(const std::vector<double>& costs, std::size_t best, std:
   return other;
 }
 
+/// Grid points each side of 0: two beyond the range, so that a minimum at its end is refined by a parabola like
+/// any other.
+int gridSteps(const TimeOffsetAcquisitionOptions& options) {
+  return static_cast<int>(std::round(options.search_range_s / options.search_step_s)) + 2;
+}
+
 /// The search with the residuals of `which` (searchTimeOffset() without the agreement of the two terms).
 /// `rise_sigmas`, if given: on the grid (from -range - 2 steps), how many sigma each correction's cost lies
 /// above the minimum, sqrt((J - J_min) / chi-square scale).
@@ -144,8 +150,7 @@ TimeOffsetSearchResult searchTerms(const CalibrationRecord& record, const std::v
   TimeOffsetSearchResult result;
   result.moving_intervals = static_cast<int>(std::count_if(terms.begin(), terms.end(), [](const IntervalTerm& t) { return t.moving; }));
   if (result.moving_intervals < options.minimum_moving_intervals) return result;
-  // Two grid points beyond the range, so that a minimum at its end is refined by a parabola like any other.
-  const int steps = static_cast<int>(std::round(options.search_range_s / options.search_step_s)) + 2;
+  const int steps = gridSteps(options);
   std::vector<double> costs;
   std::vector<int> counts;
   for (int k = -steps; k <= steps; ++k) {
@@ -211,8 +216,8 @@ TermCheck checkTerm(const CalibrationRecord& record, const std::vector<IntervalT
     check.std_s = alone.std_s;
   }
   if (rise.size() < 2) return check;
-  const int steps = static_cast<int>(rise.size() / 2);
-  const double position = std::clamp(correction_s / options.search_step_s + steps, 0.0, static_cast<double>(rise.size() - 1));
+  const double position =
+      std::clamp(correction_s / options.search_step_s + gridSteps(options), 0.0, static_cast<double>(rise.size() - 1));
   const std::size_t below = std::min(static_cast<std::size_t>(position), rise.size() - 2);
   const double fraction = position - static_cast<double>(below);
   check.rejection_sigmas = (1.0 - fraction) * rise[below] + fraction * rise[below + 1];
@@ -225,6 +230,7 @@ TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const T
   const std::vector<IntervalTerm> terms = intervalTerms(record, options);
   TimeOffsetSearchResult result = searchTerms(record, terms, options, Terms::kBoth);
   if (result.verdict != TimeOffsetSearchVerdict::kFound && result.verdict != TimeOffsetSearchVerdict::kUncertain) return result;
+  if (options.term_agreement_sigmas <= 0.0) return result;  // not checked: no search of each term alone
   // The course rate checks the gyro, the acceleration the accelerometer: one offset must fit both. A term
   // rejects the combined correction when its own cost there lies more than term_agreement_sigmas above its
   // minimum (it need not have a sharp minimum of its own to say so).
@@ -234,8 +240,7 @@ TimeOffsetSearchResult searchTimeOffset(const CalibrationRecord& record, const T
   result.acceleration_std_s = acceleration.std_s;
   result.course_rate_correction_s = course_rate.correction_s;
   result.course_rate_std_s = course_rate.std_s;
-  if (options.term_agreement_sigmas > 0.0 &&
-      std::max(acceleration.rejection_sigmas, course_rate.rejection_sigmas) > options.term_agreement_sigmas) {
+  if (std::max(acceleration.rejection_sigmas, course_rate.rejection_sigmas) > options.term_agreement_sigmas) {
     result.verdict = TimeOffsetSearchVerdict::kInconsistent;
   }
   return result;
