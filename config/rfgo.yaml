@@ -179,7 +179,7 @@ imu:
     term_agreement_sigmas: 4                # the gyro's (course rate) and the accelerometer's (acceleration) corrections alone must agree within this many sigma, else the configured offset is kept; 0: not checked; >= 0
     evaluation_period_s: 5                  # the search runs every this much GNSS time [s]; > 0
     maximum_duration_s: 300                 # no decision after this: the configured offset is kept [s]; > 0
-    acquisition_std_s: 0.05                 # a correction is applied once its 1-sigma is below this [s]; > 0
+    acquisition_std_s: 0.1                  # a correction is applied once its 1-sigma is below this [s]; > 0
     maximum_std_s: 0.01                     # ... and final once its 1-sigma is below this [s]; > 0
     minimum_explained_fraction: 0.5         # fraction of the GNSS signal the best correction must explain (else: flat, configured offset kept); [0, 1]
     ambiguity_sigmas: 3                     # every other local minimum must cost this many sigma more than the best (else: ambiguous); >= 0
@@ -187,6 +187,7 @@ imu:
     minimum_moving_intervals: 10            # fewer moving intervals: no motion; >= 1
     significance_sigmas: 3                  # a correction within this many sigma of 0 confirms the configured offset; >= 0
     restart_replay_s: 120                   # a restart with a change (offset, mounting) processes the inputs of up to this long before it again, the change applied (0: the estimator re-aligns at the next epoch) [s]; >= 0
+    searching_offset_std_s: 0.15            # until the search decides, the IMU factors take the offset in use as wrong by this 1-sigma (they give way at onsets of acceleration and turns); 0: not modelled [s]; >= 0
   # imu_to_body_rpy_deg checked from the data
   mounting:
     enabled: true                           # check imu_to_body_rpy_deg from the data (gravity and the GNSS acceleration) and report it

@@ -141,8 +141,11 @@ struct TimeOffsetAcquisitionOptions {
   double maximum_duration_s = 300.0;
   /// The first correction is applied once its 1-sigma is below acquisition_std_s; the search goes on and
   /// applies a better one (differing by more than significance_sigmas of its sigma) until the sigma is below
-  /// maximum_std_s (then it is final) or maximum_duration_s.
-  double acquisition_std_s = 0.05;   ///< [s]
+  /// maximum_std_s (then it is final) or maximum_duration_s. A first correction good to 0.1 s already takes
+  /// most of a large stamp error out (a 1 s one is found to 0.07 s after the first 15 s of motion), and a
+  /// decision ends searching_offset_std_s's model sooner (on the drives of searching_offset_std_s, 0.05 s
+  /// gave a worst case of 2.0 % against 0.7 %).
+  double acquisition_std_s = 0.1;    ///< [s]
   double maximum_std_s = 0.01;       ///< [s]
   /// The best correction must explain this fraction of the GNSS signal (1 - cost / cost of a zero IMU
   /// signal); below it the correlation is flat: the configured offset is kept.
@@ -160,6 +163,15 @@ struct TimeOffsetAcquisitionOptions {
   /// estimator resumes with the state (biases, attitude, window) the configured change would have given it.
   /// 0: only the alignment's IMU is given again and the estimator re-aligns at the next epoch [s].
   double restart_replay_s = 120.0;
+  /// Until the search decides (applied, confirmed or kept), the IMU factors model the offset in use as wrong
+  /// by up to this 1-sigma (imu::Preintegration::setTimeShiftStd): they give way at an onset of acceleration
+  /// or a turn by what such an offset would move their deltas, instead of pulling the state off the GNSS
+  /// there. Once a search has a unique minimum, by its distance and sigma instead, if less. The cost: where
+  /// the GNSS is poor (NLOS in a canyon) the IMU holds less at those moments. The default is the best worst
+  /// case on simulated drives other than those the documentation quotes (seeds 3 and 4 of open_sky with the
+  /// IMU stamped 1 s early and of urban_canyon synchronised: 2D RMSE within 0.7 % of the synchronised
+  /// unmodelled runs; 0 leaves the stamp error 12 %, 0.3 s costs the canyon 3 %); 0: not modelled [s].
+  double searching_offset_std_s = 0.15;
 };
 
 /// Detection of a wrong imu.imu_to_body_rpy_deg (mounting_detection.h): the sensor's vertical from the mean

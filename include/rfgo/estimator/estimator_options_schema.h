@@ -153,6 +153,9 @@ void visit(Visitor& v, TimeOffsetAcquisitionOptions& o) {
            "a restart with a change (offset, mounting) processes the inputs of up to this long before it again, the "
            "change applied (0: the estimator re-aligns at the next epoch) [s]",
            Range::nonNegative());
+  v.number("searching_offset_std_s", o.searching_offset_std_s,
+           "until the search decides, the IMU factors take the offset in use as wrong by this 1-sigma (they give way "
+           "at onsets of acceleration and turns); 0: not modelled [s]", Range::nonNegative());
 }
 
 template <typename Visitor>

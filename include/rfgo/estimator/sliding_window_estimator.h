@@ -54,6 +54,10 @@ class SlidingWindowEstimator {
   /// A wheel-speed sample (GNSS time, vehicle/wheel_speed.h) for the wheel-speed factors (vehicle.wheel_speed).
   /// Returns false for a sample not after the newest one, or not finite: rejected.
   bool addWheelSpeedSample(const vehicle::WheelSpeedSample& sample);
+  /// The 1-sigma of the error of the IMU-GNSS time offset in use, for the IMU factors of the keyframes added
+  /// from now on (imu::Preintegration::setTimeShiftStd): the sequencer sets it while the start-up acquisition
+  /// has not decided (time_offset_acquisition.searching_offset_std_s) and back to 0 once it has [s].
+  void setImuTimeOffsetUncertainty(double std_s);
 
   /// Processes one GNSS epoch.
   EpochSolution processEpoch(const gnss::ObservationEpoch& epoch);

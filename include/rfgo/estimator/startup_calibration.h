@@ -55,6 +55,11 @@ class StartupCalibration {
   /// The offset in use (the configured one or the acquired one) and the acquisition's sigma (NaN if none).
   double imuTimeOffset() const { return applied_.imu_time_offset_s; }
   double imuTimeOffsetStd() const { return offset_std_s_; }
+  /// How wrong the offset in use may be, for the IMU factors (SlidingWindowEstimator::setImuTimeOffsetUncertainty)
+  /// [s]: 0 once the acquisition has decided (or is off); while it searches, searching_offset_std_s, or less
+  /// when the latest search has a unique minimum (sharp or not yet, or one the GNSS signal barely supports):
+  /// the distance to it and its sigma, hypot(correction, sigma).
+  double offsetUncertainty() const;
   /// The mounting the check found (applied or not); empty until found.
   const std::optional<Eigen::Matrix3d>& mountingFound() const { return mounting_found_; }
 
@@ -72,6 +77,7 @@ class StartupCalibration {
   std::string offset_decision_;   ///< what was applied or confirmed
   std::string offset_text_, mounting_text_;
   double offset_std_s_;
+  double searching_uncertainty_s_ = 0.0;  ///< offsetUncertainty() while searching
   double next_evaluation_s_ = -1e300;
   std::optional<Eigen::Vector3d> last_fix_ecef_m_;
   std::optional<Eigen::Matrix3d> mounting_found_;

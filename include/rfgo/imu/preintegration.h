@@ -133,9 +133,31 @@ class Preintegration {
   const Eigen::Matrix<double, 9, 6>& biasJacobian() const { return bias_jacobian_; }
   /// Covariance of (δθ, δv, δp) from white noise [rad², (m/s)², m²].
   const Eigen::Matrix<double, 9, 9>& covariance() const { return covariance_; }
-  /// The IMU factor's 15×15 covariance: covariance() plus diag(σ_ba²·Δt·I, σ_bg²·Δt·I) for the bias
-  /// changes, in residual order (rotation, velocity, position, accel-bias change, gyro-bias change).
+  /// The IMU factor's 15×15 covariance: covariance() (plus the time-shift term of setTimeShiftStd()) and
+  /// diag(σ_ba²·Δt·I, σ_bg²·Δt·I) for the bias changes, in residual order (rotation, velocity, position, accel-bias change, gyro-bias change).
   Eigen::Matrix<double, 15, 15> factorCovariance() const;
+  /// ∂(δθ, Δv, Δp)/∂τ at τ = 0, where the deltas of τ integrate the same samples over [t_i + τ, t_j + τ]: what an
+  /// error τ in the IMU-to-keyframe time offset does to the deltas (a sample stamped τ early is integrated τ too
+  /// early). From the bias-corrected angular rate ω and specific force a at both ends (straight lines fitted to
+  /// the first and last 0.1 s, taken at the ends) and the deltas:
+  ///   ∂δθ/∂τ = ω_j − ΔRᵀ ω_i,   ∂Δv/∂τ = ΔR a_j − a_i + Δv × ω_i,   ∂Δp/∂τ = Δv − Δt a_i + Δp × ω_i.
+  /// Zero without integrated samples.
+  Eigen::Matrix<double, 9, 1> timeShiftJacobian() const;
+  /// Models an unknown IMU-to-keyframe time offset of 1-sigma `std_s` [s] in the factor, so that it gives way
+  /// where the motion changes (an onset of acceleration, a turn) by what such an offset would move the deltas
+  /// there. With u = `up_body` (the unit vertical in the body frame at the start), P = I − u uᵀ and
+  /// J = timeShiftJacobian(), factorCovariance() gains
+  ///   rotation: std_s² (uᵀ J_θ)² u uᵀ,   velocity: std_s² |P J_v|² P,   position: std_s² |P J_p|² P.
+  /// What is kept are the changes that last: of the yaw rate (a turn) and of the horizontal acceleration
+  /// (pulling away, braking). A vehicle's vertical acceleration and its roll and pitch rates only oscillate
+  /// (suspension, a walker's steps); an offset's errors of those cancel from one interval to the next (over
+  /// consecutive intervals they sum to std_s times the change over the whole span), and modelling them as
+  /// independent would free what the GNSS holds poorly (the height). The horizontal part goes in every
+  /// horizontal direction, not only along J: at start-up, when the offset is not known, neither are the
+  /// heading (at rest) nor the mounting about the vertical, and a factor stiff across J would hold the state
+  /// on the IMU's own, possibly turned, direction of motion. std_s 0 (the default): not modelled.
+  void setTimeShiftStd(double std_s, const Eigen::Vector3d& up_body);
+  double timeShiftStd() const { return time_shift_std_s_; }
   /// Upper-triangular L with Lᵀ·L = factorCovariance()⁻¹ (computed at finish() and repropagate()).
   /// If that covariance is singular (zero noise densities), its diagonal is floored at
   /// max(1e-12·largest variance, 1e-30) first.
@@ -200,6 +222,8 @@ class Preintegration {
   Eigen::Matrix<double, 9, 6> bias_jacobian_ = Eigen::Matrix<double, 9, 6>::Zero();
   Eigen::Matrix<double, 9, 9> covariance_ = Eigen::Matrix<double, 9, 9>::Zero();
   Eigen::Matrix<double, 15, 15> sqrt_information_ = Eigen::Matrix<double, 15, 15>::Zero();
+  double time_shift_std_s_ = 0.0;
+  Eigen::Vector3d time_shift_up_body_ = Eigen::Vector3d::UnitZ();
   SampleStatistics statistics_;
 };
 

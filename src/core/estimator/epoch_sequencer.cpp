@@ -310,6 +310,7 @@ void EpochSequencer::process(std::vector<EpochSolution>* outputs) {
 }
 
 EpochSolution EpochSequencer::processInput(const PendingEpoch& input) {
+  estimator_->setImuTimeOffsetUncertainty(calibration_.offsetUncertainty());
   return input.position_fix ? estimator_->processPositionFix(*input.position_fix) : estimator_->processEpoch(input.epoch);
 }
 

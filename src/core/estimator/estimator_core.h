@@ -36,6 +36,8 @@ class EstimatorCore {
   /// A wheel-speed sample (GNSS time); kept for the keyframes' wheel-speed factors (estimator_vehicle.cpp).
   /// False when the buffer rejects it (not after the newest sample, not finite).
   bool addWheelSpeedSample(const vehicle::WheelSpeedSample& sample);
+  /// SlidingWindowEstimator::setImuTimeOffsetUncertainty.
+  void setImuTimeOffsetUncertainty(double std_s) { imu_time_offset_uncertainty_s_ = std_s; }
   EpochSolution processEpoch(const gnss::ObservationEpoch& epoch);
   /// A missing epoch of the grid: with a vehicle constraint on and vehicle.keyframes_in_outages, a keyframe
   /// without GNSS that the constraints and the IMU place; otherwise (or before alignment) predictAt().
@@ -189,6 +191,7 @@ class EstimatorCore {
   /// The online IMU-GNSS time offset correction [s] (a window block), its prior, and whether the prior is
   /// still a factor of the window (until the first marginalization takes it into the prior).
   double time_offset_correction_s_[1] = {0.0};
+  double imu_time_offset_uncertainty_s_ = 0.0;  ///< for the new keyframes' IMU factors [s]
   std::unique_ptr<TimeOffsetPriorFactor> time_offset_prior_;
   bool time_offset_prior_in_window_ = true;
   bool newest_covariance_valid_ = false;

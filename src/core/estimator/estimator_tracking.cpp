@@ -119,6 +119,10 @@ std::unique_ptr<Keyframe> EstimatorCore::predictedKeyframe(const Keyframe& previ
   keyframe->time = time;
   keyframe->preintegration = imu::preintegrateBuffer(samples, start_s, end_s, options_.preintegration,
                                                      options_.imu_noise, imu::ImuBias::fromBlock(previous.blocks.imu_biases));
+  if (imu_time_offset_uncertainty_s_ > 0.0) {
+    const Eigen::Quaterniond body_to_enu(Eigen::Map<const Eigen::Quaterniond>(previous.blocks.orientation_xyzw));
+    keyframe->preintegration->setTimeShiftStd(imu_time_offset_uncertainty_s_, body_to_enu.conjugate() * Eigen::Vector3d::UnitZ());
+  }
   keyframe->blocks = predictKeyframe(previous.blocks, *keyframe->preintegration, gravity_enu_);
   keyframe->imu_factor = std::make_unique<imu::ImuFactor>(keyframe->preintegration, gravity_enu_);
   const double dt = end_s - start_s;

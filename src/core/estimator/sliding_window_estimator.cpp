@@ -31,6 +31,8 @@ void SlidingWindowEstimator::setIonosphere(const gnss::IonosphereCoefficients& c
   core_->ephemerides().setIonosphere(coefficients);
 }
 void SlidingWindowEstimator::addImuSample(const imu::ImuSample& sensor_sample) { core_->addImuSample(sensor_sample); }
+void SlidingWindowEstimator::setImuTimeOffsetUncertainty(double std_s) { core_->setImuTimeOffsetUncertainty(std_s); }
+
 bool SlidingWindowEstimator::addWheelSpeedSample(const vehicle::WheelSpeedSample& sample) {
   return core_->addWheelSpeedSample(sample);
 }

@@ -1,5 +1,6 @@
 #include "rfgo/estimator/startup_calibration.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -41,6 +42,7 @@ StartupCalibration::StartupCalibration(const EstimatorOptions& options)
   applied_.imu_time_offset_s = options.imu_time_offset_s;
   applied_.imu_to_body_rotation = options.imu_to_body_rotation;
   if (options.time_offset_acquisition.enabled) {
+    searching_uncertainty_s_ = options.time_offset_acquisition.searching_offset_std_s;
     offset_searching_ = true;
     offset_state_ = TimeOffsetAcquisitionState::kSearching;
     offset_text_ = "searching";
@@ -99,6 +101,11 @@ void StartupCalibration::decideOffset(const TimeOffsetSearchResult& search, bool
   const std::string found = format("correction %+.3f s +- %.3f s, %.0f%% of the GNSS signal explained", search.correction_s,
                                    search.std_s, 100.0 * search.explained_fraction);
   offset_searching_ = !final;
+  const bool unique_minimum = search.verdict == TimeOffsetSearchVerdict::kUncertain ||
+                              search.verdict == TimeOffsetSearchVerdict::kFlat;
+  if (unique_minimum && std::isfinite(search.std_s)) {
+    searching_uncertainty_s_ = std::min(o.searching_offset_std_s, std::hypot(search.correction_s, search.std_s));
+  }
   if (search.verdict != TimeOffsetSearchVerdict::kFound) {
     std::string why = timeOffsetSearchVerdictName(search.verdict);
     if (search.verdict == TimeOffsetSearchVerdict::kInconsistent) {
@@ -163,6 +170,10 @@ bool StartupCalibration::decideMounting(bool final) {
   applied_.imu_to_body_rotation = result.imu_to_body_rotation;
   mounting_text_ = "applied: " + line;
   return true;
+}
+
+double StartupCalibration::offsetUncertainty() const {
+  return offset_state_ == TimeOffsetAcquisitionState::kSearching ? searching_uncertainty_s_ : 0.0;
 }
 
 void StartupCalibration::annotate(EpochSolution* solution) const {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "preintegration_schemes.h"
 #include "rfgo/imu/so3.h"
@@ -267,9 +268,77 @@ Preintegration::Delta Preintegration::corrected(const ImuBias& bias) const {
   return delta;
 }
 
+namespace {
+/// The ends' rates of timeShiftJacobian() are straight-line fits over this much of the interval, evaluated at
+/// the end, so that one noisy sample does not set them and a changing rate is not taken at the window's middle [s].
+constexpr double kTimeShiftEndFitS = 0.1;
+
+/// The angular rate and specific force at `end_s` from a least-squares line through the nodes within
+/// kTimeShiftEndFitS of it (the mean when they share one time).
+std::pair<Eigen::Vector3d, Eigen::Vector3d> ratesAtEnd(const std::vector<ImuSample>& nodes, double end_s) {
+  double count = 0.0, sum_t = 0.0, sum_tt = 0.0;
+  Eigen::Vector3d rate = Eigen::Vector3d::Zero(), rate_t = rate, force = rate, force_t = rate;
+  for (const ImuSample& node : nodes) {
+    const double t = node.time_s - end_s;
+    if (std::abs(t) > kTimeShiftEndFitS) continue;
+    count += 1.0;
+    sum_t += t;
+    sum_tt += t * t;
+    rate += node.angular_rate_rad_per_s;
+    rate_t += t * node.angular_rate_rad_per_s;
+    force += node.specific_force_m_per_s2;
+    force_t += t * node.specific_force_m_per_s2;
+  }
+  const double determinant = count * sum_tt - sum_t * sum_t;
+  if (determinant <= 1e-12 * std::max(1.0, count * sum_tt)) return {rate / count, force / count};
+  // Intercept of the line at t = 0 (the end): (sum_tt * sum_y - sum_t * sum_ty) / determinant.
+  return {(sum_tt * rate - sum_t * rate_t) / determinant, (sum_tt * force - sum_t * force_t) / determinant};
+}
+}  // namespace
+
+Eigen::Matrix<double, 9, 1> Preintegration::timeShiftJacobian() const {
+  Eigen::Matrix<double, 9, 1> jacobian = Eigen::Matrix<double, 9, 1>::Zero();
+  if (nodes_.size() < 2) return jacobian;
+  const ImuBias& bias = linearization_bias_;
+  const auto [raw_rate_start, raw_force_start] = ratesAtEnd(nodes_, nodes_.front().time_s);
+  const auto [raw_rate_end, raw_force_end] = ratesAtEnd(nodes_, nodes_.back().time_s);
+  const Eigen::Vector3d rate_start = raw_rate_start - bias.gyroscope_rad_per_s;
+  const Eigen::Vector3d force_start = raw_force_start - bias.accelerometer_m_per_s2;
+  const Eigen::Vector3d rate_end = raw_rate_end - bias.gyroscope_rad_per_s;
+  const Eigen::Vector3d force_end = raw_force_end - bias.accelerometer_m_per_s2;
+  const Eigen::Matrix3d delta_rotation = delta_rotation_.toRotationMatrix();
+  jacobian.segment<3>(0) = rate_end - delta_rotation.transpose() * rate_start;
+  jacobian.segment<3>(3) = delta_rotation * force_end - force_start + delta_velocity_.cross(rate_start);
+  jacobian.segment<3>(6) = delta_velocity_ - delta_time_s_ * force_start + delta_position_.cross(rate_start);
+  return jacobian;
+}
+
+void Preintegration::setTimeShiftStd(double std_s, const Eigen::Vector3d& up_body) {
+  if (!(std_s >= 0.0)) throw std::invalid_argument("Preintegration::setTimeShiftStd: the sigma must be >= 0");
+  if (!(up_body.norm() > 0.0) || !up_body.allFinite()) {
+    throw std::invalid_argument("Preintegration::setTimeShiftStd: the vertical must be a finite non-zero vector");
+  }
+  time_shift_std_s_ = std_s;
+  time_shift_up_body_ = up_body.normalized();
+  if (finished_) updateSqrtInformation();
+}
+
 Eigen::Matrix<double, 15, 15> Preintegration::factorCovariance() const {
   Eigen::Matrix<double, 15, 15> covariance = Eigen::Matrix<double, 15, 15>::Zero();
   covariance.topLeftCorner<9, 9>() = covariance_;
+  if (time_shift_std_s_ > 0.0) {
+    // The yaw part of the rotation; the horizontal parts of velocity and position, in every horizontal direction.
+    const Eigen::Matrix<double, 9, 1> shift = timeShiftJacobian();
+    const Eigen::Vector3d& up = time_shift_up_body_;
+    const Eigen::Matrix3d vertical = up * up.transpose();
+    const Eigen::Matrix3d horizontal = Eigen::Matrix3d::Identity() - vertical;
+    const double variance = time_shift_std_s_ * time_shift_std_s_;
+    const double yaw = up.dot(shift.segment<3>(0));
+    covariance.block<3, 3>(0, 0) += variance * yaw * yaw * vertical;
+    for (int block = 1; block < 3; ++block) {
+      covariance.block<3, 3>(3 * block, 3 * block) += variance * (horizontal * shift.segment<3>(3 * block)).squaredNorm() * horizontal;
+    }
+  }
   const double accel_walk = noise_.accel_bias_random_walk_m_per_s3_sqrt_hz;
   const double gyro_walk = noise_.gyro_bias_random_walk_rad_per_s2_sqrt_hz;
   covariance.block<3, 3>(9, 9) = accel_walk * accel_walk * delta_time_s_ * Eigen::Matrix3d::Identity();

@@ -1,6 +1,6 @@
 // The start-up calibration (startup_calibration.h) on the simulated open-sky drive: IMU stamps offset by
 // -1.0 ... +1.0 s are found within 10 ms by the acquisition, and the fused 2D RMSE stays within 5 % of the
-// synchronised run (+1.0 s: 15 %, below); the live arrival order gives the offline outputs, restarts included; an IMU mounted yaw 90, yaw 180 and roll 180 deg off the configured rotation is detected
+// synchronised run; the live arrival order gives the offline outputs, restarts included; an IMU mounted yaw 90, yaw 180 and roll 180 deg off the configured rotation is detected
 // within 2 deg, and with mounting.estimate the fused 2D RMSE is within 10 % of the correctly configured run.
 #include <gtest/gtest.h>
 
@@ -75,10 +75,10 @@ TEST(TimeOffsetAcquisition, FindsOffsetsUpToOneSecondAndKeepsTheAccuracy) {
     EXPECT_NE(last.time_offset_acquisition_state, TimeOffsetAcquisitionState::kKeptConfigured) << offset_s;
     EXPECT_NE(last.time_offset_acquisition_state, TimeOffsetAcquisitionState::kSearching) << offset_s;
     EXPECT_NEAR(last.imu_time_offset_s, offset_s, 0.010) << last.time_offset_acquisition;
-    // Until the offset is applied (65 s, the drive moves from 30 s) the outputs are those of the stamps as
-    // they are. A +1.0 s stamp error costs its first 10 s of motion 1.2 ... 1.6 m, which the restart cannot revise
-    // (outputs are not taken back): the 5 % is missed there (1.15x); every other row holds it.
-    EXPECT_LE(rmse_m, (offset_s > 0.5 ? 1.20 : 1.05) * reference_m) << offset_s;
+    // Until the offset is applied (the drive moves from 30 s; a 1 s error is applied at 45 s) the outputs are
+    // those of the stamps as they are, with the IMU factors modelling the undecided offset
+    // (searching_offset_std_s); the restart cannot revise them (outputs are not taken back).
+    EXPECT_LE(rmse_m, 1.05 * reference_m) << offset_s;
   }
 }
 
