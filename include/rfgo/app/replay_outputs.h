@@ -27,6 +27,10 @@ void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& sol
 /// The header of PREFIX_residuals.csv and the rows of one solution.
 void writeResidualsCsvHeader(std::ostream& stream);
 void writeResidualsCsvRows(std::ostream& stream, const estimator::EpochSolution& solution);
+/// The .pos Q of a solution: 5 (single) for a GNSS-only fix, 7 (dead reckoning) when no GNSS went into it (an
+/// outage bridged by the IMU and the vehicle constraints, a prediction to a missing epoch), else 4 (fused;
+/// DEGRADED ones too: the status CSV has the state). RTKLIB has no class of its own for GNSS/INS fusion.
+int posFileQuality(const estimator::EpochSolution& solution);
 /// The header of the .pos file and the record of one solution (none for an invalid one).
 void writePosFileHeader(std::ostream& stream, const std::string& loss_name);
 void writePosFileRecord(std::ostream& stream, const estimator::EpochSolution& solution);
@@ -37,7 +41,7 @@ void writeStatusCsv(std::ostream& stream, const std::vector<estimator::EpochSolu
 /// One row per satellite signal of every solution.
 void writeResidualsCsv(std::ostream& stream, const std::vector<estimator::EpochSolution>& solutions);
 
-/// The valid solutions as RTKLIB .pos records; Q = 5 GNSS-only fix, 4 fused GNSS/IMU, 3 IMU-only (DEGRADED).
+/// The valid solutions as RTKLIB .pos records, Q from posFileQuality().
 void writePosFile(std::ostream& stream, const std::vector<estimator::EpochSolution>& solutions,
                   const std::string& loss_name);
 

@@ -32,6 +32,7 @@ enum RtklibQuality : int {
   kQualityDgps = 4,
   kQualitySingle = 5,
   kQualityPpp = 6,
+  kQualityDeadReckoning = 7,  ///< RTKLIB's SOLQ_DR: no GNSS in the solution (inertial, odometry)
 };
 
 /// One solution row.

@@ -8,6 +8,7 @@
 #include "rfgo/app/solution_trajectory.h"
 #include "rfgo/common/input_error.h"
 #include "rfgo/eval/rtklib_pos.h"
+#include "rfgo/estimator/imu_prediction.h"
 #include "rfgo/eval/trajectory_io.h"
 
 namespace rfgo::app {
@@ -99,14 +100,27 @@ void writeResidualsCsv(std::ostream& stream, const std::vector<estimator::EpochS
 
 void writePosFileHeader(std::ostream& stream, const std::string& loss_name) {
   eval::writeRtklibPosHeader(stream, {"rfgo_replay: tightly coupled GNSS/IMU, loss " + loss_name,
-                                      "Q: 5 = GNSS-only fix (aligning), 4 = fused GNSS/IMU, 3 = IMU-only (GNSS outage)"});
+                                      "Q: 5 = GNSS-only fix (aligning), 4 = fused GNSS/IMU (the status CSV says which are "
+                                      "DEGRADED), 7 = dead reckoning: IMU (and vehicle constraints) without GNSS"});
+}
+
+namespace {
+/// Whether no GNSS went into the solution: a GNSS outage bridged by the IMU (and the vehicle constraints), or an
+/// IMU prediction to a missing epoch.
+bool withoutGnss(const estimator::EpochSolution& solution) {
+  return estimator::isPrediction(solution) || solution.status_reason == estimator::StatusReason::kGnssOutage ||
+         solution.status_reason == estimator::StatusReason::kGnssOutageVehicleConstrained;
+}
+}  // namespace
+
+int posFileQuality(const estimator::EpochSolution& solution) {
+  if (solution.gnss_only) return eval::kQualitySingle;
+  return withoutGnss(solution) ? eval::kQualityDeadReckoning : eval::kQualityDgps;
 }
 
 void writePosFileRecord(std::ostream& stream, const estimator::EpochSolution& solution) {
   if (!solution.valid) return;
-  const int quality = solution.gnss_only                                         ? eval::kQualitySingle
-                      : solution.state == estimator::EstimatorState::kDegraded ? eval::kQualitySbas
-                                                                                 : eval::kQualityDgps;
+  const int quality = posFileQuality(solution);
   // The standard-deviation columns: the window's covariance, else the fix's standard deviations; a solution
   // without either (none so far) would write 0, which RTKLIB's tools read as unknown-or-perfect.
   Eigen::Matrix3d covariance_enu_m2 = Eigen::Matrix3d::Zero();
