@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "estimator_core.h"
+#include "rfgo/common/number_text.h"
 
 namespace rfgo::estimator::internal {
 
@@ -58,9 +59,9 @@ gnss::SppSolution EstimatorCore::alignmentFixOf(const PositionFix& fix) const {
                                        : 0.0;
   if (!motion || motion->horizontal_speed_m_per_s < needed_m_per_s) {
     spp.velocity_failure_reason =
-        motion ? "the fixes moved " + std::to_string(motion->horizontal_speed_m_per_s) + " m/s over " +
-                     std::to_string(motion->span_s) + " s, the heading needs " + std::to_string(needed_m_per_s) + " m/s"
-               : "fewer than " + std::to_string(fix_options.heading_baseline_s) + " s of consecutive fixes";
+        motion ? "the fixes moved " + numberText(motion->horizontal_speed_m_per_s, 2) + " m/s over " +
+                     numberText(motion->span_s, 1) + " s, the heading needs " + numberText(needed_m_per_s, 2) + " m/s"
+               : "fewer than " + numberText(fix_options.heading_baseline_s, 1) + " s of consecutive fixes";
     return spp;
   }
   spp.velocity_valid = true;

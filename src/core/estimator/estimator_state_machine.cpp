@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "rfgo/common/number_text.h"
+
 namespace rfgo::estimator {
 
 std::string statusReasonText(StatusReason reason) {
@@ -99,7 +101,7 @@ void EstimatorStateMachine::tracked(bool gnss_update, double epoch_s, double int
   }
   if (outage_start_s_ < 0.0) outage_start_s_ = epoch_s;
   enter(EstimatorState::kDegraded, vehicle_constrained ? StatusReason::kGnssOutageVehicleConstrained : StatusReason::kGnssOutage,
-        "for " + std::to_string(epoch_s - outage_start_s_ + interval_s) + " s");
+        "for " + numberText(epoch_s - outage_start_s_ + interval_s, 1) + " s");
 }
 
 void EstimatorStateMachine::solveNotConverged(std::string detail) {

@@ -11,6 +11,7 @@
 #include "rfgo/estimator/keyframe_prediction.h"
 #include "rfgo/estimator/measurement_gate.h"
 #include "rfgo/estimator/protection_levels.h"
+#include "rfgo/common/number_text.h"
 
 namespace rfgo::estimator::internal {
 namespace {
@@ -84,7 +85,7 @@ EpochSolution EstimatorCore::trackKeyframe(const gnss::GnssTime& time, const Gns
   const std::vector<imu::ImuSample> samples = imu_buffer_.between(start_s, end_s);
   double largest_gap_s = 0.0;
   if (!imuCoversInterval(samples, start_s, end_s, &largest_gap_s)) {
-    reinitialize(StatusReason::kReinitializedImuGap, "of " + std::to_string(largest_gap_s) + " s before the epoch");
+    reinitialize(StatusReason::kReinitializedImuGap, "of " + numberText(largest_gap_s, 3) + " s before the epoch");
     return realign(std::move(solution));
   }
   std::unique_ptr<Keyframe> keyframe = predictedKeyframe(previous, time, samples);
@@ -169,8 +170,8 @@ void EstimatorCore::solveAndFixHeading(EpochSolution* solution) {
     turnWindowAboutVertical(M_PI, &orientation_manifold_, &window_, &prior_);
     solveWindow(solution);
     if (solution->final_cost < forward_cost) {
-      status_.headingAligned("body x axis opposite to it: solve cost " + std::to_string(solution->final_cost) +
-                             ", against " + std::to_string(forward_cost) + " along it");
+      status_.headingAligned("body x axis opposite to it: solve cost " + numberText(solution->final_cost, 1) +
+                             ", against " + numberText(forward_cost, 1) + " along it");
       return;
     }
     turnWindowAboutVertical(M_PI, &orientation_manifold_, &window_, &prior_);
@@ -196,7 +197,7 @@ bool EstimatorCore::reinitializeIfUnhealthy(const EpochSolution& solution, doubl
                              !Eigen::Map<const Eigen::Vector3d>(newest.blocks.position_enu_m).allFinite() ||
                              !Eigen::Map<const Eigen::Vector4d>(newest.blocks.orientation_xyzw).allFinite();
   if (state_invalid) {
-    reinitialize(StatusReason::kReinitializedStateDiverged, "speed " + std::to_string(speed) + " m/s");
+    reinitialize(StatusReason::kReinitializedStateDiverged, "speed " + numberText(speed, 1) + " m/s");
   } else if (outage_too_long) {
     reinitialize(StatusReason::kReinitializedOutageTooLong, "");
   } else if (divergent_epochs >= options_.health.divergence_epochs) {
@@ -319,7 +320,7 @@ void EstimatorCore::alignHeadingToVelocity() {
   // The prior keeps everything the stop measured (position, clocks, biases, tilt): only its orientation
   // linearization points turn with the keyframes; the yaw it held at rest was the arbitrary one of the alignment.
   turnWindowAboutVertical(correction, &orientation_manifold_, &window_, &prior_);
-  status_.headingAligned("turned by " + std::to_string(geodesy::radToDeg(correction)) + " deg");
+  status_.headingAligned("turned by " + numberText(geodesy::radToDeg(correction), 1) + " deg");
 }
 
 void EstimatorCore::marginalizeOldest() {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "rfgo/estimator/keyframe_prediction.h"
+#include "rfgo/common/number_text.h"
 
 namespace rfgo::estimator {
 namespace {
@@ -67,7 +68,7 @@ EpochSolution predictFromSnapshot(const PredictionSnapshot& snapshot, const imu:
   const double span_s = time - snapshot.time;
   if (predictionThroughOutage(span_s, nominal_interval_s, epoch_missing)) {
     describeSolution(EstimatorState::kDegraded, StatusReason::kPredictedThroughOutage,
-                     "for " + std::to_string(span_s) + " s", &solution);
+                     "for " + numberText(span_s, 1) + " s", &solution);
   } else {
     describeSolution(snapshot.state, StatusReason::kPredicted, "", &solution);
   }

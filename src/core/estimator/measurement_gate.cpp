@@ -8,6 +8,7 @@
 #include "upper_median.h"
 #include "rfgo/gnss/observation_model.h"
 #include "rfgo/gnss/spp.h"
+#include "rfgo/common/number_text.h"
 
 namespace rfgo::estimator {
 namespace {
@@ -107,7 +108,7 @@ MeasurementGateResult gateMeasurements(const std::vector<gnss::PreparedMeasureme
     if (std::abs(innovation - step[s]) > options.gross_error_threshold_m) {
       SatelliteResidualReport& report = (*reports)[candidate.report_index];
       report.usage = SignalUsage::kRejected;
-      report.reason = "gross error of " + std::to_string(innovation - step[s]) + " m at the prediction";
+      report.reason = "gross error of " + numberText(innovation - step[s], 1) + " m at the prediction";
       continue;
     }
     result.accepted.push_back(std::move(candidate));
