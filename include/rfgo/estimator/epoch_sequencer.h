@@ -145,7 +145,7 @@ class EpochSequencer {
   /// The newest IMU time received (GNSS time, after the offset) [s]; -1e300 before any.
   double newestImuTime() const { return held_imu_.empty() ? newest_forwarded_imu_s_ : held_imu_.back().time_s; }
   /// The IMU-GNSS offset applied to the stamps now (the configured one, or the start-up acquisition's) [s].
-  double imuTimeOffset() const { return imu_time_offset_s_; }
+  double imuTimeOffset() const { return estimator_options_.imu_time_offset_s; }
   const StartupCalibration& calibration() const { return calibration_; }
   /// The nominal epoch interval in use [s]; <= 0 while not yet known.
   double nominalInterval() const;
@@ -185,9 +185,10 @@ class EpochSequencer {
   void keepProcessed(const PendingEpoch& input);
   void keepWheelSpeed(const vehicle::WheelSpeedSample& shifted);
 
+  /// The estimator's options, with the IMU time offset and mounting in use (the configured ones or what the
+  /// start-up calibration applied since).
   EstimatorOptions estimator_options_;
   EpochSequencerOptions options_;
-  double imu_time_offset_s_ = 0.0;
   double configured_imu_time_offset_s_ = 0.0;  ///< the configured imu.time_offset_s
   double gnss_time_offset_s_ = 0.0;  ///< GPST of an epoch = its stamp + this
   double wheel_speed_time_offset_s_ = 0.0;  ///< GNSS time of a wheel-speed sample = its stamp + this

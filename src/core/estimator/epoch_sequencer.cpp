@@ -33,7 +33,6 @@ bool imuVerdictForwarded(ImuVerdict verdict) {
 EpochSequencer::EpochSequencer(const EstimatorOptions& estimator_options)
     : estimator_options_(estimator_options),
       options_(estimator_options.sequencer),
-      imu_time_offset_s_(estimator_options.imu_time_offset_s),
       configured_imu_time_offset_s_(estimator_options.imu_time_offset_s),
       gnss_time_offset_s_(estimator_options.gnss_time_offset_s),
       wheel_speed_time_offset_s_(estimator_options.vehicle.wheel_speed.time_offset_s),
@@ -95,7 +94,7 @@ void EpochSequencer::reset() {
 ImuVerdict EpochSequencer::addImu(const imu::ImuSample& sample) {
   calibration_.addImu(sample);
   imu::ImuSample shifted = sample;
-  shifted.time_s += imu_time_offset_s_;
+  shifted.time_s += estimator_options_.imu_time_offset_s;
   ++imu_samples_since_epoch_;
   const double newest_s = newestImuTime();
   const bool have_stream = newest_s > -1e299;
@@ -231,7 +230,7 @@ std::vector<EpochSolution> EpochSequencer::flush() {
 double EpochSequencer::imuWait() const {
   // An acquired offset below the configured one puts the IMU that covers an epoch that much later on the
   // caller's clock than imu_wait_s was set for.
-  return options_.imu_wait_s + std::max(0.0, configured_imu_time_offset_s_ - imu_time_offset_s_);
+  return options_.imu_wait_s + std::max(0.0, configured_imu_time_offset_s_ - estimator_options_.imu_time_offset_s);
 }
 
 void EpochSequencer::run(double now_s, bool flushing, std::vector<EpochSolution>* outputs) {

@@ -53,8 +53,7 @@ void EpochSequencer::keepWheelSpeed(const vehicle::WheelSpeedSample& shifted) {
 }
 
 void EpochSequencer::applyCalibration(const CalibrationChange& change, EpochSolution* latest) {
-  const double shift_s = change.imu_time_offset_s - imu_time_offset_s_;
-  imu_time_offset_s_ = change.imu_time_offset_s;
+  const double shift_s = change.imu_time_offset_s - estimator_options_.imu_time_offset_s;
   estimator_options_.imu_time_offset_s = change.imu_time_offset_s;
   estimator_options_.imu_to_body_rotation = change.imu_to_body_rotation;
   rebuildEstimator();
