@@ -24,18 +24,34 @@ const std::map<std::string, BagInputRole>& rolesByDatatype() {
       {"gnss_comm/GnssGloEphemMsg", BagInputRole::kGnssComm},
       {"gnss_comm/StampedFloat64Array", BagInputRole::kGnssComm},
       {"sensor_msgs/NavSatFix", BagInputRole::kNavSatFix},
+      {"nav_msgs/Odometry", BagInputRole::kWheelOdometry},
+      {"geometry_msgs/TwistStamped", BagInputRole::kWheelOdometry},
       {"novatel_msgs/INSPVAX", BagInputRole::kReference},
   };
   return roles;
 }
 
-/// The topic of `role` with the most messages, or empty.
-std::string busiestTopic(const std::vector<BagInputTopic>& topics, BagInputRole role) {
-  const BagInputTopic* busiest = nullptr;
+/// The topic of `role` with the most messages, or nullptr.
+const BagInputTopic* busiest(const std::vector<BagInputTopic>& topics, BagInputRole role) {
+  const BagInputTopic* found = nullptr;
   for (const BagInputTopic& topic : topics) {
-    if (topic.role == role && (!busiest || topic.messages > busiest->messages)) busiest = &topic;
+    if (topic.role == role && (!found || topic.messages > found->messages)) found = &topic;
   }
-  return busiest ? busiest->topic : std::string();
+  return found;
+}
+
+std::string busiestTopic(const std::vector<BagInputTopic>& topics, BagInputRole role) {
+  const BagInputTopic* found = busiest(topics, role);
+  return found ? found->topic : std::string();
+}
+
+/// Whether a connection's publisher (its header's callerid) is rfgo_node, by the last part of the name: its outputs
+/// (odometry, fix, status) are not inputs.
+bool publishedByTheFusionNode(const rosbag::ConnectionInfo& connection) {
+  if (!connection.header) return false;
+  const auto callerid = connection.header->find("callerid");
+  if (callerid == connection.header->end()) return false;
+  return callerid->second.substr(callerid->second.find_last_of('/') + 1) == "rfgo_node";
 }
 
 }  // namespace
@@ -57,6 +73,7 @@ std::string describeBagInputRole(BagInputRole role) {
     case BagInputRole::kUbloxSfrbx: return "u-blox navigation subframes, via rfgo_ublox_node";
     case BagInputRole::kGnssComm: return "GVINS-format GNSS, via rfgo_gnss_comm_adapter (tightly coupled)";
     case BagInputRole::kNavSatFix: return "GNSS fixes (loosely coupled, when the bag has no raw GNSS)";
+    case BagInputRole::kWheelOdometry: return "wheel odometry (its forward speed; check that it is the vehicle's)";
     case BagInputRole::kReference: return "reference solution, for rfgo_bag_to_trajectory";
   }
   return "";
@@ -67,7 +84,7 @@ std::vector<BagInputTopic> usableBagTopics(const rosbag::Bag& bag) {
   rosbag::View view(bag);
   for (const rosbag::ConnectionInfo* connection : view.getConnections()) {
     BagInputRole role;
-    if (!bagInputRole(connection->datatype, &role)) continue;
+    if (!bagInputRole(connection->datatype, &role) || publishedByTheFusionNode(*connection)) continue;
     BagInputTopic& topic = by_topic[connection->topic];
     topic.topic = connection->topic;
     topic.datatype = connection->datatype;
@@ -93,6 +110,10 @@ std::string replayLaunchLine(const std::string& bag_path, const std::vector<BagI
     line += " ublox_rawx_topic:=" + rawx + (sfrbx.empty() ? "" : " ublox_sfrbx_topic:=" + sfrbx);
   } else {
     line += " navsatfix_topic:=" + navsatfix;  // raw measurements win; fixes only without them
+  }
+  if (const BagInputTopic* wheel = busiest(topics, BagInputRole::kWheelOdometry)) {
+    line += " wheel_odometry_topic:=" + wheel->topic;
+    if (wheel->datatype == "geometry_msgs/TwistStamped") line += " wheel_odometry_type:=twist_stamped";
   }
   return line;
 }

@@ -3,6 +3,8 @@
 // cannot be read.
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <nav_msgs/Odometry.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
 #include <std_msgs/String.h>
@@ -98,6 +100,39 @@ TEST(BagInfo, PrefersRfgoEpochsAndSaysWhenNothingCanBeReplayed) {
   const ToolRun broken = bagInfo(directory / "not_a.bag");
   EXPECT_EQ(broken.exit_code, 1) << broken.output;
   EXPECT_NE(broken.output.find((directory / "not_a.bag").string() + ": cannot read the bag"), std::string::npos) << broken.output;
+}
+
+// A wheel odometry topic (nav_msgs/Odometry, or geometry_msgs/TwistStamped with its type) joins the launch line;
+// the odometry and fix that rfgo_node itself published into the bag are not offered as inputs.
+TEST(BagInfo, OffersTheWheelOdometryButNotTheFusionNodesOwnOutputs) {
+  const fs::path directory = test::scratchDirectory("bag_info");
+  {
+    rosbag::Bag bag((directory / "vehicle.bag").string(), rosbag::bagmode::Write);
+    writeSome<sensor_msgs::Imu>(&bag, "/imu", 10);
+    writeSome<rfgo::GnssEpoch>(&bag, "/gnss/epoch", 2);
+    writeSome<nav_msgs::Odometry>(&bag, "/wheel/odometry", 4);
+    auto header = boost::make_shared<ros::M_string>();
+    (*header)["callerid"] = "/rfgo_node";
+    for (int i = 0; i < 6; ++i) bag.write("/rfgo_node/odometry", ros::Time(1000.0 + i), nav_msgs::Odometry(), header);
+    for (int i = 0; i < 6; ++i) bag.write("/rfgo_node/fix", ros::Time(1000.0 + i), sensor_msgs::NavSatFix(), header);
+  }
+  const ToolRun vehicle = bagInfo(directory / "vehicle.bag");
+  ASSERT_EQ(vehicle.exit_code, 0) << vehicle.output;
+  EXPECT_NE(vehicle.output.find("3 topics rfgo can use"), std::string::npos) << vehicle.output;
+  EXPECT_EQ(vehicle.output.find("/rfgo_node/"), std::string::npos) << vehicle.output;
+  EXPECT_NE(vehicle.output.find("imu_topic:=/imu gnss_topic:=/gnss/epoch wheel_odometry_topic:=/wheel/odometry\n"),
+            std::string::npos)
+      << vehicle.output;
+  {
+    rosbag::Bag bag((directory / "twist.bag").string(), rosbag::bagmode::Write);
+    writeSome<sensor_msgs::Imu>(&bag, "/imu", 10);
+    writeSome<rfgo::GnssEpoch>(&bag, "/gnss/epoch", 2);
+    writeSome<geometry_msgs::TwistStamped>(&bag, "/vehicle/twist", 4);
+  }
+  const ToolRun twist = bagInfo(directory / "twist.bag");
+  ASSERT_EQ(twist.exit_code, 0) << twist.output;
+  EXPECT_NE(twist.output.find("wheel_odometry_topic:=/vehicle/twist wheel_odometry_type:=twist_stamped\n"), std::string::npos)
+      << twist.output;
 }
 
 }  // namespace

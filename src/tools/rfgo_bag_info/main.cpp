@@ -13,9 +13,10 @@ namespace {
 constexpr const char* kUsage = R"(usage: rfgo_bag_info BAG
 
 Lists the topics of BAG that rfgo can use (IMU, rfgo GNSS epochs and navigation data, ublox_msgs RXM-RAWX /
-RXM-SFRBX, gnss_comm, references; sensor_msgs/NavSatFix, used only without raw GNSS) with their message counts, and
-prints the roslaunch line that plays them into rfgo_node. Exits 1 when the bag cannot be read, 3 when it holds no
-IMU together with raw GNSS input.
+RXM-SFRBX, gnss_comm, references; sensor_msgs/NavSatFix, used only without raw GNSS; nav_msgs/Odometry or
+geometry_msgs/TwistStamped as the wheel odometry; not what rfgo_node itself published) with their message counts,
+and prints the roslaunch line that plays them into rfgo_node. Exits 1 when the bag cannot be read, 3 when it holds
+no IMU together with GNSS input.
 )";
 
 }  // namespace
