@@ -187,7 +187,7 @@ imu:
     minimum_moving_intervals: 10            # fewer moving intervals: no motion; >= 1
     significance_sigmas: 3                  # a correction within this many sigma of 0 confirms the configured offset; >= 0
     restart_replay_s: 120                   # a restart with a change (offset, mounting) processes the inputs of up to this long before it again, the change applied (0: the estimator re-aligns at the next epoch) [s]; >= 0
-    searching_offset_std_s: 0.15            # until the search decides, the IMU factors take the offset in use as wrong by this 1-sigma (they give way at onsets of acceleration and turns); 0: not modelled [s]; >= 0
+    searching_offset_std_s: 0.15            # until the search decides, the IMU factors take the offset in use as wrong by this 1-sigma, or less once a search has a unique minimum (they give way at onsets of acceleration and turns); 0: not modelled [s]; >= 0
   # imu_to_body_rpy_deg checked from the data
   mounting:
     enabled: true                           # check imu_to_body_rpy_deg from the data (gravity and the GNSS acceleration) and report it

@@ -154,8 +154,9 @@ void visit(Visitor& v, TimeOffsetAcquisitionOptions& o) {
            "change applied (0: the estimator re-aligns at the next epoch) [s]",
            Range::nonNegative());
   v.number("searching_offset_std_s", o.searching_offset_std_s,
-           "until the search decides, the IMU factors take the offset in use as wrong by this 1-sigma (they give way "
-           "at onsets of acceleration and turns); 0: not modelled [s]", Range::nonNegative());
+           "until the search decides, the IMU factors take the offset in use as wrong by this 1-sigma, or less once a "
+           "search has a unique minimum (they give way at onsets of acceleration and turns); 0: not modelled [s]",
+           Range::nonNegative());
 }
 
 template <typename Visitor>
