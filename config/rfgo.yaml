@@ -23,7 +23,8 @@ robust:
     enabled: false                          # re-estimate the pseudorange loss from the window's residuals after each solve
     method: truncated_likelihood            # truncated_likelihood: Barron alpha at the configured c (Chebrolu et al. 2021); scale_mixture: line-of-sight / outlier Gaussian mixture fitted by EM, its likelihood is the loss; truncated_likelihood, scale_mixture
     alpha_min: -4                           # truncated_likelihood: lower end of the alpha search range; <= 2
-    alpha_max: 2                            # truncated_likelihood: upper end of the alpha search range; <= 2
+    alpha_max: 1                            # truncated_likelihood: upper end of the alpha search range (1: the largest alpha whose loss has a bounded influence); <= 2
+    huber_candidate: true                   # truncated_likelihood: the Huber density at c is a candidate beside the alpha range, used when its truncated likelihood of the window's residuals is higher
     maximum_spread: 1                       # truncated_likelihood: ceiling of the robust spread the residuals are standardized by, in sigmas of the variance model (0: none); >= 0
     mixture_prior_residuals: 0              # scale_mixture: weight of the previous epoch's mixture, in residuals (0: none); >= 0
     mixture_minimum_inlier_sigma: 1         # scale_mixture: floor of the line-of-sight sigma, in sigmas of the variance model (wins over the ceiling); > 0

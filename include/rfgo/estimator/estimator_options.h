@@ -203,8 +203,18 @@ struct AdaptiveShapeOptions {
   enum class Method { kTruncatedLikelihood, kScaleMixture };
   bool enabled = false;        ///< re-estimate the loss after each solve
   Method method = Method::kTruncatedLikelihood;
-  double alpha_min = -4.0;     ///< truncated_likelihood: search range of α (the paper's grid range)
-  double alpha_max = 2.0;
+  /// truncated_likelihood: search range of α. The bottom is the paper's grid range; the top 1 keeps the loss of
+  /// bounded influence (its weight·residual ψ = ρ' stays bounded only for α <= 1; α in (1, 2] lets a gross
+  /// error pull without limit, and a window's likelihood cannot see a few gross errors among hundreds of
+  /// residuals, so the estimate would go there on most near-Gaussian windows).
+  double alpha_min = -4.0;
+  double alpha_max = 1.0;
+  /// truncated_likelihood: the Huber density (Gaussian core to c, Laplace tails beyond) is a candidate beside the
+  /// Barron α range; the loss of the next solve is Huber at c when its truncated likelihood of the standardized
+  /// residuals is higher than that of the best α. Huber is the most efficient kernel of bounded influence for a
+  /// Gaussian with a small share of gross errors (Huber 1964), the case the Barron family can only approach with
+  /// α = 1 (whose weight already falls inside the core) or α > 1 (unbounded influence).
+  bool huber_candidate = true;
   /// truncated_likelihood: the residuals are standardized by their robust spread 1.4826·MAD, at most this
   /// [whitened units] (robust::robustSpread). 1: the variance model's σ — a window wider than the model says is
   /// NLOS-dominated and is not rescaled to look Gaussian (which sends α to 2 when the outliers are most).

@@ -190,7 +190,13 @@ void visit(Visitor& v, AdaptiveShapeOptions& o) {
            "line-of-sight / outlier Gaussian mixture fitted by EM, its likelihood is the loss",
            kMethods);
   v.number("alpha_min", o.alpha_min, "truncated_likelihood: lower end of the alpha search range", Range::atMost(2.0));
-  v.number("alpha_max", o.alpha_max, "truncated_likelihood: upper end of the alpha search range", Range::atMost(2.0));
+  v.number("alpha_max", o.alpha_max,
+           "truncated_likelihood: upper end of the alpha search range (1: the largest alpha whose loss has a "
+           "bounded influence)",
+           Range::atMost(2.0));
+  v.flag("huber_candidate", o.huber_candidate,
+         "truncated_likelihood: the Huber density at c is a candidate beside the alpha range, used when its "
+         "truncated likelihood of the window's residuals is higher");
   v.number("maximum_spread", o.maximum_spread,
            "truncated_likelihood: ceiling of the robust spread the residuals are standardized by, in sigmas of "
            "the variance model (0: none)",

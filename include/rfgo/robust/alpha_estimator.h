@@ -66,6 +66,14 @@ class AlphaEstimator {
   /// NLL(α) for squared residuals (as defined above), α inside the table range.
   double negativeLogLikelihood(const double* squared_residuals, std::size_t count, double alpha,
                                double scale = 1.0) const;
+  /// NLL of the truncated Huber density p(r) ∝ exp(−ρ_H(r/c)) on |r|/c <= τ for residuals r_i (whitened) at
+  /// scale c > 0, with ρ_H(x) = x²/2 for |x| <= 1 and |x| − 1/2 beyond (the half Huber loss at threshold c, as the
+  /// Barron ζ is the half loss: both are x²/2 near 0), residuals clipped to τ as for α. Comparable with
+  /// AlphaEstimate::negative_log_likelihood of the same residuals and scale. NaN residuals are skipped.
+  double huberNegativeLogLikelihood(const std::vector<double>& residuals, double scale = 1.0) const;
+  /// log Z̃ of that Huber density at c = 1.
+  double huberLogPartition() const { return huber_log_partition_; }
+
   /// log Z̃(α), interpolated from the table (α clamped to the range).
   double logPartition(double alpha) const;
   /// log Z̃(α) by direct integration (what the table holds at its nodes).
@@ -79,6 +87,7 @@ class AlphaEstimator {
   AlphaEstimatorOptions options_;
   std::vector<double> table_alpha_;
   std::vector<double> log_partition_;
+  double huber_log_partition_ = 0.0;
 };
 
 }  // namespace rfgo::robust

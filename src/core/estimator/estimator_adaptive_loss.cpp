@@ -41,8 +41,17 @@ void EstimatorCore::updateTruncatedLikelihoodAlpha(std::vector<double> whitened)
   // is NLOS-dominated, and rescaling it to unit spread would make it look Gaussian (alpha 2, L2).
   const double spread = robust::robustSpread(whitened, options_.adaptive_shape.maximum_spread);
   for (double& value : whitened) value /= spread;
-  const robust::AlphaEstimate estimate = alpha_estimator_->estimate(whitened, pseudorange_loss_.options().scale);
-  pseudorange_loss_.setAlpha(estimate.alpha);
+  const double scale = pseudorange_loss_.options().scale;
+  const robust::AlphaEstimate estimate = alpha_estimator_->estimate(whitened, scale);
+  const bool huber = options_.adaptive_shape.huber_candidate &&
+                     alpha_estimator_->huberNegativeLogLikelihood(whitened, scale) < estimate.negative_log_likelihood;
+  const robust::KernelType type = huber ? robust::KernelType::kHuber : robust::KernelType::kBarron;
+  if (pseudorange_loss_.options().type != type) {
+    robust::RobustKernelOptions loss = pseudorange_loss_.options();
+    loss.type = type;
+    pseudorange_loss_.setOptions(loss);
+  }
+  if (!huber) pseudorange_loss_.setAlpha(estimate.alpha);
 }
 
 void EstimatorCore::updateScaleMixture(const std::vector<double>& whitened) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "rfgo/robust/barron_loss.h"
+#include "rfgo/robust/robust_kernels.h"
 
 namespace rfgo::robust {
 namespace {
@@ -31,6 +32,25 @@ double sumOfLosses(const std::vector<double>& z, double alpha) {
     sum *= b / alpha;
   }
   return sum;
+}
+
+// ρ_H(x) for z = x²: half the Huber loss at threshold 1 (robust_kernels.h), x²/2 near 0 like ζ.
+double halfHuber(double z) {
+  double out[3];
+  evaluateHuber(z, 1.0, out);
+  return 0.5 * out[0];
+}
+
+// log of 2 ∫_0^τ exp(−loss(x²)) dx by composite Simpson.
+template <typename Loss>
+double integrateLogPartitionOf(const Loss& loss, double tau, int intervals) {
+  const double h = tau / intervals;
+  double sum = std::exp(-loss(0.0)) + std::exp(-loss(tau * tau));
+  for (int k = 1; k < intervals; ++k) {
+    const double x = k * h;
+    sum += (k % 2 == 1 ? 4.0 : 2.0) * std::exp(-loss(x * x));
+  }
+  return std::log(2.0 * h / 3.0 * sum);
 }
 
 }  // namespace
@@ -78,19 +98,27 @@ AlphaEstimator::AlphaEstimator(const AlphaEstimatorOptions& options) : options_(
   }
   log_partition_.reserve(table_alpha_.size());
   for (double node : table_alpha_) log_partition_.push_back(integrateLogPartition(node));
+  huber_log_partition_ =
+      integrateLogPartitionOf(halfHuber, options.truncation_bound, options.integration_intervals);
 }
 
 double AlphaEstimator::integrateLogPartition(double alpha) const {
   // Z̃ = 2 ∫_0^τ exp(−ζ(x², α)) dx, composite Simpson.
-  const int intervals = options_.integration_intervals;
-  const double tau = options_.truncation_bound;
-  const double h = tau / intervals;
-  double sum = std::exp(-zeta(0.0, alpha)) + std::exp(-zeta(tau * tau, alpha));
-  for (int k = 1; k < intervals; ++k) {
-    const double x = k * h;
-    sum += (k % 2 == 1 ? 4.0 : 2.0) * std::exp(-zeta(x * x, alpha));
+  return integrateLogPartitionOf([alpha](double z) { return zeta(z, alpha); }, options_.truncation_bound,
+                                 options_.integration_intervals);
+}
+
+double AlphaEstimator::huberNegativeLogLikelihood(const std::vector<double>& residuals, double scale) const {
+  if (!(scale > 0.0) || !std::isfinite(scale)) throw std::invalid_argument("AlphaEstimator: scale must be > 0");
+  const double tau2 = options_.truncation_bound * options_.truncation_bound;
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (const double r : residuals) {
+    if (std::isnan(r)) continue;
+    sum += halfHuber(std::min(r * r / (scale * scale), tau2));
+    ++count;
   }
-  return std::log(2.0 * h / 3.0 * sum);
+  return sum + static_cast<double>(count) * (huber_log_partition_ + std::log(scale));
 }
 
 double AlphaEstimator::logPartition(double alpha) const {

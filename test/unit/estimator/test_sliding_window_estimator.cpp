@@ -124,6 +124,47 @@ TEST(SlidingWindowEstimator, RobustLossResistsBiasedSatellites) {
 }
 
 
+// The adaptive shape with its defaults (truncated_likelihood, alpha in [-4, 1], the Huber candidate): where a
+// third of the satellites are biased by 40 m the window's likelihood picks a redescending alpha and keeps them
+// out; where every satellite behaves as its noise model says it picks the Huber density.
+TEST(SlidingWindowEstimator, AdaptiveShapeRedescendsOnBiasedSatellitesAndIsHuberOnCleanOnes) {
+  gnss::NavigationData navigation;
+  const test::SyntheticDrive biased = biasedThirdDrive(&navigation);
+  EstimatorOptions options = exactModelOptions(biased);
+  options.use_doppler = true;
+  options.pseudorange_loss = robust::makeKernelOptions("l2");
+  const TrackingErrors l2 = evaluate(biased, runReplay(biased.epochs, navigation, biased.imu, options), 5);
+  options.pseudorange_loss = robust::makeKernelOptions("barron", -0.75, 1.2);
+  options.adaptive_shape.enabled = true;
+  ASSERT_TRUE(options.adaptive_shape.huber_candidate);
+  ASSERT_EQ(options.adaptive_shape.alpha_max, 1.0);
+  const ReplayResult replay = runReplay(biased.epochs, navigation, biased.imu, options);
+  const TrackingErrors adaptive = evaluate(biased, replay, 5);
+  EXPECT_LT(adaptive.rms_horizontal_error_m, 0.6 * l2.rms_horizontal_error_m)
+      << "L2 " << l2.rms_horizontal_error_m << " m, adaptive " << adaptive.rms_horizontal_error_m << " m";
+  EXPECT_EQ(replay.solutions.back().loss_name, "barron");
+  EXPECT_LT(replay.solutions.back().robust_alpha, 0.0);
+
+  test::SyntheticDrive clean;
+  clean.pseudorange_noise_m = 0.5;
+  clean.doppler_noise_hz = 0.1;
+  clean.generate();
+  navigation.kepler = clean.ephemerides;
+  const ReplayResult clean_replay = runReplay(clean.epochs, navigation, clean.imu, options);
+  int huber = 0, running = 0;
+  for (const EpochSolution& solution : clean_replay.solutions) {
+    if (solution.state != EstimatorState::kRunning) continue;
+    ++running;
+    if (solution.loss_name == "huber") {
+      ++huber;
+      EXPECT_TRUE(std::isnan(solution.robust_alpha));
+      EXPECT_DOUBLE_EQ(solution.robust_scale, 1.2);
+    }
+  }
+  EXPECT_GT(running, 20);
+  EXPECT_GE(huber, 0.9 * running) << huber << " of " << running << " epochs";
+}
+
 // The adaptive scale mixture (robust.adaptive.method scale_mixture) from the configured Barron loss (which
 // serves until the first fit): it must keep the biased third of the satellites out and report its mixture.
 // (From a plain L2 start it does not recover: the L2 window spreads the 40 m biases over every residual, the

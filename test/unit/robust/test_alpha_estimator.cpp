@@ -122,6 +122,48 @@ TEST(AlphaEstimator, RangeIsConfigurableAndScaleConsistent) {
   EXPECT_THROW(AlphaEstimator{options}, std::invalid_argument);
 }
 
+// The Huber density exp(−ρ_H(x)), ρ_H = x²/2 to 1 and |x| − 1/2 beyond, truncated to [−τ, τ]:
+// Z̃ = 2(√(π/2)·erf(1/√2) + e^{1/2}(e^{−1} − e^{−τ})).
+TEST(AlphaEstimator, HuberPartitionFunctionMatchesItsClosedForm) {
+  for (double tau : {2.5, 5.0, 10.0}) {
+    AlphaEstimatorOptions options;
+    options.truncation_bound = tau;
+    const AlphaEstimator estimator(options);
+    const double closed_form = 2.0 * (std::sqrt(M_PI / 2.0) * std::erf(1.0 / std::sqrt(2.0)) +
+                                      std::exp(0.5) * (std::exp(-1.0) - std::exp(-tau)));
+    EXPECT_NEAR(estimator.huberLogPartition(), std::log(closed_form), 1e-9) << "tau " << tau;
+  }
+  // The NLL: Σ ρ_H(min(|r|/c, τ)) + N(log Z̃ + log c), NaN skipped.
+  const AlphaEstimator& estimator = defaultEstimator();
+  const double c = 1.2;
+  const std::vector<double> residuals = {0.3, -1.0, 2.4, -30.0, std::nan("")};
+  double expected = 0.0;
+  for (double x : {0.3 / c, 1.0 / c, 2.4 / c, 5.0}) expected += x <= 1.0 ? 0.5 * x * x : x - 0.5;
+  expected += 4.0 * (estimator.huberLogPartition() + std::log(c));
+  EXPECT_NEAR(estimator.huberNegativeLogLikelihood(residuals, c), expected, 1e-12);
+}
+
+// Huber as a candidate beside α ≤ 1 (robust.adaptive.huber_candidate): a Gaussian with a few gross errors is
+// Huber's case (its likelihood beats every α of the bounded-influence range), a window with 30 % heavy-tailed
+// outliers is not (a redescending α wins).
+TEST(AlphaEstimator, HuberWinsForAFewGrossErrorsAndLosesToRedescendingShapesForMany) {
+  AlphaEstimatorOptions options;
+  options.alpha_min = -4.0;
+  options.alpha_max = 1.0;
+  const AlphaEstimator estimator(options);
+  for (unsigned seed : {1u, 2u, 3u}) {
+    std::vector<double> few = gaussianResiduals(380, seed);
+    for (int k = 0; k < 4; ++k) few[static_cast<std::size_t>(k) * 90] = 12.0 + 3.0 * k;  // 1 % gross errors
+    const double huber_few = estimator.huberNegativeLogLikelihood(few, 1.2);
+    const AlphaEstimate alpha_few = estimator.estimate(few, 1.2);
+    EXPECT_LT(huber_few, alpha_few.negative_log_likelihood) << "seed " << seed << ", alpha " << alpha_few.alpha;
+    const std::vector<double> many = contaminatedResiduals(380, seed);
+    const AlphaEstimate alpha_many = estimator.estimate(many, 1.2);
+    EXPECT_GT(estimator.huberNegativeLogLikelihood(many, 1.2), alpha_many.negative_log_likelihood) << "seed " << seed;
+    EXPECT_LT(alpha_many.alpha, 0.0);
+  }
+}
+
 // Chebrolu et al.'s alternation: solve with the current α, estimate α from the residuals, repeat.
 struct LineResidual {
   LineResidual(double x, double y) : x_(x), y_(y) {}
