@@ -9,7 +9,7 @@ reads errors.csv, trajectories.csv, metrics.csv, satellites.csv and draws
   error_2d_pdf.png   density (Gaussian KDE, reflected at 0) of the 2D error, x up to the 99th percentile
   error_2d_cdf.png   empirical CDF of the 2D error
   satellites.png     satellites received / used / down-weighted over time (RFGO and RFGO adaptive)
-  alpha.png          the Barron alpha over time of the adaptive run
+  alpha.png          the Barron alpha over time of the adaptive run, and the epochs where it chose Huber
   stanford_RFGO.png, stanford_RFGO+TDCP.png  Stanford plots (rfgo_eval_plots.py) of the rows with protection levels
   rfgo_benchmark_plots.py grid --input-dir DIR [--title T]
 reads grid.csv and draws grid_search.png (objective and 2D RMSE heat maps, the choice and the paper's point).
@@ -31,6 +31,9 @@ from rfgo_eval_plots import stanford_plot  # noqa: E402  (beside this script)
 MAIN = ["WLS", "RTKLIB SPP", "EKF", "LC FGO", "SFGO", "RFGO", "RFGO adaptive", "batch RFGO"]
 
 
+TEXT_COLUMNS = {"loss"}  # kept as strings; every other column is numeric (NaN where it is not)
+
+
 def read_groups(path):
     groups, order = {}, []
     with open(path, newline="") as handle:
@@ -40,6 +43,9 @@ def read_groups(path):
                 groups[method] = {key: [] for key in row}
                 order.append(method)
             for key, value in row.items():
+                if key in TEXT_COLUMNS:
+                    groups[method][key].append(value or "")
+                    continue
                 try:
                     groups[method][key].append(float(value))
                 except (TypeError, ValueError):
@@ -210,11 +216,17 @@ def satellite_plots(directory, title, satellites):
     if "RFGO adaptive" in satellites:
         s = satellites["RFGO adaptive"]
         fig, ax = plt.subplots(figsize=(11, 3.5))
-        ax.plot(s["gps_tow_s"] - s["gps_tow_s"][0], s["alpha"], color="tab:purple", linewidth=1.0, label="adaptive alpha")
+        t = s["gps_tow_s"] - s["gps_tow_s"][0]
+        ax.plot(t, s["alpha"], color="tab:purple", linewidth=1.0, label="adaptive alpha (Barron epochs)")
+        huber = np.array([name == "huber" for name in s.get("loss", [])], dtype=bool)
+        if huber.any():  # the adaptive search chose the Huber density (robust.adaptive.huber_candidate)
+            top = np.nanmax(np.append(s["alpha"], 1.0)) + 0.3
+            ax.plot(t[huber], np.full(int(huber.sum()), top), "|", color="tab:green", markersize=8,
+                    label=f"Huber chosen ({100.0 * huber.mean():.0f} % of epochs)")
         ax.axhline(-0.75, color="black", linestyle="--", linewidth=0.8, label="paper's fixed alpha -0.75")
         ax.set_xlabel(f"time since GPS TOW {s['gps_tow_s'][0]:.0f} s [s]")
         ax.set_ylabel("Barron alpha")
-        ax.set_title(f"{title}: alpha of the adaptive run")
+        ax.set_title(f"{title}: the loss of the adaptive run")
         ax.grid(alpha=0.3)
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
         save(fig, directory, "alpha.png")

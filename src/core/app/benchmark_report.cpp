@@ -117,13 +117,14 @@ void writeBenchmarkMetricsCsv(std::ostream& stream, const std::vector<MethodEval
 }
 
 void writeSatellitesCsv(std::ostream& stream, const std::vector<MethodEvaluation>& evaluations) {
-  stream << "method,gps_tow_s,received,used,downweighted,alpha\n";
+  stream << "method,gps_tow_s,received,used,downweighted,alpha,loss\n";
   char line[256];
   for (const MethodEvaluation& e : evaluations) {
     for (const estimator::EpochSolution& s : e.run.solutions) {
       if (estimator::isPrediction(s)) continue;
-      std::snprintf(line, sizeof(line), "%s,%.3f,%d,%d,%d,%.4f\n", e.run.method.name.c_str(), s.time.gpsTimeOfWeek(),
-                    s.satellites_received, s.satellites_used, s.satellites_downweighted, s.robust_alpha);
+      std::snprintf(line, sizeof(line), "%s,%.3f,%d,%d,%d,%.4f,%s\n", e.run.method.name.c_str(),
+                    s.time.gpsTimeOfWeek(), s.satellites_received, s.satellites_used, s.satellites_downweighted,
+                    s.robust_alpha, s.loss_name.c_str());
       stream << line;
     }
   }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "../baselines/short_drive.h"
@@ -60,6 +61,18 @@ TEST(BenchmarkTool, RunsEndToEndOnATinyScenario) {
   EXPECT_GT(std::stod(metrics.at("RFGO").at("improvement_vs_wls_percent")), 0.0);
   for (const char* file : {"errors.csv", "trajectories.csv", "satellites.csv", "report.md"}) {
     EXPECT_TRUE(fs::exists(output / file)) << file;
+  }
+  {  // satellites.csv names the loss of every epoch: what the fixed kernels were configured with
+    std::ifstream satellites(output / "satellites.csv");
+    std::string line;
+    std::getline(satellites, line);
+    EXPECT_EQ(line, "method,gps_tow_s,received,used,downweighted,alpha,loss");
+    std::map<std::string, std::set<std::string>> losses;
+    while (std::getline(satellites, line)) {
+      losses[line.substr(0, line.find(','))].insert(line.substr(line.rfind(',') + 1));
+    }
+    EXPECT_EQ(losses["RFGO"], std::set<std::string>{"barron"});
+    EXPECT_EQ(losses["SFGO"], std::set<std::string>{"l2"});
   }
   std::ifstream report(output / "report.md");
   const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
