@@ -228,6 +228,8 @@ covariance:
   enabled: true                             # marginal covariance of the newest keyframe's position, velocity, orientation after each solve
   algorithm: normal_equations               # normal_equations: LDL^T of the scaled information (fast); sparse_qr: Ceres Covariance (the reference); normal_equations, sparse_qr
   uncertainty: clustered_sandwich           # model: the factors' variances, independent errors; clustered_sandwich: each satellite's residuals over the window as one possibly correlated cluster, never below the model (normal_equations only); model, clustered_sandwich
+  satellite_bias: estimated                 # clustered_sandwich: an error each satellite's pseudoranges share over the window, whose effect on the solution the residuals cannot show, added to the covariance: none; estimated (its size from the window's residuals after each solve); fixed (satellite_bias_sigma_ratio); none, estimated, fixed
+  satellite_bias_sigma_ratio: 0.5           # satellite_bias fixed: sigma of the shared error, in sigmas of the pseudorange's variance model; >= 0
   satellite_bias_floor: false               # raise the position covariance to what the window's persistent satellite residuals leave in one epoch
   minimum_relative_pivot: 1e-12             # normal_equations: smallest pivot of the unit-diagonal information; below it the window is rank deficient; [0, 1]
 # HPL / VPL from the covariance at an integrity risk

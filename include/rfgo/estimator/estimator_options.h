@@ -75,9 +75,26 @@ struct CovarianceOptions {
     /// (docs/estimator.md, "Covariance"). normal_equations only: sparse_qr gives the model's.
     kClusteredSandwich,
   };
+  /// clustered_sandwich: the error each satellite's pseudoranges share over the window (an NLOS delay, a
+  /// multipath that changes with the reflection, not with the epoch). The fit cannot see the part of such a bias
+  /// that moves the solution; its effect on the newest state, ratio² Σ_c g_c g_cᵀ (g_c: how a bias of one model σ
+  /// on all of satellite c's pseudoranges moves the state), is added as a consider covariance, and the clusters'
+  /// empirical excess only beyond it.
+  enum class SatelliteBias {
+    kNone,       ///< no shared-bias term (the sandwich alone)
+    /// ratio² estimated from the window after every solve: each satellite's least-squares bias b_c along its rows'
+    /// responses s, whose expectation is (1 − h_c)² ratio² + 1/sᵀs under the model (h_c = sᵀ H_cc s / sᵀ s the
+    /// share of such a bias the fit absorbs), pooled with the weights sᵀs; at least 0, so a window whose residuals
+    /// show no shared bias keeps the sandwich's covariance.
+    kEstimated,
+    kFixed,      ///< ratio = satellite_bias_sigma_ratio
+  };
   /// Compute it after every solve.
   bool enabled = true;
   Uncertainty uncertainty = Uncertainty::kClusteredSandwich;
+  SatelliteBias satellite_bias = SatelliteBias::kEstimated;
+  /// satellite_bias kFixed: the shared bias's σ as a multiple of the pseudorange's variance-model σ.
+  double satellite_bias_sigma_ratio = 0.5;
   /// Raise the position covariance to the error that the persistent satellite residuals of the window (their
   /// robust-weighted means) leave in a single epoch's solution (estimator_covariance_floor.cpp).
   bool satellite_bias_floor = false;

@@ -79,6 +79,18 @@ void visit(Visitor& v, CovarianceOptions& o) {
            "model: the factors' variances, independent errors; clustered_sandwich: each satellite's residuals over "
            "the window as one possibly correlated cluster, never below the model (normal_equations only)",
            kUncertainties);
+  static const schema::Choices<CovarianceOptions::SatelliteBias> kSatelliteBiases{
+      {"none", CovarianceOptions::SatelliteBias::kNone},
+      {"estimated", CovarianceOptions::SatelliteBias::kEstimated},
+      {"fixed", CovarianceOptions::SatelliteBias::kFixed}};
+  v.choice("satellite_bias", o.satellite_bias,
+           "clustered_sandwich: an error each satellite's pseudoranges share over the window, whose effect on the "
+           "solution the residuals cannot show, added to the covariance: none; estimated (its size from the window's "
+           "residuals after each solve); fixed (satellite_bias_sigma_ratio)",
+           kSatelliteBiases);
+  v.number("satellite_bias_sigma_ratio", o.satellite_bias_sigma_ratio,
+           "satellite_bias fixed: sigma of the shared error, in sigmas of the pseudorange's variance model",
+           Range::atLeast(0.0));
   v.flag("satellite_bias_floor", o.satellite_bias_floor,
          "raise the position covariance to what the window's persistent satellite residuals leave in one epoch");
   v.number("minimum_relative_pivot", o.minimum_relative_pivot,

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <unordered_map>
 #include <unordered_set>
@@ -44,6 +45,7 @@ struct Column {
 struct ClusteredRow {
   int cluster = 0;
   double residual = 0.0;
+  double bias_response = 0.0;  ///< the row's change for a shared bias of one σ (ResidualCluster), 0: none
   std::vector<std::pair<int, double>> jacobian;  ///< (column, value), non-zero entries
 };
 
@@ -79,7 +81,8 @@ bool assignColumns(ceres::Problem* problem, const std::vector<double*>& blocks, 
 
 /// Adds one evaluated residual block to J^T J (lower block triangle) and, when clustered, keeps its rows.
 void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const std::vector<double*>& jacobians,
-                             const std::vector<double>& residuals, int cluster, std::unordered_set<long long>* seen,
+                             const std::vector<double>& residuals, const ResidualCluster& cluster,
+                             std::unordered_set<long long>* seen,
                              WindowInformation* window) {
   const int rows = static_cast<int>(residuals.size());
   for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
@@ -101,9 +104,13 @@ void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const
       }
     }
   }
-  if (cluster < 0) return;
+  if (cluster.id < 0) return;
+  const int bias = cluster.bias_parameter;
+  const bool has_bias = bias >= 0 && static_cast<std::size_t>(bias) < jacobians.size() && jacobians[bias] &&
+                        parameter_columns[bias].size == 1;
   for (int r = 0; r < rows; ++r) {
-    ClusteredRow row{cluster, residuals[static_cast<std::size_t>(r)], {}};
+    ClusteredRow row{cluster.id, residuals[static_cast<std::size_t>(r)],
+                     has_bias ? jacobians[bias][r] * cluster.bias_sigma : 0.0, {}};
     for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
       if (!jacobians[i]) continue;
       for (int a = 0; a < parameter_columns[i].size; ++a) {
@@ -148,7 +155,7 @@ bool buildInformation(ceres::Problem* problem, const std::vector<double*>& block
     }
     double block_cost = 0.0;
     if (!problem->EvaluateResidualBlock(id, true, &block_cost, residuals.data(), jacobian_pointers.data())) return false;
-    int cluster = -1;
+    ResidualCluster cluster;
     if (clusters) {
       const auto found = clusters->find(cost);
       if (found != clusters->end()) cluster = found->second;
@@ -204,32 +211,93 @@ TangentCovariance trailingMarginal(const WindowInformation& window, const Factor
   return tangent;
 }
 
+/// The positive semi-definite part of a symmetric matrix (its negative eigenvalues set to 0).
+Eigen::Matrix<double, 9, 9> positivePart(const Eigen::Matrix<double, 9, 9>& matrix) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(0.5 * (matrix + matrix.transpose()));
+  const Eigen::Matrix<double, 9, 1> positive = eigen.eigenvalues().cwiseMax(0.0);
+  return eigen.eigenvectors() * positive.asDiagonal() * eigen.eigenvectors().transpose();
+}
+
+/// The shared-bias variance ratio of the window's pseudorange clusters, estimated from their residuals: per
+/// cluster the least-squares bias along its rows' responses s (one sigma of the model each), b_c = s^T r / s^T s,
+/// whose expectation under the model is (1 - h_c)^2 ratio^2 + 1 / s^T s (h_c = s^T H_cc s / s^T s the share of such
+/// a bias the fit absorbs: one forward solve per cluster); pooled with the weights s^T s, at least 0.
+double estimatedSharedBiasRatio2(const WindowInformation& window, const Factor& factor, const Eigen::VectorXd& scale) {
+  std::map<int, Eigen::Index> index_of;
+  for (const ClusteredRow& row : window.clustered_rows) {
+    if (row.bias_response != 0.0) index_of.emplace(row.cluster, 0);
+  }
+  if (index_of.empty()) return 0.0;
+  Eigen::Index next = 0;
+  for (auto& [cluster, index] : index_of) index = next++;
+  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(window.columns, next);
+  Eigen::VectorXd ss = Eigen::VectorXd::Zero(next), sr = Eigen::VectorXd::Zero(next);
+  for (const ClusteredRow& row : window.clustered_rows) {
+    if (row.bias_response == 0.0) continue;
+    const Eigen::Index c = index_of.at(row.cluster);
+    for (const auto& [column, value] : row.jacobian) y(column, c) += scale(column) * value * row.bias_response;
+    ss(c) += row.bias_response * row.bias_response;
+    sr(c) += row.bias_response * row.residual;
+  }
+  factor.matrixL().solveInPlace(y);
+  const Eigen::VectorXd inverse_d = factor.vectorD().cwiseInverse();
+  double numerator = 0.0, denominator = 0.0;
+  for (Eigen::Index c = 0; c < next; ++c) {
+    if (!(ss(c) > 0.0)) continue;
+    const double absorbed = std::min(y.col(c).cwiseAbs2().dot(inverse_d) / ss(c), 1.0 - 1e-3);
+    const double remainder2 = (1.0 - absorbed) * (1.0 - absorbed);
+    numerator += (sr(c) * sr(c) / ss(c) - 1.0) / remainder2;
+    denominator += ss(c);
+  }
+  return denominator > 0.0 ? std::max(numerator / denominator, 0.0) : 0.0;
+}
+
 /// The cluster-robust (sandwich) correction of the marginal: with X = H^-1 E (E the trailing 9 columns) and
 /// v_k = X^T j_k for each clustered row k (robust-corrected Jacobian row j_k, residual r_k),
+///   B = ratio^2 sum_c g_c g_c^T,  g_c = sum_{k in c} s_k v_k  (the shared bias, CovarianceOptions::SatelliteBias),
 ///   D = G / (G - 1) sum_c (sum_{k in c} r_k v_k)(...)^T - sum_k v_k v_k^T,
-/// i.e. the clustered residuals' empirical information in place of the model's; only its positive part is
-/// kept (the model's covariance is a floor). G: the number of clusters.
-TangentCovariance clusteredCorrection(const WindowInformation& window, const Factor& factor, const Eigen::VectorXd& scale) {
+/// i.e. the clustered residuals' empirical information in place of the model's. Returned: A + (B - A)_+ with
+/// A = D_+ (X_+: the positive part), which is at least A and at least B (its difference to B is (A - B)_+), so the
+/// covariance is never below the model's, the sandwich's or the shared bias's. G: the number of clusters; s_k
+/// the row's response to a bias of one sigma on its measurement.
+TangentCovariance clusteredCorrection(const WindowInformation& window, const Factor& factor, const Eigen::VectorXd& scale,
+                                      const CovarianceOptions& options) {
   const int first = window.first_requested_column;
   Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(window.columns, 9);
   for (int i = 0; i < 9; ++i) unit(first + i, i) = scale(first + i);
   const Eigen::MatrixXd x = scale.asDiagonal() * factor.solve(unit);  // H^-1 E
-  std::map<int, Eigen::Matrix<double, 9, 1>> scores;
+  std::map<int, Eigen::Matrix<double, 9, 1>> scores, bias_effects;
   Eigen::Matrix<double, 9, 9> model = Eigen::Matrix<double, 9, 9>::Zero();
-  for (const ClusteredRow& row : window.clustered_rows) {
+  for (std::size_t k = 0; k < window.clustered_rows.size(); ++k) {
+    const ClusteredRow& row = window.clustered_rows[k];
     Eigen::Matrix<double, 9, 1> v = Eigen::Matrix<double, 9, 1>::Zero();
     for (const auto& [column, value] : row.jacobian) v += value * x.row(column).transpose();
     model += v * v.transpose();
     auto [entry, inserted] = scores.emplace(row.cluster, Eigen::Matrix<double, 9, 1>::Zero());
     entry->second += row.residual * v;
+    if (row.bias_response != 0.0) {
+      auto [effect, added] = bias_effects.emplace(row.cluster, Eigen::Matrix<double, 9, 1>::Zero());
+      effect->second += row.bias_response * v;
+    }
   }
   const double clusters = static_cast<double>(scores.size());
   Eigen::Matrix<double, 9, 9> empirical = Eigen::Matrix<double, 9, 9>::Zero();
   for (const auto& [cluster, score] : scores) empirical += score * score.transpose();
   if (clusters > 1.0) empirical *= clusters / (clusters - 1.0);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(0.5 * (empirical - model + (empirical - model).transpose()));
-  const Eigen::Matrix<double, 9, 1> positive = eigen.eigenvalues().cwiseMax(0.0);
-  return eigen.eigenvectors() * positive.asDiagonal() * eigen.eigenvectors().transpose();
+  // The shared biases the model does not have: a bias of ratio x sigma on all of a cluster's rows moves the
+  // newest state by ratio x sum_k bias_response_k v_k.
+  Eigen::Matrix<double, 9, 9> shared = Eigen::Matrix<double, 9, 9>::Zero();
+  double ratio2 = 0.0;
+  if (options.satellite_bias == CovarianceOptions::SatelliteBias::kFixed) {
+    ratio2 = options.satellite_bias_sigma_ratio * options.satellite_bias_sigma_ratio;
+  } else if (options.satellite_bias == CovarianceOptions::SatelliteBias::kEstimated) {
+    ratio2 = estimatedSharedBiasRatio2(window, factor, scale);
+  }
+  if (ratio2 > 0.0) {
+    for (const auto& [cluster, effect] : bias_effects) shared += ratio2 * effect * effect.transpose();
+  }
+  const Eigen::Matrix<double, 9, 9> sandwich = positivePart(empirical - model);
+  return sandwich + positivePart(shared - sandwich);  // at least the sandwich's excess and the shared bias's
 }
 
 /// The marginal from the normal equations: H = J^T J in the tangent space, accumulated residual block by
@@ -238,15 +306,17 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
 /// with the newest keyframe's [p, d, v] last, whose marginal is the inverse of the factor's trailing 9 x 9:
 /// Cov = S (L22 D2 L22^T)^-1 S; with `clusters`, plus the cluster-robust correction.
 bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vector<double*>& blocks,
-                                        KeyframeBlocks* newest, double minimum_relative_pivot,
+                                        KeyframeBlocks* newest, const CovarianceOptions& options,
                                         const ResidualClusters* clusters, TangentCovariance* tangent) {
   WindowInformation window;
   if (!buildInformation(problem, blocks, newest, clusters, &window)) return false;
   Factor factor;
   Eigen::VectorXd scale;
-  if (!factorScaled(window, minimum_relative_pivot, &factor, &scale)) return false;
+  if (!factorScaled(window, options.minimum_relative_pivot, &factor, &scale)) return false;
   *tangent = trailingMarginal(window, factor, scale);
-  if (clusters && !window.clustered_rows.empty()) *tangent += clusteredCorrection(window, factor, scale);
+  if (clusters && !window.clustered_rows.empty()) {
+    *tangent += clusteredCorrection(window, factor, scale, options);
+  }
   return true;
 }
 
@@ -258,8 +328,8 @@ bool newestKeyframeCovariance(ceres::Problem* problem, const std::vector<double*
   TangentCovariance tangent;
   const bool computed = options.algorithm == CovarianceOptions::Algorithm::kSparseQr
                             ? tangentCovarianceBySparseQr(problem, newest, &tangent)
-                            : tangentCovarianceByNormalEquations(problem, blocks_in_window_order, newest,
-                                                                 options.minimum_relative_pivot, clusters, &tangent);
+                            : tangentCovarianceByNormalEquations(problem, blocks_in_window_order, newest, options,
+                                                                 clusters, &tangent);
   if (!computed || !tangent.allFinite()) return false;
   // Reorder to [p, v, d] and turn the body perturbation d into the ENU rotation vector e = R d.
   Eigen::Matrix<double, 9, 9> transform = Eigen::Matrix<double, 9, 9>::Zero();

@@ -17,7 +17,15 @@ namespace rfgo::estimator::internal {
 /// The residual blocks whose errors may be correlated within a group (one satellite's pseudoranges across the
 /// window, its Dopplers, its carrier-phase changes): cost function -> group. With it the normal-equation
 /// covariance adds the cluster-robust (sandwich) correction (CovarianceOptions::Uncertainty).
-using ResidualClusters = std::unordered_map<const ceres::CostFunction*, int>;
+struct ResidualCluster {
+  int id = -1;  ///< the group
+  /// The parameter (index into the residual block's blocks) whose Jacobian column is the rows' response to a
+  /// shift of the measurement (the receiver clock for a pseudorange), and the measurement's σ: a bias of
+  /// `bias_sigma` on it moves the whitened row by (that column) × bias_sigma. -1: no shared-bias model.
+  int bias_parameter = -1;
+  double bias_sigma = 0.0;
+};
+using ResidualClusters = std::unordered_map<const ceres::CostFunction*, ResidualCluster>;
 
 /// Fills `covariance` in the EpochSolution convention: [p ENU (m), v ENU (m/s), orientation error (rad)] with
 /// the orientation error a rotation vector in the ENU frame (q_true = Exp(e) q_estimate). The problem's

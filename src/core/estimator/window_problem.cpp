@@ -55,6 +55,8 @@ struct WindowFactor {
   std::vector<double*> blocks;
   double minimum_robust_weight = 0.0;  ///< for the marginalization (marginalization.h)
   int cluster = -1;                    ///< the residual group of a GNSS factor (clusterOf), -1 for the others
+  int bias_parameter = -1;             ///< pseudoranges: the clock's index in `blocks` (ResidualCluster)
+  double bias_sigma = 0.0;             ///< pseudoranges: the measurement's sigma [m]
 };
 
 enum class GnssFactorKind { kPseudorange = 0, kDoppler = 1, kCarrierPhase = 2 };
@@ -76,11 +78,12 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
     if (keyframe.loosely_coupled) break;  // LC: the signals are reported, not fused
     const int pseudorange_cluster = clusterOf(signal.measurement.satellite, GnssFactorKind::kPseudorange);
     const int doppler_cluster = clusterOf(signal.measurement.satellite, GnssFactorKind::kDoppler);
+    const double sigma = signal.measurement.pseudorange_sigma_m;
     if (context.time_offset_s && signal.shifted_pseudorange_factor) {
       factors.push_back({signal.shifted_pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                          {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index], b.velocity_enu_m_per_s,
                           context.time_offset_s},
-                         context.pseudorange_prior_minimum_weight, pseudorange_cluster});
+                         context.pseudorange_prior_minimum_weight, pseudorange_cluster, 2, sigma});
       if (signal.shifted_doppler_factor) {
         factors.push_back({signal.shifted_doppler_factor.get(), context.doppler,
                            {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases,
@@ -91,7 +94,7 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
     if (signal.body_origin_pseudorange_factor) {  // zero lever arm: only the blocks the factors depend on
       factors.push_back({signal.body_origin_pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                          {b.position_enu_m, &b.clock_bias_m[signal.clock_index]}, context.pseudorange_prior_minimum_weight,
-                         pseudorange_cluster});
+                         pseudorange_cluster, 1, sigma});
       if (signal.body_origin_doppler_factor) {
         factors.push_back({signal.body_origin_doppler_factor.get(), context.doppler,
                            {b.position_enu_m, b.velocity_enu_m_per_s, b.clock_drift_m_per_s}, 0.0, doppler_cluster});
@@ -100,7 +103,7 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
     }
     factors.push_back({signal.pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                        {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index]},
-                       context.pseudorange_prior_minimum_weight, pseudorange_cluster});
+                       context.pseudorange_prior_minimum_weight, pseudorange_cluster, 2, sigma});
     if (signal.doppler_factor) {
       factors.push_back({signal.doppler_factor.get(), context.doppler,
                          {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases,
@@ -180,7 +183,9 @@ std::vector<WindowFactor> linkFactors(Keyframe& current, Keyframe& previous, con
 void addToProblem(const std::vector<WindowFactor>& factors, ceres::Problem* problem, ResidualClusters* clusters) {
   for (const WindowFactor& factor : factors) {
     problem->AddResidualBlock(factor.cost, factor.loss, factor.blocks);
-    if (clusters && factor.cluster >= 0) (*clusters)[factor.cost] = factor.cluster;
+    if (clusters && factor.cluster >= 0) {
+      (*clusters)[factor.cost] = {factor.cluster, factor.bias_parameter, factor.bias_sigma};
+    }
   }
 }
 

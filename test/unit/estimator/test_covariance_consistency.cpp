@@ -180,6 +180,47 @@ TEST(CovarianceConsistency, ClusteredSandwichIsNeverBelowTheModelAndMoreConsiste
   }
 }
 
+// The shared satellite bias estimated from the window (covariance.satellite_bias: estimated, the default) against
+// the sandwich alone: the same estimate, a covariance never below the sandwich's, in the urban canyon (NLOS delays
+// that persist over the window) a clearly larger share of the epochs inside the 95 % ellipse, and in open sky,
+// where the residuals show no shared bias, the same consistency.
+TEST(CovarianceConsistency, EstimatedSatelliteBiasCoversTheCanyonAndLeavesOpenSkyAlone) {
+  for (const char* scenario : {"urban_canyon", "open_sky"}) {
+    const test::SimulatedDrive drive = test::simulateDrive(scenario);
+    EstimatorOptions options = driveOptions();
+    ASSERT_EQ(options.covariance.satellite_bias, CovarianceOptions::SatelliteBias::kEstimated);
+    options.covariance.satellite_bias = CovarianceOptions::SatelliteBias::kNone;
+    const app::ReplayResult sandwich_run = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
+    const Consistency sandwich = evaluate(drive, options);
+    options.covariance.satellite_bias = CovarianceOptions::SatelliteBias::kEstimated;
+    const app::ReplayResult estimated_run = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
+    const Consistency estimated = evaluate(drive, options);
+    print((std::string(scenario) + " sandwich").c_str(), sandwich);
+    print((std::string(scenario) + " sandwich + estimated satellite bias").c_str(), estimated);
+    ASSERT_EQ(sandwich_run.solutions.size(), estimated_run.solutions.size());
+    int compared = 0;
+    for (std::size_t e = 0; e < sandwich_run.solutions.size(); ++e) {
+      const EpochSolution& a = sandwich_run.solutions[e];
+      const EpochSolution& b = estimated_run.solutions[e];
+      if (!a.covariance_valid || !b.covariance_valid) continue;
+      ++compared;
+      EXPECT_NEAR((a.position_ecef_m - b.position_ecef_m).norm(), 0.0, 1e-9) << "the covariance changed the estimate";
+      const Eigen::Matrix<double, 9, 9> excess =
+          b.covariance_position_velocity_orientation - a.covariance_position_velocity_orientation;
+      const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>>(excess).eigenvalues().minCoeff();
+      EXPECT_GE(smallest, -1e-9 * a.covariance_position_velocity_orientation.trace()) << scenario << " epoch " << e;
+    }
+    EXPECT_GT(compared, 300) << scenario;
+    if (std::string(scenario) == "urban_canyon") {
+      EXPECT_GT(estimated.fraction_within_95_percent, sandwich.fraction_within_95_percent + 0.1);
+      EXPECT_LT(estimated.mean_nees_2d, 0.85 * sandwich.mean_nees_2d);
+    } else {
+      EXPECT_NEAR(estimated.mean_nees_2d, sandwich.mean_nees_2d, 0.02 * sandwich.mean_nees_2d);
+      EXPECT_GE(estimated.mean_nees_2d, 1.0);
+    }
+  }
+}
+
 TEST(CovarianceConsistency, TurnedOffLeavesNoCovarianceAndNoStandardDeviation) {
   test::SimulatedDrive drive = test::simulateDrive("open_sky");
   ASSERT_FALSE(drive.epochs.empty());
