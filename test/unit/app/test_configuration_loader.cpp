@@ -147,7 +147,7 @@ TEST(ConfigLoader, EveryWrittenKeyIsRead) {
                                                   "euler",  "midpoint", "dense_schur", "sparse_normal_cholesky",
                                                   "independent_per_constellation", "shared_with_inter_system_bias",
                                                   "eigen_sparse", "suite_sparse", "cx_sparse", "sparse_qr", "normal_equations", "model",
-                                                  "clustered_sandwich", "scale_mixture"};
+                                                  "clustered_sandwich", "scale_mixture", "fixed"};
   int changed_keys = 0, leaves = 0;
   std::function<void(const YAML::Node&, std::vector<std::string>)> walk = [&](const YAML::Node& node,
                                                                              std::vector<std::string> keys) {
