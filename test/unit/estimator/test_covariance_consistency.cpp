@@ -81,6 +81,26 @@ void print(const char* scenario, const Consistency& c) {
               c.rms_sigma_2d_m, c.with_covariance, c.fused, 1e3 * c.mean_solve_time_s, 1e3 * c.mean_covariance_time_s);
 }
 
+/// Two runs of the same drive that differ only in the covariance: the estimates must be equal and the second
+/// covariance never below the first (their difference positive semi-definite). Returns the epochs compared.
+int sameEstimateWithNoSmallerCovariance(const app::ReplayResult& first, const app::ReplayResult& second,
+                                        const std::string& scenario) {
+  EXPECT_EQ(first.solutions.size(), second.solutions.size()) << scenario;
+  int compared = 0;
+  for (std::size_t e = 0; e < std::min(first.solutions.size(), second.solutions.size()); ++e) {
+    const EpochSolution& a = first.solutions[e];
+    const EpochSolution& b = second.solutions[e];
+    if (!a.covariance_valid || !b.covariance_valid) continue;
+    ++compared;
+    EXPECT_NEAR((a.position_ecef_m - b.position_ecef_m).norm(), 0.0, 1e-9) << "the covariance changed the estimate";
+    const Eigen::Matrix<double, 9, 9> excess =
+        b.covariance_position_velocity_orientation - a.covariance_position_velocity_orientation;
+    const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>>(excess).eigenvalues().minCoeff();
+    EXPECT_GE(smallest, -1e-9 * a.covariance_position_velocity_orientation.trace()) << scenario << " epoch " << e;
+  }
+  return compared;
+}
+
 TEST(CovarianceConsistency, OpenSkyNeesMatchesTheDegreesOfFreedom) {
   const test::SimulatedDrive drive = test::simulateDrive("open_sky");
   ASSERT_FALSE(drive.epochs.empty());
@@ -154,20 +174,7 @@ TEST(CovarianceConsistency, ClusteredSandwichIsNeverBelowTheModelAndMoreConsiste
     const app::ReplayResult clustered_run = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
     print((std::string(scenario) + " model").c_str(), model);
     print((std::string(scenario) + " clustered sandwich").c_str(), clustered);
-    ASSERT_EQ(model_run.solutions.size(), clustered_run.solutions.size());
-    int compared = 0;
-    for (std::size_t e = 0; e < model_run.solutions.size(); ++e) {
-      const EpochSolution& a = model_run.solutions[e];
-      const EpochSolution& b = clustered_run.solutions[e];
-      if (!a.covariance_valid || !b.covariance_valid) continue;
-      ++compared;
-      EXPECT_NEAR((a.position_ecef_m - b.position_ecef_m).norm(), 0.0, 1e-9) << "the covariance changed the estimate";
-      const Eigen::Matrix<double, 9, 9> excess =
-          b.covariance_position_velocity_orientation - a.covariance_position_velocity_orientation;
-      const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>>(excess).eigenvalues().minCoeff();
-      EXPECT_GE(smallest, -1e-9 * a.covariance_position_velocity_orientation.trace()) << scenario << " epoch " << e;
-    }
-    EXPECT_GT(compared, 300) << scenario;
+    EXPECT_GT(sameEstimateWithNoSmallerCovariance(model_run, clustered_run, scenario), 300) << scenario;
     if (std::string(scenario) == "urban_canyon") {
       // The prior keeps all its information (the marginalization's rank test is on the Jacobi-scaled matrix), so
       // the model covariance is already less overconfident there than it was; the sandwich is still never worse.
@@ -197,20 +204,7 @@ TEST(CovarianceConsistency, EstimatedSatelliteBiasCoversTheCanyonAndLeavesOpenSk
     const Consistency estimated = evaluate(drive, options);
     print((std::string(scenario) + " sandwich").c_str(), sandwich);
     print((std::string(scenario) + " sandwich + estimated satellite bias").c_str(), estimated);
-    ASSERT_EQ(sandwich_run.solutions.size(), estimated_run.solutions.size());
-    int compared = 0;
-    for (std::size_t e = 0; e < sandwich_run.solutions.size(); ++e) {
-      const EpochSolution& a = sandwich_run.solutions[e];
-      const EpochSolution& b = estimated_run.solutions[e];
-      if (!a.covariance_valid || !b.covariance_valid) continue;
-      ++compared;
-      EXPECT_NEAR((a.position_ecef_m - b.position_ecef_m).norm(), 0.0, 1e-9) << "the covariance changed the estimate";
-      const Eigen::Matrix<double, 9, 9> excess =
-          b.covariance_position_velocity_orientation - a.covariance_position_velocity_orientation;
-      const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>>(excess).eigenvalues().minCoeff();
-      EXPECT_GE(smallest, -1e-9 * a.covariance_position_velocity_orientation.trace()) << scenario << " epoch " << e;
-    }
-    EXPECT_GT(compared, 300) << scenario;
+    EXPECT_GT(sameEstimateWithNoSmallerCovariance(sandwich_run, estimated_run, scenario), 300) << scenario;
     if (std::string(scenario) == "urban_canyon") {
       EXPECT_GT(estimated.fraction_within_95_percent, sandwich.fraction_within_95_percent + 0.1);
       EXPECT_LT(estimated.mean_nees_2d, 0.85 * sandwich.mean_nees_2d);

@@ -109,15 +109,31 @@ test::SyntheticDrive biasedThirdDrive(gnss::NavigationData* navigation) {
   return drive;
 }
 
-TEST(SlidingWindowEstimator, RobustLossResistsBiasedSatellites) {
+// The biased-third drive, the options every robust test starts from (Dopplers on, the paper's Barron point) and the
+// L2 solution's errors that a robust loss must beat.
+struct BiasedThirdCase {
   gnss::NavigationData navigation;
-  const test::SyntheticDrive drive = biasedThirdDrive(&navigation);
-  EstimatorOptions options = exactModelOptions(drive);
-  options.use_doppler = true;
-  options.pseudorange_loss = robust::makeKernelOptions("l2");
-  const TrackingErrors l2 = evaluate(drive, runReplay(drive.epochs, navigation, drive.imu, options), 5);
-  options.pseudorange_loss = robust::makeKernelOptions("barron", -0.75, 1.2);
-  const TrackingErrors barron = evaluate(drive, runReplay(drive.epochs, navigation, drive.imu, options), 5);
+  test::SyntheticDrive drive;
+  EstimatorOptions options;
+  TrackingErrors l2;
+};
+
+BiasedThirdCase biasedThirdCase() {
+  BiasedThirdCase c;
+  c.drive = biasedThirdDrive(&c.navigation);
+  c.options = exactModelOptions(c.drive);
+  c.options.use_doppler = true;
+  c.options.pseudorange_loss = robust::makeKernelOptions("l2");
+  c.l2 = evaluate(c.drive, runReplay(c.drive.epochs, c.navigation, c.drive.imu, c.options), 5);
+  c.options.pseudorange_loss = robust::makeKernelOptions("barron", -0.75, 1.2);
+  return c;
+}
+
+TEST(SlidingWindowEstimator, RobustLossResistsBiasedSatellites) {
+  BiasedThirdCase c = biasedThirdCase();
+  const test::SyntheticDrive& drive = c.drive;
+  const TrackingErrors& l2 = c.l2;
+  const TrackingErrors barron = evaluate(drive, runReplay(drive.epochs, c.navigation, drive.imu, c.options), 5);
   EXPECT_GT(l2.rms_horizontal_error_m, 1.0) << "the biased satellites must hurt the L2 solution";
   EXPECT_LT(barron.rms_horizontal_error_m, 0.6 * l2.rms_horizontal_error_m)
       << "L2 " << l2.rms_horizontal_error_m << " m, Barron " << barron.rms_horizontal_error_m << " m";
@@ -128,13 +144,11 @@ TEST(SlidingWindowEstimator, RobustLossResistsBiasedSatellites) {
 // third of the satellites are biased by 40 m the window's likelihood picks a redescending alpha and keeps them
 // out; where every satellite behaves as its noise model says it picks the Huber density.
 TEST(SlidingWindowEstimator, AdaptiveShapeRedescendsOnBiasedSatellitesAndIsHuberOnCleanOnes) {
-  gnss::NavigationData navigation;
-  const test::SyntheticDrive biased = biasedThirdDrive(&navigation);
-  EstimatorOptions options = exactModelOptions(biased);
-  options.use_doppler = true;
-  options.pseudorange_loss = robust::makeKernelOptions("l2");
-  const TrackingErrors l2 = evaluate(biased, runReplay(biased.epochs, navigation, biased.imu, options), 5);
-  options.pseudorange_loss = robust::makeKernelOptions("barron", -0.75, 1.2);
+  BiasedThirdCase c = biasedThirdCase();
+  gnss::NavigationData& navigation = c.navigation;
+  const test::SyntheticDrive& biased = c.drive;
+  const TrackingErrors& l2 = c.l2;
+  EstimatorOptions& options = c.options;
   options.adaptive_shape.enabled = true;
   ASSERT_TRUE(options.adaptive_shape.huber_candidate);
   ASSERT_EQ(options.adaptive_shape.alpha_max, 1.0);
@@ -170,16 +184,12 @@ TEST(SlidingWindowEstimator, AdaptiveShapeRedescendsOnBiasedSatellitesAndIsHuber
 // (From a plain L2 start it does not recover: the L2 window spreads the 40 m biases over every residual, the
 // fit then gives the line-of-sight component a share of 0.06, and the error stays at 10 m against 12 m for L2.)
 TEST(SlidingWindowEstimator, AdaptiveScaleMixtureResistsBiasedSatellites) {
-  gnss::NavigationData navigation;
-  const test::SyntheticDrive drive = biasedThirdDrive(&navigation);
-  EstimatorOptions options = exactModelOptions(drive);
-  options.use_doppler = true;
-  options.pseudorange_loss = robust::makeKernelOptions("l2");
-  const TrackingErrors l2 = evaluate(drive, runReplay(drive.epochs, navigation, drive.imu, options), 5);
-  options.pseudorange_loss = robust::makeKernelOptions("barron", -0.75, 1.2);
-  options.adaptive_shape.enabled = true;
-  options.adaptive_shape.method = AdaptiveShapeOptions::Method::kScaleMixture;
-  const ReplayResult replay = runReplay(drive.epochs, navigation, drive.imu, options);
+  BiasedThirdCase c = biasedThirdCase();
+  const test::SyntheticDrive& drive = c.drive;
+  const TrackingErrors& l2 = c.l2;
+  c.options.adaptive_shape.enabled = true;
+  c.options.adaptive_shape.method = AdaptiveShapeOptions::Method::kScaleMixture;
+  const ReplayResult replay = runReplay(drive.epochs, c.navigation, drive.imu, c.options);
   const TrackingErrors mixture = evaluate(drive, replay, 5);
   EXPECT_LT(mixture.rms_horizontal_error_m, 0.6 * l2.rms_horizontal_error_m)
       << "L2 " << l2.rms_horizontal_error_m << " m, mixture " << mixture.rms_horizontal_error_m << " m";
