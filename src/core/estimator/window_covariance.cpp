@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <map>
 #include <unordered_map>
 #include <unordered_set>
@@ -268,8 +267,7 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
   const Eigen::MatrixXd x = scale.asDiagonal() * factor.solve(unit);  // H^-1 E
   std::map<int, Eigen::Matrix<double, 9, 1>> scores, bias_effects;
   Eigen::Matrix<double, 9, 9> model = Eigen::Matrix<double, 9, 9>::Zero();
-  for (std::size_t k = 0; k < window.clustered_rows.size(); ++k) {
-    const ClusteredRow& row = window.clustered_rows[k];
+  for (const ClusteredRow& row : window.clustered_rows) {
     Eigen::Matrix<double, 9, 1> v = Eigen::Matrix<double, 9, 1>::Zero();
     for (const auto& [column, value] : row.jacobian) v += value * x.row(column).transpose();
     model += v * v.transpose();
