@@ -234,10 +234,11 @@ covariance:
   minimum_relative_pivot: 1e-12             # normal_equations: smallest pivot of the unit-diagonal information; below it the window is rank deficient; [0, 1]
 # HPL / VPL from the covariance at an integrity risk
 protection_levels:
-  enabled: true                             # horizontal and vertical protection levels from the covariance
+  enabled: true                             # horizontal and vertical protection levels from the covariance and the window's satellites
   integrity_risk: 0.001                     # probability per epoch that the error exceeds a level; [0, 0.5]
   horizontal_alert_limit_m: 40              # HAL: a larger HPL raises the alert [m]; > 0
   vertical_alert_limit_m: 50                # VAL: a larger VPL raises the alert [m]; > 0
+  simultaneous_satellite_faults: 2          # satellites biased at once the levels protect against (RAIM-style, from the window's residuals and geometry): 0 fault-free levels only, 1 every satellite, 2 also every pair; [0, 2]
 # ordering of IMU samples and GNSS epochs, live and offline
 sequencer:
   imu_lead_s: 0.05                          # an epoch waits until the IMU has passed its time + this [s]; >= 0

@@ -44,6 +44,9 @@ bool covariance_valid          # the marginal covariance of the newest keyframe 
 float64 horizontal_protection_level_m  # [m] HPL at the configured integrity risk (protection_levels); NaN if none
 float64 vertical_protection_level_m    # [m] VPL; NaN if none
 bool protection_level_alert    # a protection level exceeds its alert limit
+float64 horizontal_protection_level_fault_free_m  # [m] HPL's fault-free part (k sigma_major); NaN if none
+string protection_level_satellites  # the satellites ("G05", "G05+C12") whose undetected bias sets the rest of HPL; "" if none
+float64 protection_level_satellite_bias_m  # [m] the size of that bias (norm over the satellites); NaN if none
 float64 imu_time_offset_s      # [s] IMU-GNSS time offset in use (configured or estimated online)
 bool imu_time_offset_estimated # imu_time_offset_s is an online estimate
 float64 imu_time_offset_std_s  # [s] 1-sigma of the start-up acquisition's offset; NaN when it found none

@@ -423,6 +423,9 @@ rfgo::FusionStatus toFusionStatusMessage(const estimator::EpochSolution& solutio
   message.wheel_speed_residual_m_per_s = solution.wheel_speed_residual_m_per_s;
   message.lateral_velocity_m_per_s = solution.lateral_velocity_m_per_s;
   message.protection_level_alert = solution.protection_level_alert;
+  message.horizontal_protection_level_fault_free_m = solution.horizontal_protection_level_fault_free_m;
+  message.protection_level_satellites = estimator::satelliteSetName(solution.protection_level_satellites);
+  message.protection_level_satellite_bias_m = solution.protection_level_satellite_bias_m;
   message.imu_time_offset_s = solution.imu_time_offset_s;
   message.imu_time_offset_estimated = solution.imu_time_offset_estimated;
   message.imu_time_offset_std_s = solution.imu_time_offset_std_s;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rfgo/common/geodesy.h"
+#include "rfgo/estimator/protection_levels.h"
 #include "rfgo/gnss/gnss_time.h"
 #include "rfgo/gnss/satellite_id.h"
 
@@ -133,6 +134,15 @@ struct EpochSolution {
   double horizontal_protection_level_m = std::numeric_limits<double>::quiet_NaN();
   double vertical_protection_level_m = std::numeric_limits<double>::quiet_NaN();
   bool protection_level_alert = false;
+  /// HPL's fault-free part (k_H sigma_major), the satellites whose undetected bias sets the rest and that bias's
+  /// size [m] (none when no satellite term was computed: protection_levels.simultaneous_satellite_faults 0,
+  /// covariance.uncertainty: model).
+  double horizontal_protection_level_fault_free_m = std::numeric_limits<double>::quiet_NaN();
+  std::vector<gnss::SatelliteId> protection_level_satellites;
+  double protection_level_satellite_bias_m = std::numeric_limits<double>::quiet_NaN();
+  /// How biases on the window's satellites move the position and show in the residuals (protection_levels.h);
+  /// empty when not computed.
+  SatelliteBiasSensitivity satellite_bias_sensitivity;
   /// The IMU-GNSS time offset in use (s): the configured imu.time_offset_s, or its online estimate.
   double imu_time_offset_s = 0.0;
   bool imu_time_offset_estimated = false;  ///< imu_time_offset_s is an online estimate

@@ -101,13 +101,17 @@ void visit(Visitor& v, CovarianceOptions& o) {
 template <typename Visitor>
 void visit(Visitor& v, ProtectionLevelOptions& o) {
   using schema::Range;
-  v.flag("enabled", o.enabled, "horizontal and vertical protection levels from the covariance");
+  v.flag("enabled", o.enabled, "horizontal and vertical protection levels from the covariance and the window's satellites");
   v.number("integrity_risk", o.integrity_risk, "probability per epoch that the error exceeds a level",
            Range::between(1e-12, 0.5));
   v.number("horizontal_alert_limit_m", o.horizontal_alert_limit_m, "HAL: a larger HPL raises the alert [m]",
            Range::positive());
   v.number("vertical_alert_limit_m", o.vertical_alert_limit_m, "VAL: a larger VPL raises the alert [m]",
            Range::positive());
+  v.integer("simultaneous_satellite_faults", o.simultaneous_satellite_faults,
+            "satellites biased at once the levels protect against (RAIM-style, from the window's residuals and "
+            "geometry): 0 fault-free levels only, 1 every satellite, 2 also every pair",
+            Range::between(0, 2));
 }
 
 template <typename Visitor>

@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "rfgo/estimator/epoch_solution.h"
 #include "rfgo/estimator/estimator_options.h"
@@ -12,6 +13,7 @@
 #include "rfgo/estimator/initial_alignment.h"
 #include "rfgo/estimator/marginalization.h"
 #include "rfgo/estimator/position_fix.h"
+#include "rfgo/estimator/protection_levels.h"
 #include "rfgo/gnss/ephemeris_store.h"
 #include "rfgo/gnss/measurement_model.h"
 #include "rfgo/gnss/observation.h"
@@ -196,6 +198,7 @@ class EstimatorCore {
   bool time_offset_prior_in_window_ = true;
   bool newest_covariance_valid_ = false;
   Eigen::Matrix<double, 9, 9> newest_covariance_ = Eigen::Matrix<double, 9, 9>::Zero();
+  SatelliteBiasSensitivity newest_satellite_bias_sensitivity_;  ///< of the window solved with the covariance
 };
 
 }  // namespace rfgo::estimator::internal

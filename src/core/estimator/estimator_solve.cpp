@@ -73,9 +73,13 @@ void EstimatorCore::solvePass(const ceres::Solver::Options& solver_options, bool
   if (!options_.covariance.enabled) return;
   const auto covariance_started = std::chrono::steady_clock::now();
   releaseHeadingGauge(window_, context, &problem);
+  const bool sensitivity = clustered_covariance && options_.protection_levels.enabled &&
+                           options_.protection_levels.simultaneous_satellite_faults > 0;
   newest_covariance_valid_ = newestKeyframeCovariance(&problem, parameterBlocksInWindowOrder(window_, context, problem),
                                                       &window_.back()->blocks, options_.covariance, &newest_covariance_,
-                                                      clustered_covariance ? &clusters : nullptr);
+                                                      clustered_covariance ? &clusters : nullptr,
+                                                      sensitivity ? &newest_satellite_bias_sensitivity_ : nullptr);
+  if (!sensitivity || !newest_covariance_valid_) newest_satellite_bias_sensitivity_ = SatelliteBiasSensitivity{};
   if (newest_covariance_valid_ && options_.covariance.satellite_bias_floor) applySatelliteBiasFloor();
   solution->covariance_time_s = secondsSince(covariance_started);
 }

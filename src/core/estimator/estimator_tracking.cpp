@@ -219,10 +219,17 @@ void EstimatorCore::reportTrackedEpoch(EpochSolution* solution) {
     for (int i = 0; i < 3; ++i) solution->position_std_enu_m(i) = std::sqrt(newest_covariance_(i, i));
     if (options_.protection_levels.enabled) {
       const ProtectionLevels levels =
-          computeProtectionLevels(newest_covariance_.topLeftCorner<3, 3>(), options_.protection_levels);
+          computeProtectionLevels(newest_covariance_.topLeftCorner<3, 3>(), options_.protection_levels,
+                                  newest_satellite_bias_sensitivity_);
       solution->horizontal_protection_level_m = levels.horizontal_m;
       solution->vertical_protection_level_m = levels.vertical_m;
       solution->protection_level_alert = levels.alert;
+      solution->horizontal_protection_level_fault_free_m = levels.horizontal_fault_free_m;
+      solution->protection_level_satellites = levels.horizontal_limiting_satellites;
+      if (!levels.horizontal_limiting_satellites.empty()) {
+        solution->protection_level_satellite_bias_m = levels.horizontal_limiting_bias_m;
+      }
+      solution->satellite_bias_sensitivity = newest_satellite_bias_sensitivity_;
     }
   }
 }

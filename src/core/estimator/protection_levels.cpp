@@ -8,25 +8,121 @@
 namespace rfgo::estimator {
 namespace {
 
+// The smallest eigenvalue of a satellite set's residual energy E_S [1/m^2]: below it the window cannot see that
+// bias, which is then sqrt(lambda / 1e-9) ~ 2e5 m, beyond any alert limit.
+constexpr double kSmallestResidualEnergy = 1e-9;
+
+double normalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
 // Phi^-1(p) for p in (0.5, 1): bisection on erfc (ample for a per-epoch call).
 double normalQuantile(double p) {
   double low = 0.0, high = 40.0;
   for (int i = 0; i < 200; ++i) {
     const double middle = 0.5 * (low + high);
-    (0.5 * std::erfc(-middle / std::sqrt(2.0)) < p ? low : high) = middle;
+    (normalCdf(middle) < p ? low : high) = middle;
   }
   return 0.5 * (low + high);
 }
 
+// P(X < threshold) for X non-central chi-square with 1 or 2 degrees of freedom and non-centrality lambda.
+double nonCentralChiSquareCdf(int degrees_of_freedom, double lambda, double threshold) {
+  if (degrees_of_freedom == 1) {
+    const double root_t = std::sqrt(threshold), root_lambda = std::sqrt(lambda);
+    return normalCdf(root_t - root_lambda) - normalCdf(-root_t - root_lambda);
+  }
+  // Two degrees: the Poisson(lambda / 2) mixture of central chi-squares of 2 + 2j degrees, whose CDF is
+  // 1 - exp(-t/2) sum_{i <= j} (t/2)^i / i!.
+  const double half_t = 0.5 * threshold, half_lambda = 0.5 * lambda;
+  double poisson = std::exp(-half_lambda), term = std::exp(-half_t), partial = term, cdf = 0.0;
+  for (int j = 0; j < 2000; ++j) {
+    cdf += poisson * (1.0 - partial);
+    poisson *= half_lambda / (j + 1);
+    term *= half_t / (j + 1);
+    partial += term;
+    if (j > half_lambda && poisson < 1e-18) break;
+  }
+  return cdf;
+}
+
+struct SetShift {
+  double horizontal_m = 0.0, vertical_m = 0.0, horizontal_bias_m = 0.0;
+};
+
+// The largest shifts an undetected bias on the satellites `set` can cause (protection_levels.h, H_S and V_S).
+SetShift undetectedShift(const SatelliteBiasSensitivity& sensitivity, const std::vector<int>& set, double lambda) {
+  const int size = static_cast<int>(set.size());
+  Eigen::MatrixXd energy(size, size), shift(3, size);
+  for (int a = 0; a < size; ++a) {
+    shift.col(a) = sensitivity.position_shift_enu.col(set[a]);
+    for (int b = 0; b < size; ++b) energy(a, b) = sensitivity.residual_energy_per_m2(set[a], set[b]);
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(0.5 * (energy + energy.transpose()));
+  const Eigen::MatrixXd inverse = eigen.eigenvectors() *
+                                  eigen.eigenvalues().cwiseMax(kSmallestResidualEnergy).cwiseInverse().asDiagonal() *
+                                  eigen.eigenvectors().transpose();
+  const Eigen::MatrixXd horizontal = shift.topRows(2) * inverse * shift.topRows(2).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> worst(Eigen::Matrix2d(0.5 * (horizontal + horizontal.transpose())));
+  const double largest = std::max(worst.eigenvalues()(1), 0.0);
+  SetShift result;
+  result.horizontal_m = std::sqrt(lambda * largest);
+  if (largest > 0.0) {  // the bias that causes it: sqrt(lambda / largest) E^-1 G_EN^T w
+    const Eigen::VectorXd bias = inverse * shift.topRows(2).transpose() * worst.eigenvectors().col(1);
+    result.horizontal_bias_m = std::sqrt(lambda / largest) * bias.norm();
+  }
+  const Eigen::RowVectorXd up = shift.row(2);
+  result.vertical_m = std::sqrt(lambda * std::max((up * inverse * up.transpose())(0, 0), 0.0));
+  return result;
+}
+
 }  // namespace
 
-ProtectionLevels computeProtectionLevels(const Eigen::Matrix3d& covariance, const ProtectionLevelOptions& options) {
+std::string satelliteSetName(const std::vector<gnss::SatelliteId>& satellites) {
+  std::string name;
+  for (const gnss::SatelliteId& satellite : satellites) name += (name.empty() ? "" : "+") + satellite.toString();
+  return name;
+}
+
+double detectableNonCentrality(int degrees_of_freedom, double false_alarm, double missed_detection) {
+  const double threshold = degrees_of_freedom == 1 ? std::pow(normalQuantile(1.0 - 0.5 * false_alarm), 2)
+                                                   : -2.0 * std::log(false_alarm);
+  double low = 0.0, high = 1e4;
+  for (int i = 0; i < 80; ++i) {
+    const double middle = 0.5 * (low + high);
+    (nonCentralChiSquareCdf(degrees_of_freedom, middle, threshold) > missed_detection ? low : high) = middle;
+  }
+  return 0.5 * (low + high);
+}
+
+ProtectionLevels computeProtectionLevels(const Eigen::Matrix3d& covariance, const ProtectionLevelOptions& options,
+                                         const SatelliteBiasSensitivity& satellites) {
   const double risk = std::clamp(options.integrity_risk, 1e-12, 0.5);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> horizontal(covariance.topLeftCorner<2, 2>());
   const double sigma_major = std::sqrt(std::max(horizontal.eigenvalues().maxCoeff(), 0.0));
   ProtectionLevels levels;
-  levels.horizontal_m = std::sqrt(-2.0 * std::log(risk)) * sigma_major;
-  levels.vertical_m = normalQuantile(1.0 - 0.5 * risk) * std::sqrt(std::max(covariance(2, 2), 0.0));
+  levels.horizontal_fault_free_m = std::sqrt(-2.0 * std::log(risk)) * sigma_major;
+  levels.vertical_fault_free_m = normalQuantile(1.0 - 0.5 * risk) * std::sqrt(std::max(covariance(2, 2), 0.0));
+  const int count = static_cast<int>(satellites.satellites.size());
+  const int faults = std::min(std::clamp(options.simultaneous_satellite_faults, 0, 2), count);
+  double horizontal_shift_m = 0.0, vertical_shift_m = 0.0;
+  for (int size = 1; size <= faults; ++size) {
+    const double lambda = detectableNonCentrality(size, risk, risk);
+    for (int first = 0; first < count; ++first) {
+      for (int second = size == 1 ? first : first + 1; second < count; ++second) {
+        const std::vector<int> set = size == 1 ? std::vector<int>{first} : std::vector<int>{first, second};
+        const SetShift shift = undetectedShift(satellites, set, lambda);
+        if (shift.horizontal_m > horizontal_shift_m) {
+          horizontal_shift_m = shift.horizontal_m;
+          levels.horizontal_limiting_satellites.clear();
+          for (int index : set) levels.horizontal_limiting_satellites.push_back(satellites.satellites[index]);
+          levels.horizontal_limiting_bias_m = shift.horizontal_bias_m;
+        }
+        vertical_shift_m = std::max(vertical_shift_m, shift.vertical_m);
+        if (size == 1) break;
+      }
+    }
+  }
+  levels.horizontal_m = levels.horizontal_fault_free_m + horizontal_shift_m;
+  levels.vertical_m = levels.vertical_fault_free_m + vertical_shift_m;
   levels.alert = levels.horizontal_m > options.horizontal_alert_limit_m || levels.vertical_m > options.vertical_alert_limit_m;
   return levels;
 }

@@ -45,6 +45,7 @@ struct ClusteredRow {
   int cluster = 0;
   double residual = 0.0;
   double bias_response = 0.0;  ///< the row's change for a shared bias of one σ (ResidualCluster), 0: none
+  double metre_response = 0.0;  ///< the row's change for a bias of 1 m on its measurement, 0: none
   std::vector<std::pair<int, double>> jacobian;  ///< (column, value), non-zero entries
 };
 
@@ -54,6 +55,7 @@ struct WindowInformation {
   RowMajorMatrix information;  ///< lower triangle by blocks (block row >= block column)
   std::vector<std::pair<Column, Column>> touched;  ///< the blocks written, each once
   std::vector<ClusteredRow> clustered_rows;        ///< rows of the residual blocks that `clusters` names
+  std::map<int, gnss::SatelliteId> cluster_satellites;
 };
 
 /// The columns: every block but the requested ones in window order (banded), then [p, d, v] of the newest.
@@ -104,12 +106,13 @@ void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const
     }
   }
   if (cluster.id < 0) return;
+  window->cluster_satellites.emplace(cluster.id, cluster.satellite);
   const int bias = cluster.bias_parameter;
   const bool has_bias = bias >= 0 && static_cast<std::size_t>(bias) < jacobians.size() && jacobians[bias] &&
                         parameter_columns[bias].size == 1;
   for (int r = 0; r < rows; ++r) {
     ClusteredRow row{cluster.id, residuals[static_cast<std::size_t>(r)],
-                     has_bias ? jacobians[bias][r] * cluster.bias_sigma : 0.0, {}};
+                     has_bias ? jacobians[bias][r] * cluster.bias_sigma : 0.0, has_bias ? jacobians[bias][r] : 0.0, {}};
     for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
       if (!jacobians[i]) continue;
       for (int a = 0; a < parameter_columns[i].size; ++a) {
@@ -217,38 +220,76 @@ Eigen::Matrix<double, 9, 9> positivePart(const Eigen::Matrix<double, 9, 9>& matr
   return eigen.eigenvectors() * positive.asDiagonal() * eigen.eigenvectors().transpose();
 }
 
-/// The shared-bias variance ratio of the window's pseudorange clusters, estimated from their residuals: per
-/// cluster the least-squares bias along its rows' responses s (one sigma of the model each), b_c = s^T r / s^T s,
-/// whose expectation under the model is (1 - h_c)^2 ratio^2 + 1 / s^T s (h_c = s^T H_cc s / s^T s the share of such
-/// a bias the fit absorbs: one forward solve per cluster); pooled with the weights s^T s, at least 0.
-double estimatedSharedBiasRatio2(const WindowInformation& window, const Factor& factor, const Eigen::VectorXd& scale) {
+/// The clusters' shared biases along their rows' responses u (to one sigma of the model each, or to 1 m), one
+/// column per cluster: U^T U (diagonal, as clusters share no row), U^T r, and U^T J H^-1 J^T U, the part of such
+/// biases the fit absorbs (its diagonal over U^T U is h_c). One forward solve of the factor per cluster.
+struct SharedBiasProjection {
+  std::vector<int> clusters;
+  Eigen::VectorXd response_energy;    ///< u_c^T u_c
+  Eigen::VectorXd response_residual;  ///< u_c^T r_c
+  Eigen::MatrixXd absorbed;           ///< U^T J H^-1 J^T U
+};
+
+SharedBiasProjection projectSharedBiases(const WindowInformation& window, const Factor& factor,
+                                         const Eigen::VectorXd& scale, double ClusteredRow::*response) {
   std::map<int, Eigen::Index> index_of;
   for (const ClusteredRow& row : window.clustered_rows) {
-    if (row.bias_response != 0.0) index_of.emplace(row.cluster, 0);
+    if (row.*response != 0.0) index_of.emplace(row.cluster, 0);
   }
-  if (index_of.empty()) return 0.0;
-  Eigen::Index next = 0;
-  for (auto& [cluster, index] : index_of) index = next++;
-  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(window.columns, next);
-  Eigen::VectorXd ss = Eigen::VectorXd::Zero(next), sr = Eigen::VectorXd::Zero(next);
+  SharedBiasProjection projection;
+  const Eigen::Index count = static_cast<Eigen::Index>(index_of.size());
+  for (auto& [cluster, index] : index_of) {
+    index = static_cast<Eigen::Index>(projection.clusters.size());
+    projection.clusters.push_back(cluster);
+  }
+  projection.response_energy = Eigen::VectorXd::Zero(count);
+  projection.response_residual = Eigen::VectorXd::Zero(count);
+  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(window.columns, count);
   for (const ClusteredRow& row : window.clustered_rows) {
-    if (row.bias_response == 0.0) continue;
+    const double u = row.*response;
+    if (u == 0.0) continue;
     const Eigen::Index c = index_of.at(row.cluster);
-    for (const auto& [column, value] : row.jacobian) y(column, c) += scale(column) * value * row.bias_response;
-    ss(c) += row.bias_response * row.bias_response;
-    sr(c) += row.bias_response * row.residual;
+    for (const auto& [column, value] : row.jacobian) y(column, c) += scale(column) * value * u;
+    projection.response_energy(c) += u * u;
+    projection.response_residual(c) += u * row.residual;
   }
+  if (count == 0) return projection;
   factor.matrixL().solveInPlace(y);
-  const Eigen::VectorXd inverse_d = factor.vectorD().cwiseInverse();
+  projection.absorbed = y.transpose() * factor.vectorD().cwiseInverse().asDiagonal() * y;
+  return projection;
+}
+
+/// The shared-bias variance ratio of the window's pseudorange clusters, estimated from their residuals (the
+/// projection along the responses s to one sigma): per cluster the least-squares bias b_c = s^T r / s^T s, whose
+/// expectation under the model is (1 - h_c)^2 ratio^2 + 1 / s^T s, h_c = s^T H_cc s / s^T s the share of such a
+/// bias the fit absorbs; pooled with the weights s^T s, at least 0.
+double estimatedSharedBiasRatio2(const SharedBiasProjection& projection) {
   double numerator = 0.0, denominator = 0.0;
-  for (Eigen::Index c = 0; c < next; ++c) {
-    if (!(ss(c) > 0.0)) continue;
-    const double absorbed = std::min(y.col(c).cwiseAbs2().dot(inverse_d) / ss(c), 1.0 - 1e-3);
+  for (Eigen::Index c = 0; c < projection.response_energy.size(); ++c) {
+    const double energy = projection.response_energy(c);
+    if (!(energy > 0.0)) continue;
+    const double absorbed = std::min(projection.absorbed(c, c) / energy, 1.0 - 1e-3);
     const double remainder2 = (1.0 - absorbed) * (1.0 - absorbed);
-    numerator += (sr(c) * sr(c) / ss(c) - 1.0) / remainder2;
-    denominator += ss(c);
+    numerator += (projection.response_residual(c) * projection.response_residual(c) / energy - 1.0) / remainder2;
+    denominator += energy;
   }
   return denominator > 0.0 ? std::max(numerator / denominator, 0.0) : 0.0;
+}
+
+/// The window's satellite-bias sensitivity (protection_levels.h) from the projection along the responses to
+/// 1 m: E = U^T U - U^T J H^-1 J^T U, G the position part of sum_k u_k v_k per cluster (`metre_effects`).
+SatelliteBiasSensitivity satelliteBiasSensitivity(const WindowInformation& window, const SharedBiasProjection& projection,
+                                                  const std::map<int, Eigen::Matrix<double, 9, 1>>& metre_effects) {
+  SatelliteBiasSensitivity sensitivity;
+  const Eigen::Index count = static_cast<Eigen::Index>(projection.clusters.size());
+  sensitivity.position_shift_enu.resize(3, count);
+  for (Eigen::Index c = 0; c < count; ++c) {
+    const int cluster = projection.clusters[static_cast<std::size_t>(c)];
+    sensitivity.satellites.push_back(window.cluster_satellites.at(cluster));
+    sensitivity.position_shift_enu.col(c) = metre_effects.at(cluster).head<3>();
+  }
+  sensitivity.residual_energy_per_m2 = Eigen::MatrixXd(projection.response_energy.asDiagonal()) - projection.absorbed;
+  return sensitivity;
 }
 
 /// The cluster-robust (sandwich) correction of the marginal: with X = H^-1 E (E the trailing 9 columns) and
@@ -259,13 +300,14 @@ double estimatedSharedBiasRatio2(const WindowInformation& window, const Factor& 
 /// A = D_+ (X_+: the positive part), which is at least A and at least B (its difference to B is (A - B)_+), so the
 /// covariance is never below the model's, the sandwich's or the shared bias's. G: the number of clusters; s_k
 /// the row's response to a bias of one sigma on its measurement.
+/// With `sensitivity`, also the window's satellite-bias sensitivity (protection levels).
 TangentCovariance clusteredCorrection(const WindowInformation& window, const Factor& factor, const Eigen::VectorXd& scale,
-                                      const CovarianceOptions& options) {
+                                      const CovarianceOptions& options, SatelliteBiasSensitivity* sensitivity) {
   const int first = window.first_requested_column;
   Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(window.columns, 9);
   for (int i = 0; i < 9; ++i) unit(first + i, i) = scale(first + i);
   const Eigen::MatrixXd x = scale.asDiagonal() * factor.solve(unit);  // H^-1 E
-  std::map<int, Eigen::Matrix<double, 9, 1>> scores, bias_effects;
+  std::map<int, Eigen::Matrix<double, 9, 1>> scores, bias_effects, metre_effects;
   Eigen::Matrix<double, 9, 9> model = Eigen::Matrix<double, 9, 9>::Zero();
   for (const ClusteredRow& row : window.clustered_rows) {
     Eigen::Matrix<double, 9, 1> v = Eigen::Matrix<double, 9, 1>::Zero();
@@ -276,6 +318,8 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
     if (row.bias_response != 0.0) {
       auto [effect, added] = bias_effects.emplace(row.cluster, Eigen::Matrix<double, 9, 1>::Zero());
       effect->second += row.bias_response * v;
+      auto [metre, inserted_metre] = metre_effects.emplace(row.cluster, Eigen::Matrix<double, 9, 1>::Zero());
+      metre->second += row.metre_response * v;
     }
   }
   const double clusters = static_cast<double>(scores.size());
@@ -289,7 +333,11 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
   if (options.satellite_bias == CovarianceOptions::SatelliteBias::kFixed) {
     ratio2 = options.satellite_bias_sigma_ratio * options.satellite_bias_sigma_ratio;
   } else if (options.satellite_bias == CovarianceOptions::SatelliteBias::kEstimated) {
-    ratio2 = estimatedSharedBiasRatio2(window, factor, scale);
+    ratio2 = estimatedSharedBiasRatio2(projectSharedBiases(window, factor, scale, &ClusteredRow::bias_response));
+  }
+  if (sensitivity) {
+    *sensitivity = satelliteBiasSensitivity(
+        window, projectSharedBiases(window, factor, scale, &ClusteredRow::metre_response), metre_effects);
   }
   if (ratio2 > 0.0) {
     for (const auto& [cluster, effect] : bias_effects) shared += ratio2 * effect * effect.transpose();
@@ -305,7 +353,8 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
 /// Cov = S (L22 D2 L22^T)^-1 S; with `clusters`, plus the cluster-robust correction.
 bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vector<double*>& blocks,
                                         KeyframeBlocks* newest, const CovarianceOptions& options,
-                                        const ResidualClusters* clusters, TangentCovariance* tangent) {
+                                        const ResidualClusters* clusters, TangentCovariance* tangent,
+                                        SatelliteBiasSensitivity* sensitivity) {
   WindowInformation window;
   if (!buildInformation(problem, blocks, newest, clusters, &window)) return false;
   Factor factor;
@@ -313,7 +362,7 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
   if (!factorScaled(window, options.minimum_relative_pivot, &factor, &scale)) return false;
   *tangent = trailingMarginal(window, factor, scale);
   if (clusters && !window.clustered_rows.empty()) {
-    *tangent += clusteredCorrection(window, factor, scale, options);
+    *tangent += clusteredCorrection(window, factor, scale, options, sensitivity);
   }
   return true;
 }
@@ -322,12 +371,14 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
 
 bool newestKeyframeCovariance(ceres::Problem* problem, const std::vector<double*>& blocks_in_window_order,
                               KeyframeBlocks* newest, const CovarianceOptions& options,
-                              Eigen::Matrix<double, 9, 9>* covariance, const ResidualClusters* clusters) {
+                              Eigen::Matrix<double, 9, 9>* covariance, const ResidualClusters* clusters,
+                              SatelliteBiasSensitivity* satellite_bias_sensitivity) {
   TangentCovariance tangent;
+  if (satellite_bias_sensitivity) *satellite_bias_sensitivity = SatelliteBiasSensitivity{};
   const bool computed = options.algorithm == CovarianceOptions::Algorithm::kSparseQr
                             ? tangentCovarianceBySparseQr(problem, newest, &tangent)
                             : tangentCovarianceByNormalEquations(problem, blocks_in_window_order, newest, options,
-                                                                 clusters, &tangent);
+                                                                 clusters, &tangent, satellite_bias_sensitivity);
   if (!computed || !tangent.allFinite()) return false;
   // Reorder to [p, v, d] and turn the body perturbation d into the ENU rotation vector e = R d.
   Eigen::Matrix<double, 9, 9> transform = Eigen::Matrix<double, 9, 9>::Zero();

@@ -11,6 +11,8 @@
 
 #include "rfgo/estimator/estimator_options.h"
 #include "rfgo/estimator/keyframe.h"
+#include "rfgo/estimator/protection_levels.h"
+#include "rfgo/gnss/satellite_id.h"
 
 namespace rfgo::estimator::internal {
 
@@ -24,6 +26,7 @@ struct ResidualCluster {
   /// `bias_sigma` on it moves the whitened row by (that column) × bias_sigma. -1: no shared-bias model.
   int bias_parameter = -1;
   double bias_sigma = 0.0;
+  gnss::SatelliteId satellite;  ///< whose measurements the group holds
 };
 using ResidualClusters = std::unordered_map<const ceres::CostFunction*, ResidualCluster>;
 
@@ -34,8 +37,11 @@ using ResidualClusters = std::unordered_map<const ceres::CostFunction*, Residual
 /// the blocks of no keyframe): the information matrix is then banded and factored without a fill-reducing
 /// ordering (normal_equations). Returns false when the information is rank deficient or the computation fails
 /// (the covariance is then not filled).
+/// `satellite_bias_sensitivity` (normal_equations with clusters only; else left empty): how biases on the
+/// window's satellites move the newest position and show in the residuals (protection levels).
 bool newestKeyframeCovariance(ceres::Problem* problem, const std::vector<double*>& blocks_in_window_order,
                               KeyframeBlocks* newest, const CovarianceOptions& options,
-                              Eigen::Matrix<double, 9, 9>* covariance, const ResidualClusters* clusters = nullptr);
+                              Eigen::Matrix<double, 9, 9>* covariance, const ResidualClusters* clusters = nullptr,
+                              SatelliteBiasSensitivity* satellite_bias_sensitivity = nullptr);
 
 }  // namespace rfgo::estimator::internal

@@ -65,6 +65,11 @@ int clusterOf(const gnss::SatelliteId& satellite, GnssFactorKind kind) {
   return (static_cast<int>(satellite.constellation) * 1000 + satellite.prn) * 3 + static_cast<int>(kind);
 }
 
+gnss::SatelliteId satelliteOfCluster(int cluster) {
+  const int satellite = cluster / 3;
+  return {static_cast<gnss::Constellation>(satellite / 1000), satellite % 1000};
+}
+
 // The factors on one keyframe alone: pseudorange and Doppler per used signal, the zero-velocity factor.
 std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorContext& context) {
   std::vector<WindowFactor> factors;
@@ -184,7 +189,7 @@ void addToProblem(const std::vector<WindowFactor>& factors, ceres::Problem* prob
   for (const WindowFactor& factor : factors) {
     problem->AddResidualBlock(factor.cost, factor.loss, factor.blocks);
     if (clusters && factor.cluster >= 0) {
-      (*clusters)[factor.cost] = {factor.cluster, factor.bias_parameter, factor.bias_sigma};
+      (*clusters)[factor.cost] = {factor.cluster, factor.bias_parameter, factor.bias_sigma, satelliteOfCluster(factor.cluster)};
     }
   }
 }

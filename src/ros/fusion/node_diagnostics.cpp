@@ -142,6 +142,11 @@ void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("horizontal protection level [m]", last.horizontal_protection_level_m);
   status.add("vertical protection level [m]", last.vertical_protection_level_m);
   status.add("protection level alert", last.protection_level_alert);
+  status.add("horizontal protection level, fault-free part [m]", last.horizontal_protection_level_fault_free_m);
+  status.add("horizontal protection level set by satellites",
+             last.protection_level_satellites.empty() ? std::string("none")
+                                                      : estimator::satelliteSetName(last.protection_level_satellites));
+  status.add("their undetected bias [m]", last.protection_level_satellite_bias_m);
   if (configuration_.estimator.vehicle.any()) {
     status.add("wheel speed used", last.wheel_speed_used);
     status.add("non-holonomic constraint used", last.non_holonomic_used);
