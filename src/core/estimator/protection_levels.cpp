@@ -44,6 +44,16 @@ double nonCentralChiSquareCdf(int degrees_of_freedom, double lambda, double thre
   return cdf;
 }
 
+// Every set of `size` (1 or 2) of `count` satellites, by index.
+std::vector<std::vector<int>> satelliteSets(int count, int size) {
+  std::vector<std::vector<int>> sets;
+  for (int first = 0; first < count; ++first) {
+    if (size == 1) sets.push_back({first});
+    for (int second = first + 1; size == 2 && second < count; ++second) sets.push_back({first, second});
+  }
+  return sets;
+}
+
 struct SetShift {
   double horizontal_m = 0.0, vertical_m = 0.0, horizontal_bias_m = 0.0;
 };
@@ -106,19 +116,15 @@ ProtectionLevels computeProtectionLevels(const Eigen::Matrix3d& covariance, cons
   double horizontal_shift_m = 0.0, vertical_shift_m = 0.0;
   for (int size = 1; size <= faults; ++size) {
     const double lambda = detectableNonCentrality(size, risk, risk);
-    for (int first = 0; first < count; ++first) {
-      for (int second = size == 1 ? first : first + 1; second < count; ++second) {
-        const std::vector<int> set = size == 1 ? std::vector<int>{first} : std::vector<int>{first, second};
-        const SetShift shift = undetectedShift(satellites, set, lambda);
-        if (shift.horizontal_m > horizontal_shift_m) {
-          horizontal_shift_m = shift.horizontal_m;
-          levels.horizontal_limiting_satellites.clear();
-          for (int index : set) levels.horizontal_limiting_satellites.push_back(satellites.satellites[index]);
-          levels.horizontal_limiting_bias_m = shift.horizontal_bias_m;
-        }
-        vertical_shift_m = std::max(vertical_shift_m, shift.vertical_m);
-        if (size == 1) break;
+    for (const std::vector<int>& set : satelliteSets(count, size)) {
+      const SetShift shift = undetectedShift(satellites, set, lambda);
+      if (shift.horizontal_m > horizontal_shift_m) {
+        horizontal_shift_m = shift.horizontal_m;
+        levels.horizontal_limiting_satellites.clear();
+        for (int index : set) levels.horizontal_limiting_satellites.push_back(satellites.satellites[index]);
+        levels.horizontal_limiting_bias_m = shift.horizontal_bias_m;
       }
+      vertical_shift_m = std::max(vertical_shift_m, shift.vertical_m);
     }
   }
   levels.horizontal_m = levels.horizontal_fault_free_m + horizontal_shift_m;
