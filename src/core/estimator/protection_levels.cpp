@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace rfgo::estimator {
@@ -44,44 +45,62 @@ double nonCentralChiSquareCdf(int degrees_of_freedom, double lambda, double thre
   return cdf;
 }
 
-// Every set of `size` (1 or 2) of `count` satellites, by index.
-std::vector<std::vector<int>> satelliteSets(int count, int size) {
-  std::vector<std::vector<int>> sets;
-  for (int first = 0; first < count; ++first) {
-    if (size == 1) sets.push_back({first});
-    for (int second = first + 1; size == 2 && second < count; ++second) sets.push_back({first, second});
-  }
-  return sets;
-}
-
 struct SetShift {
   double horizontal_m = 0.0, vertical_m = 0.0, horizontal_bias_m = 0.0;
 };
 
-// The largest shifts an undetected bias on the satellites `set` can cause (protection_levels.h, H_S and V_S).
-SetShift undetectedShift(const SatelliteBiasSensitivity& sensitivity, const std::vector<int>& set, double lambda) {
-  const int size = static_cast<int>(set.size());
-  Eigen::MatrixXd energy(size, size), shift(3, size);
-  for (int a = 0; a < size; ++a) {
+// The largest shifts an undetected bias on the N satellites `set` can cause (protection_levels.h, H_S and V_S);
+// fixed-size, as it runs for every satellite and every pair at every epoch.
+template <int N>
+SetShift undetectedShift(const SatelliteBiasSensitivity& sensitivity, const std::array<int, N>& set, double lambda) {
+  Eigen::Matrix<double, N, N> energy;
+  Eigen::Matrix<double, 3, N> shift;
+  for (int a = 0; a < N; ++a) {
     shift.col(a) = sensitivity.position_shift_enu.col(set[a]);
-    for (int b = 0; b < size; ++b) energy(a, b) = sensitivity.residual_energy_per_m2(set[a], set[b]);
+    for (int b = 0; b < N; ++b) energy(a, b) = sensitivity.residual_energy_per_m2(set[a], set[b]);
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(0.5 * (energy + energy.transpose()));
-  const Eigen::MatrixXd inverse = eigen.eigenvectors() *
-                                  eigen.eigenvalues().cwiseMax(kSmallestResidualEnergy).cwiseInverse().asDiagonal() *
-                                  eigen.eigenvectors().transpose();
-  const Eigen::MatrixXd horizontal = shift.topRows(2) * inverse * shift.topRows(2).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eigen(0.5 * (energy + energy.transpose()));
+  const Eigen::Matrix<double, N, N> inverse =
+      eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(kSmallestResidualEnergy).cwiseInverse().asDiagonal() *
+      eigen.eigenvectors().transpose();
+  const Eigen::Matrix<double, 2, N> horizontal_shift = shift.template topRows<2>();
+  const Eigen::Matrix2d horizontal = horizontal_shift * inverse * horizontal_shift.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> worst(Eigen::Matrix2d(0.5 * (horizontal + horizontal.transpose())));
   const double largest = std::max(worst.eigenvalues()(1), 0.0);
   SetShift result;
   result.horizontal_m = std::sqrt(lambda * largest);
   if (largest > 0.0) {  // the bias that causes it: sqrt(lambda / largest) E^-1 G_EN^T w
-    const Eigen::VectorXd bias = inverse * shift.topRows(2).transpose() * worst.eigenvectors().col(1);
+    const Eigen::Matrix<double, N, 1> bias = inverse * horizontal_shift.transpose() * worst.eigenvectors().col(1);
     result.horizontal_bias_m = std::sqrt(lambda / largest) * bias.norm();
   }
-  const Eigen::RowVectorXd up = shift.row(2);
+  const Eigen::Matrix<double, 1, N> up = shift.row(2);
   result.vertical_m = std::sqrt(lambda * std::max((up * inverse * up.transpose())(0, 0), 0.0));
   return result;
+}
+
+// The largest shifts over every set of N satellites, into `levels` (the limiting set) and the running maxima.
+template <int N>
+void largestUndetectedShifts(const SatelliteBiasSensitivity& satellites, double lambda, ProtectionLevels* levels,
+                             double* horizontal_shift_m, double* vertical_shift_m) {
+  const int count = static_cast<int>(satellites.satellites.size());
+  std::array<int, N> set{};
+  const auto visit = [&]() {
+    const SetShift shift = undetectedShift<N>(satellites, set, lambda);
+    if (shift.horizontal_m > *horizontal_shift_m) {
+      *horizontal_shift_m = shift.horizontal_m;
+      levels->horizontal_limiting_satellites.clear();
+      for (int index : set) levels->horizontal_limiting_satellites.push_back(satellites.satellites[index]);
+      levels->horizontal_limiting_bias_m = shift.horizontal_bias_m;
+    }
+    *vertical_shift_m = std::max(*vertical_shift_m, shift.vertical_m);
+  };
+  for (set[0] = 0; set[0] < count; ++set[0]) {
+    if constexpr (N == 1) {
+      visit();
+    } else {
+      for (set[1] = set[0] + 1; set[1] < count; ++set[1]) visit();
+    }
+  }
 }
 
 }  // namespace
@@ -114,18 +133,13 @@ ProtectionLevels computeProtectionLevels(const Eigen::Matrix3d& covariance, cons
   const int count = static_cast<int>(satellites.satellites.size());
   const int faults = std::min(std::clamp(options.simultaneous_satellite_faults, 0, 2), count);
   double horizontal_shift_m = 0.0, vertical_shift_m = 0.0;
-  for (int size = 1; size <= faults; ++size) {
-    const double lambda = detectableNonCentrality(size, risk, risk);
-    for (const std::vector<int>& set : satelliteSets(count, size)) {
-      const SetShift shift = undetectedShift(satellites, set, lambda);
-      if (shift.horizontal_m > horizontal_shift_m) {
-        horizontal_shift_m = shift.horizontal_m;
-        levels.horizontal_limiting_satellites.clear();
-        for (int index : set) levels.horizontal_limiting_satellites.push_back(satellites.satellites[index]);
-        levels.horizontal_limiting_bias_m = shift.horizontal_bias_m;
-      }
-      vertical_shift_m = std::max(vertical_shift_m, shift.vertical_m);
-    }
+  if (faults >= 1) {
+    largestUndetectedShifts<1>(satellites, detectableNonCentrality(1, risk, risk), &levels, &horizontal_shift_m,
+                               &vertical_shift_m);
+  }
+  if (faults >= 2) {
+    largestUndetectedShifts<2>(satellites, detectableNonCentrality(2, risk, risk), &levels, &horizontal_shift_m,
+                               &vertical_shift_m);
   }
   levels.horizontal_m = levels.horizontal_fault_free_m + horizontal_shift_m;
   levels.vertical_m = levels.vertical_fault_free_m + vertical_shift_m;

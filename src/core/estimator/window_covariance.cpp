@@ -318,8 +318,10 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
     if (row.bias_response != 0.0) {
       auto [effect, added] = bias_effects.emplace(row.cluster, Eigen::Matrix<double, 9, 1>::Zero());
       effect->second += row.bias_response * v;
-      auto [metre, inserted_metre] = metre_effects.emplace(row.cluster, Eigen::Matrix<double, 9, 1>::Zero());
-      metre->second += row.metre_response * v;
+      if (sensitivity) {
+        auto [metre, inserted_metre] = metre_effects.emplace(row.cluster, Eigen::Matrix<double, 9, 1>::Zero());
+        metre->second += row.metre_response * v;
+      }
     }
   }
   const double clusters = static_cast<double>(scores.size());
