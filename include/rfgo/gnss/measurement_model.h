@@ -22,6 +22,8 @@
 /// Variance model (documented defaults in MeasurementVarianceOptions), with E the elevation and C the C/N0:
 ///   sigma_P^2 = k_sys^2 (a^2 + b^2 / sin(E)^p) + c^2 10^((C_ref - C)/10) + sigma_eph^2 + sigma_bias^2
 ///               + (f_I I)^2 + (sigma_T / (sin E + 0.1))^2
+/// The last four terms are errors that persist over minutes (broadcast orbit and clock, code bias, the
+/// ionosphere and troposphere models): pseudorangePersistentVarianceM2, the rest is noise and fast multipath.
 ///   sigma_rr^2 = d_0^2 + d_E^2 / sin(E) + d_C^2 10^((C_ref - C)/10)                      [(m/s)^2]
 ///   (or (sigma_D c / f)^2 with a constant Doppler error sigma_D [Hz] when doppler_std_hz > 0)
 /// k_sys is 1 except GLONASS (1.5) and SBAS (3); sigma_eph the broadcast URA/SISA; the C/N0 term is skipped
@@ -162,6 +164,9 @@ struct PreparedMeasurement {
   /// lambda phi + c dt_sat + I - T [m] (observation_model.h), NaN without a phase.
   double corrected_carrier_phase_m = kNotAvailable;
   double pseudorange_variance_m2 = 0.0;
+  /// The part of pseudorange_variance_m2 whose error persists over minutes (pseudorangePersistentVarianceM2;
+  /// with a producer's sigma, at most its variance) [m^2].
+  double pseudorange_persistent_variance_m2 = 0.0;
   double range_rate_variance_m2_per_s2 = 0.0;
 
   /// The producer's state and corrections when the satellite came precomputed (precomputed_measurement.h).
@@ -190,6 +195,10 @@ std::vector<PreparedMeasurement> prepareMeasurements(const ObservationEpoch& epo
 double pseudorangeVarianceM2(const MeasurementVarianceOptions& options, Constellation constellation,
                              double elevation_rad, double cn0_dbhz, double ephemeris_variance_m2,
                              double ionosphere_delay_m);
+/// Its persistent part, sigma_eph^2 + sigma_bias^2 + (f_I I)^2 + (sigma_T / (sin E + 0.1))^2 [m^2]: the same
+/// error on a satellite's pseudoranges for minutes, not noise that averages out over a window of epochs.
+double pseudorangePersistentVarianceM2(const MeasurementVarianceOptions& options, double elevation_rad,
+                                       double ephemeris_variance_m2, double ionosphere_delay_m);
 /// Range-rate variance [(m/s)^2].
 double rangeRateVarianceM2PerS2(const MeasurementVarianceOptions& options, double elevation_rad, double cn0_dbhz);
 

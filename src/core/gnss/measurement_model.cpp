@@ -79,6 +79,17 @@ KlobucharCoefficients broadcastKlobucharFallback() {
   return k;
 }
 
+double pseudorangePersistentVarianceM2(const MeasurementVarianceOptions& options, double elevation_rad,
+                                       double ephemeris_variance_m2, double ionosphere_delay_m) {
+  double variance = options.include_ephemeris_variance ? ephemeris_variance_m2 : 0.0;
+  variance += options.code_bias_std_m * options.code_bias_std_m;
+  const double iono_std = options.ionosphere_model_fraction * ionosphere_delay_m;
+  variance += iono_std * iono_std;
+  const double tropo_std = options.troposphere_model_std_m / (std::sin(std::max(elevation_rad, 0.0)) + 0.1);
+  variance += tropo_std * tropo_std;
+  return variance;
+}
+
 double pseudorangeVarianceM2(const MeasurementVarianceOptions& options, Constellation constellation,
                              double elevation_rad, double cn0_dbhz, double ephemeris_variance_m2,
                              double ionosphere_delay_m) {
@@ -90,13 +101,7 @@ double pseudorangeVarianceM2(const MeasurementVarianceOptions& options, Constell
   const double b2 = options.elevation_std_m * options.elevation_std_m;
   double variance = factor * factor * (a2 + b2 / std::pow(sin_el, options.elevation_exponent));
   variance += options.cn0_std_m * options.cn0_std_m * cn0Factor(options.cn0_reference_dbhz, cn0_dbhz);
-  if (options.include_ephemeris_variance) variance += ephemeris_variance_m2;
-  variance += options.code_bias_std_m * options.code_bias_std_m;
-  const double iono_std = options.ionosphere_model_fraction * ionosphere_delay_m;
-  variance += iono_std * iono_std;
-  const double tropo_std = options.troposphere_model_std_m / (std::sin(std::max(elevation_rad, 0.0)) + 0.1);
-  variance += tropo_std * tropo_std;
-  return variance;
+  return variance + pseudorangePersistentVarianceM2(options, elevation_rad, ephemeris_variance_m2, ionosphere_delay_m);
 }
 
 double rangeRateVarianceM2PerS2(const MeasurementVarianceOptions& options, double elevation_rad, double cn0_dbhz) {
@@ -265,7 +270,12 @@ void applyReceiverGeometry(const Eigen::Vector3d& receiver_ecef_m, const GnssTim
     } else {
       m.range_rate_variance_m2_per_s2 = rangeRateVarianceM2PerS2(options.variance, m.elevation_rad, m.cn0_dbhz);
     }
-    if (m.precomputed) m.pseudorange_variance_m2 = precomputedPseudorangeVarianceM2(*m.precomputed, m.pseudorange_variance_m2);
+    m.pseudorange_persistent_variance_m2 = pseudorangePersistentVarianceM2(
+        options.variance, m.elevation_rad, m.satellite_state.ephemeris_variance_m2, ionosphere_reference_delay_m);
+    if (m.precomputed) {
+      m.pseudorange_variance_m2 = precomputedPseudorangeVarianceM2(*m.precomputed, m.pseudorange_variance_m2);
+      m.pseudorange_persistent_variance_m2 = std::min(m.pseudorange_persistent_variance_m2, m.pseudorange_variance_m2);
+    }
 
     m.usable = true;
     m.rejection = MeasurementRejection::kNone;

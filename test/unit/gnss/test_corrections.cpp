@@ -126,5 +126,19 @@ TEST(VarianceModel, DocumentedFormula) {
   EXPECT_NEAR(rangeRateVarianceM2PerS2(options, el, 45.0), 0.0025 + 0.0025 / 0.5 + 0.01, 1e-12);
 }
 
+// The persistent part: the URA, the code bias, the ionosphere and troposphere models' errors, and nothing of the
+// noise; without the ephemeris variance the URA term goes from both.
+TEST(VarianceModel, PersistentPartIsTheOrbitBiasAndAtmosphereTerms) {
+  MeasurementVarianceOptions options;
+  const double el = 30.0 * kDeg;
+  const double persistent = 4.0 + 0.09 + std::pow(0.5 * 3.0, 2) + std::pow(0.3 / (0.5 + 0.1), 2);
+  EXPECT_NEAR(pseudorangePersistentVarianceM2(options, el, 4.0, 3.0), persistent, 1e-12);
+  const double noise = (0.09 + 0.09 / 0.5) + 1.0 * std::pow(10.0, (45.0 - 35.0) / 10.0);
+  EXPECT_NEAR(pseudorangeVarianceM2(options, Constellation::kGps, el, 35.0, 4.0, 3.0) - persistent, noise, 1e-9);
+  options.include_ephemeris_variance = false;
+  EXPECT_NEAR(pseudorangePersistentVarianceM2(options, el, 4.0, 3.0), persistent - 4.0, 1e-12);
+  EXPECT_NEAR(pseudorangeVarianceM2(options, Constellation::kGps, el, 35.0, 4.0, 3.0), noise + persistent - 4.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace rfgo::gnss
