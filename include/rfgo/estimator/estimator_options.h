@@ -95,6 +95,14 @@ struct CovarianceOptions {
   SatelliteBias satellite_bias = SatelliteBias::kEstimated;
   /// satellite_bias kFixed: the shared bias's σ as a multiple of the pseudorange's variance-model σ.
   double satellite_bias_sigma_ratio = 0.5;
+  /// clustered_sandwich: the variance model's persistent part (broadcast orbit and clock, code bias, the
+  /// ionosphere and troposphere models' errors: gnss::pseudorangePersistentVarianceM2) is one error per satellite
+  /// over the window, not noise that averages out over its epochs: its effect on the newest state is added as a
+  /// consider covariance, Σ_c a_c a_cᵀ − Σ_k p_k² v_k v_kᵀ (a_c = Σ_{k∈c} p_k v_k, p_k the row's response to the
+  /// persistent σ, plus the same error's effect through the marginalization prior, which carries it for the
+  /// epochs it holds: LinearizedPrior::shared_error_residuals), which turns the normal equations' independent
+  /// part into a shared one. false: as independent noise.
+  bool persistent_satellite_errors = true;
   /// Raise the position covariance to the error that the persistent satellite residuals of the window (their
   /// robust-weighted means) leave in a single epoch's solution (estimator_covariance_floor.cpp).
   bool satellite_bias_floor = false;

@@ -24,6 +24,9 @@ struct GnssMeasurement {
   /// P + c dt_sat - I - T [m]: what the modelled range + the receiver clock bias must explain; NaN if none.
   double corrected_pseudorange_m = std::numeric_limits<double>::quiet_NaN();
   double pseudorange_sigma_m = 3.0;           ///< 1-sigma from the variance model [m]
+  /// The part of it whose error persists over minutes on this satellite (orbit and clock, code bias, the
+  /// atmosphere models: gnss::pseudorangePersistentVarianceM2) [m]; at most pseudorange_sigma_m.
+  double pseudorange_persistent_sigma_m = 0.0;
 
   /// -c D / f + c d(dt_sat)/dt [m/s]: what the modelled range rate + the receiver clock drift must explain;
   /// NaN when the signal has no Doppler.

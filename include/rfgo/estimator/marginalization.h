@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 
+#include <utility>
 #include <vector>
 
 namespace rfgo::estimator {
@@ -38,6 +39,13 @@ struct MarginalizationFactor {
   /// With a loss: the factor is left out when its relative weight rho'(s) / rho'(0) at the current estimate
   /// is below this (0: always kept). The estimator sets its down-weight threshold on pseudorange factors.
   double minimum_robust_weight = 0.0;
+  /// A measurement whose error is partly persistent, one error shared by its group's measurements (a
+  /// satellite's pseudoranges: CovarianceOptions::persistent_satellite_errors): the group (-1: none), the
+  /// parameter (index into parameter_blocks, a Euclidean block) whose Jacobian column is the residual's response
+  /// to a shift of the measurement, and the persistent error's sigma in that parameter's unit.
+  int shared_error_group = -1;
+  int shared_error_parameter = -1;
+  double shared_error_sigma = 0.0;
 };
 
 /// Options of the Schur-complement step.
@@ -52,6 +60,11 @@ struct LinearizedPrior {
   std::vector<std::vector<double>> linearization_points;  ///< a copy of each kept block at linearization
   Eigen::MatrixXd jacobian;       ///< J, rows x (sum of tangent sizes)
   Eigen::VectorXd residual;       ///< r_lin
+  /// Per group of MarginalizationFactor::shared_error_group: the change of r_lin for the group's persistent
+  /// error of one sigma on every measurement the prior holds (those removed now and those earlier priors held),
+  /// so that the covariance can count it as one error with the window's measurements of the group, not as
+  /// independent noise. Entries follow every change of J and r_lin (addScalarRandomWalk).
+  std::vector<std::pair<int, Eigen::VectorXd>> shared_error_residuals;
   bool empty() const { return blocks.empty() || jacobian.rows() == 0; }
   int tangentSize() const { return static_cast<int>(jacobian.cols()); }
 };
@@ -67,7 +80,7 @@ LinearizedPrior marginalize(const std::vector<MarginalizationFactor>& factors,
 /// the prior was linearized: the information H = J^T J becomes (H^-1 + variance e e^T)^-1 (Woodbury),
 ///   H' = H - (H e)(H e)^T / (e^T H e + 1 / variance),  b' likewise,
 /// applied in square-root form as J' = (I - beta u u^T) J, r' = (I - beta u u^T) r with u = J e and
-/// beta = (1 - sqrt(1 - e^T H e / (e^T H e + 1 / variance))) / e^T H e. An infinite variance removes the block's
+/// beta = (1 - sqrt(1 - e^T H e / (e^T H e + 1 / variance))) / e^T H e (the shared-error residuals likewise). An infinite variance removes the block's
 /// information (and its correlations) from the prior. Returns false if `block` is not a Euclidean size-1 block of it.
 bool addScalarRandomWalk(LinearizedPrior* prior, const double* block, double variance);
 

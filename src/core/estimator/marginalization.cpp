@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <unordered_map>
 #include <utility>
@@ -66,6 +67,7 @@ bool addScalarRandomWalk(LinearizedPrior* prior, const double* block, double var
   const double u_t_residual = u.dot(prior->residual);
   prior->jacobian -= beta * u * u_t_jacobian;
   prior->residual -= beta * u_t_residual * u;
+  for (auto& [group, shared] : prior->shared_error_residuals) shared -= beta * u.dot(shared) * u;
   return true;
 }
 
@@ -87,11 +89,10 @@ Eigen::MatrixXd scaledPseudoInverse(const Eigen::MatrixXd& matrix, double thresh
          s.asDiagonal();
 }
 
-// The prior's J and r from the Schur complement A and its gradient g: J^T J = A, J^T r = g, over the directions of
-// the Jacobi-scaled A whose eigenvalue is above threshold * max. With S A S = V L V^T: J = L^1/2 V^T S^-1,
-// r = L^-1/2 V^T S g.
-void factorizeSchurComplement(const Eigen::MatrixXd& schur, const Eigen::VectorXd& gradient, double threshold,
-                              LinearizedPrior* prior) {
+// The prior's J from the Schur complement A, and the map T with r = T g for a gradient g (J^T J = A, J^T T g = g on
+// the retained directions), over the directions of the Jacobi-scaled A whose eigenvalue is above threshold * max.
+// With S A S = V L V^T: J = L^1/2 V^T S^-1, T = L^-1/2 V^T S.
+Eigen::MatrixXd factorizeSchurComplement(const Eigen::MatrixXd& schur, double threshold, LinearizedPrior* prior) {
   const Eigen::VectorXd s = jacobiScaling(schur);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(s.asDiagonal() * schur * s.asDiagonal());
   const double largest = std::max(solver.eigenvalues().maxCoeff(), 1e-300);
@@ -99,14 +100,83 @@ void factorizeSchurComplement(const Eigen::MatrixXd& schur, const Eigen::VectorX
   for (int i = 0; i < schur.rows(); ++i) {
     if (solver.eigenvalues()(i) > threshold * largest) retained.push_back(i);
   }
-  const Eigen::VectorXd scaled_gradient = s.cwiseProduct(gradient);
-  prior->jacobian.resize(static_cast<int>(retained.size()), schur.rows());
-  prior->residual.resize(static_cast<int>(retained.size()));
-  for (std::size_t k = 0; k < retained.size(); ++k) {
-    const double value = solver.eigenvalues()(retained[k]);
-    const Eigen::VectorXd vector = solver.eigenvectors().col(retained[k]);
-    prior->jacobian.row(static_cast<int>(k)) = std::sqrt(value) * vector.cwiseQuotient(s).transpose();
-    prior->residual(static_cast<int>(k)) = vector.dot(scaled_gradient) / std::sqrt(value);
+  const int rows = static_cast<int>(retained.size());
+  prior->jacobian.resize(rows, schur.rows());
+  Eigen::MatrixXd residual_map(rows, schur.rows());
+  for (int k = 0; k < rows; ++k) {
+    const double value = solver.eigenvalues()(retained[static_cast<std::size_t>(k)]);
+    const Eigen::VectorXd vector = solver.eigenvectors().col(retained[static_cast<std::size_t>(k)]);
+    prior->jacobian.row(k) = std::sqrt(value) * vector.cwiseQuotient(s).transpose();
+    residual_map.row(k) = vector.cwiseProduct(s).transpose() / std::sqrt(value);
+  }
+  return residual_map;
+}
+
+// The Gauss-Newton system of the factors in the marginalization's column layout, with per shared-error group
+// the gradient's change for the group's persistent error of one sigma.
+struct LinearSystem {
+  Eigen::MatrixXd hessian;
+  Eigen::VectorXd gradient;
+  std::map<int, Eigen::VectorXd> shared_error_gradients;
+  std::size_t factors_left_out = 0;
+};
+
+// The factor's residual responses to its group's persistent errors (a measurement's own, or those a prior
+// carries), before the robust weight.
+std::vector<std::pair<int, Eigen::VectorXd>> sharedErrorResponses(
+    const MarginalizationFactor& factor,
+    const std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>& ambient) {
+  if (const auto* prior = dynamic_cast<const MarginalizationPrior*>(factor.cost_function)) {
+    return prior->prior().shared_error_residuals;
+  }
+  const int parameter = factor.shared_error_parameter;
+  if (factor.shared_error_group < 0 || parameter < 0 || static_cast<std::size_t>(parameter) >= ambient.size() ||
+      ambient[static_cast<std::size_t>(parameter)].cols() != 1 || !(factor.shared_error_sigma > 0.0)) {
+    return {};
+  }
+  return {{factor.shared_error_group, ambient[static_cast<std::size_t>(parameter)].col(0) * factor.shared_error_sigma}};
+}
+
+// Adds one factor, linearized at the current estimate with its robust weight, to the system.
+void accumulateFactor(const MarginalizationFactor& factor, std::unordered_map<const double*, MarginalizationBlock>& known,
+                      std::unordered_map<const double*, int>& offset_of, LinearSystem* system) {
+  const int residual_size = factor.cost_function->num_residuals();
+  const std::vector<int32_t>& sizes = factor.cost_function->parameter_block_sizes();
+  Eigen::VectorXd residual(residual_size);
+  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> ambient(sizes.size());
+  std::vector<double*> jacobian_pointers(sizes.size());
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
+    ambient[b].resize(residual_size, sizes[b]);
+    jacobian_pointers[b] = ambient[b].data();
+  }
+  if (!factor.cost_function->Evaluate(factor.parameter_blocks.data(), residual.data(), jacobian_pointers.data())) {
+    return;  // a factor that cannot be evaluated contributes nothing (same as Ceres rejecting the step)
+  }
+  double weight = 1.0;
+  if (factor.loss_function) {
+    double rho[3];
+    factor.loss_function->Evaluate(residual.squaredNorm(), rho);
+    if (robust::relativeWeight(*factor.loss_function, residual.squaredNorm()) < factor.minimum_robust_weight) {
+      ++system->factors_left_out;
+      return;
+    }
+    weight = std::sqrt(std::max(rho[1], 0.0));
+  }
+  residual *= weight;
+  std::vector<Eigen::MatrixXd> tangent(sizes.size());
+  for (std::size_t b = 0; b < sizes.size(); ++b) tangent[b] = weight * toTangent(ambient[b], known[factor.parameter_blocks[b]]);
+  const auto responses = sharedErrorResponses(factor, ambient);
+  for (std::size_t a = 0; a < sizes.size(); ++a) {
+    const int row = offset_of[factor.parameter_blocks[a]];
+    system->gradient.segment(row, tangent[a].cols()) += tangent[a].transpose() * residual;
+    for (std::size_t b = 0; b < sizes.size(); ++b) {
+      const int column = offset_of[factor.parameter_blocks[b]];
+      system->hessian.block(row, column, tangent[a].cols(), tangent[b].cols()) += tangent[a].transpose() * tangent[b];
+    }
+    for (const auto& [group, response] : responses) {
+      auto [entry, inserted] = system->shared_error_gradients.emplace(group, Eigen::VectorXd::Zero(system->gradient.size()));
+      entry->second.segment(row, tangent[a].cols()) += tangent[a].transpose() * (weight * response);
+    }
   }
 }
 
@@ -136,63 +206,33 @@ LinearizedPrior marginalize(const std::vector<MarginalizationFactor>& factors,
     for (double* data : factor.parameter_blocks) place(data);
   }
 
-  std::size_t factors_left_out = 0;
-  Eigen::MatrixXd hessian = Eigen::MatrixXd::Zero(total_size, total_size);
-  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(total_size);
-  for (const MarginalizationFactor& factor : factors) {
-    const int residual_size = factor.cost_function->num_residuals();
-    const std::vector<int32_t>& sizes = factor.cost_function->parameter_block_sizes();
-    Eigen::VectorXd residual(residual_size);
-    std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> ambient(sizes.size());
-    std::vector<double*> jacobian_pointers(sizes.size());
-    for (std::size_t b = 0; b < sizes.size(); ++b) {
-      ambient[b].resize(residual_size, sizes[b]);
-      jacobian_pointers[b] = ambient[b].data();
-    }
-    if (!factor.cost_function->Evaluate(factor.parameter_blocks.data(), residual.data(), jacobian_pointers.data())) {
-      continue;  // a factor that cannot be evaluated contributes nothing (same as Ceres rejecting the step)
-    }
-    double weight = 1.0;
-    if (factor.loss_function) {
-      double rho[3];
-      factor.loss_function->Evaluate(residual.squaredNorm(), rho);
-      if (robust::relativeWeight(*factor.loss_function, residual.squaredNorm()) < factor.minimum_robust_weight) {
-        ++factors_left_out;
-        continue;
-      }
-      weight = std::sqrt(std::max(rho[1], 0.0));
-    }
-    residual *= weight;
-    std::vector<Eigen::MatrixXd> tangent(sizes.size());
-    for (std::size_t b = 0; b < sizes.size(); ++b) {
-      tangent[b] = weight * toTangent(ambient[b], known[factor.parameter_blocks[b]]);
-    }
-    for (std::size_t a = 0; a < sizes.size(); ++a) {
-      const int row = offset_of[factor.parameter_blocks[a]];
-      gradient.segment(row, tangent[a].cols()) += tangent[a].transpose() * residual;
-      for (std::size_t b = 0; b < sizes.size(); ++b) {
-        const int column = offset_of[factor.parameter_blocks[b]];
-        hessian.block(row, column, tangent[a].cols(), tangent[b].cols()) += tangent[a].transpose() * tangent[b];
-      }
-    }
-  }
+  LinearSystem system{Eigen::MatrixXd::Zero(total_size, total_size), Eigen::VectorXd::Zero(total_size), {}, 0};
+  for (const MarginalizationFactor& factor : factors) accumulateFactor(factor, known, offset_of, &system);
 
   const int kept_size = total_size - removed_size;
   LinearizedPrior prior;
-  prior.factors_left_out = factors_left_out;
+  prior.factors_left_out = system.factors_left_out;
   if (kept_size == 0) return prior;
   // Pseudo-inverse of the removed block (it may be rank deficient, e.g. an unobserved clock). Both eigen-
   // decompositions run on the Jacobi-scaled matrix (unit diagonal), so that the relative eigenvalue threshold
   // sees rank deficiency, not units: unscaled, a well-observed orientation (information ~1e8 rad^-2 from a good
   // gyro) would push out a position known to a few metres (~0.1 m^-2) during a GNSS outage.
+  const Eigen::MatrixXd& hessian = system.hessian;
   const Eigen::MatrixXd h_mm = 0.5 * (hessian.topLeftCorner(removed_size, removed_size) +
                                       hessian.topLeftCorner(removed_size, removed_size).transpose());
   const Eigen::MatrixXd h_mm_inverse = scaledPseudoInverse(h_mm, options.eigenvalue_threshold);
   const Eigen::MatrixXd h_km = hessian.bottomLeftCorner(kept_size, removed_size);
   const Eigen::MatrixXd schur =
       hessian.bottomRightCorner(kept_size, kept_size) - h_km * h_mm_inverse * h_km.transpose();
-  const Eigen::VectorXd schur_gradient = gradient.tail(kept_size) - h_km * h_mm_inverse * gradient.head(removed_size);
-  factorizeSchurComplement(0.5 * (schur + schur.transpose()), schur_gradient, options.eigenvalue_threshold, &prior);
+  const auto schur_gradient = [&](const Eigen::VectorXd& gradient) -> Eigen::VectorXd {
+    return gradient.tail(kept_size) - h_km * (h_mm_inverse * gradient.head(removed_size));
+  };
+  const Eigen::MatrixXd residual_map =
+      factorizeSchurComplement(0.5 * (schur + schur.transpose()), options.eigenvalue_threshold, &prior);
+  prior.residual = residual_map * schur_gradient(system.gradient);
+  for (const auto& [group, gradient] : system.shared_error_gradients) {
+    prior.shared_error_residuals.emplace_back(group, residual_map * schur_gradient(gradient));
+  }
   for (std::size_t i = 0; i < ordered.size(); ++i) {
     if (offset_of[ordered[i].data] < removed_size) continue;
     prior.blocks.push_back(ordered[i]);

@@ -1,5 +1,7 @@
 #include "window_covariance.h"
 
+#include "rfgo/estimator/marginalization.h"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
@@ -46,6 +48,7 @@ struct ClusteredRow {
   double residual = 0.0;
   double bias_response = 0.0;  ///< the row's change for a shared bias of one σ (ResidualCluster), 0: none
   double metre_response = 0.0;  ///< the row's change for a bias of 1 m on its measurement, 0: none
+  double persistent_response = 0.0;  ///< the row's change for its persistent σ (ResidualCluster), 0: none
   std::vector<std::pair<int, double>> jacobian;  ///< (column, value), non-zero entries
 };
 
@@ -56,6 +59,9 @@ struct WindowInformation {
   std::vector<std::pair<Column, Column>> touched;  ///< the blocks written, each once
   std::vector<ClusteredRow> clustered_rows;        ///< rows of the residual blocks that `clusters` names
   std::map<int, gnss::SatelliteId> cluster_satellites;
+  /// Per cluster, the gradient's change (J^T dr, in the columns) for the persistent errors of one sigma that the
+  /// marginalization prior holds of the cluster's marginalized measurements (LinearizedPrior::shared_error_residuals).
+  std::map<int, Eigen::VectorXd> prior_shared_error_gradients;
 };
 
 /// The columns: every block but the requested ones in window order (banded), then [p, d, v] of the newest.
@@ -111,8 +117,9 @@ void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const
   const bool has_bias = bias >= 0 && static_cast<std::size_t>(bias) < jacobians.size() && jacobians[bias] &&
                         parameter_columns[bias].size == 1;
   for (int r = 0; r < rows; ++r) {
-    ClusteredRow row{cluster.id, residuals[static_cast<std::size_t>(r)],
-                     has_bias ? jacobians[bias][r] * cluster.bias_sigma : 0.0, has_bias ? jacobians[bias][r] : 0.0, {}};
+    const double response = has_bias ? jacobians[bias][r] : 0.0;
+    ClusteredRow row{cluster.id, residuals[static_cast<std::size_t>(r)], response * cluster.bias_sigma, response,
+                     response * cluster.persistent_sigma, {}};
     for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
       if (!jacobians[i]) continue;
       for (int a = 0; a < parameter_columns[i].size; ++a) {
@@ -121,6 +128,20 @@ void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const
       }
     }
     window->clustered_rows.push_back(std::move(row));
+  }
+}
+
+/// The marginalization prior's shared-error residuals as gradients in the window's columns.
+void addPriorSharedErrors(const MarginalizationPrior& prior, const std::vector<Column>& parameter_columns,
+                          const std::vector<double*>& jacobians, WindowInformation* window) {
+  const int rows = prior.num_residuals();
+  for (const auto& [group, residual] : prior.prior().shared_error_residuals) {
+    auto [entry, inserted] = window->prior_shared_error_gradients.emplace(group, Eigen::VectorXd::Zero(window->columns));
+    for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
+      if (!jacobians[i]) continue;
+      const Eigen::Map<const RowMajorMatrix> jacobian(jacobians[i], rows, parameter_columns[i].size);
+      entry->second.segment(parameter_columns[i].first, parameter_columns[i].size) += jacobian.transpose() * residual;
+    }
   }
 }
 
@@ -163,6 +184,9 @@ bool buildInformation(ceres::Problem* problem, const std::vector<double*>& block
       if (found != clusters->end()) cluster = found->second;
     }
     accumulateResidualBlock(parameter_columns, jacobian_pointers, residuals, cluster, &seen, window);
+    if (const auto* prior = dynamic_cast<const MarginalizationPrior*>(cost)) {
+      addPriorSharedErrors(*prior, parameter_columns, jacobian_pointers, window);
+    }
   }
   return true;
 }
@@ -292,14 +316,53 @@ SatelliteBiasSensitivity satelliteBiasSensitivity(const WindowInformation& windo
   return sensitivity;
 }
 
-/// The cluster-robust (sandwich) correction of the marginal: with X = H^-1 E (E the trailing 9 columns) and
-/// v_k = X^T j_k for each clustered row k (robust-corrected Jacobian row j_k, residual r_k),
+/// Each clustered row's effect on the newest state, v_k = X^T j_k (X = H^-1 E, E the trailing 9 columns, j_k the
+/// row's robust-corrected Jacobian), summed as the correction needs it: the model's sum_k v_k v_k^T, and per
+/// cluster the score sum r_k v_k and the effects of its shared biases (one sigma, 1 m, the persistent sigma).
+struct ClusterEffects {
+  Eigen::Matrix<double, 9, 9> model = Eigen::Matrix<double, 9, 9>::Zero();
+  Eigen::Matrix<double, 9, 9> persistent_independent = Eigen::Matrix<double, 9, 9>::Zero();  ///< sum_k p_k^2 v_k v_k^T
+  std::map<int, Eigen::Matrix<double, 9, 1>> scores, bias_effects, metre_effects, persistent_effects;
+};
+
+ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::MatrixXd& x, bool metre) {
+  ClusterEffects effects;
+  const auto add = [](std::map<int, Eigen::Matrix<double, 9, 1>>* sums, int cluster, const Eigen::Matrix<double, 9, 1>& v) {
+    auto [entry, inserted] = sums->emplace(cluster, Eigen::Matrix<double, 9, 1>::Zero());
+    entry->second += v;
+  };
+  for (const ClusteredRow& row : window.clustered_rows) {
+    Eigen::Matrix<double, 9, 1> v = Eigen::Matrix<double, 9, 1>::Zero();
+    for (const auto& [column, value] : row.jacobian) v += value * x.row(column).transpose();
+    effects.model += v * v.transpose();
+    add(&effects.scores, row.cluster, row.residual * v);
+    if (row.bias_response == 0.0) continue;
+    add(&effects.bias_effects, row.cluster, row.bias_response * v);
+    if (metre) add(&effects.metre_effects, row.cluster, row.metre_response * v);
+    if (row.persistent_response != 0.0) {
+      add(&effects.persistent_effects, row.cluster, row.persistent_response * v);
+      effects.persistent_independent += row.persistent_response * row.persistent_response * v * v.transpose();
+    }
+  }
+  for (const auto& [cluster, gradient] : window.prior_shared_error_gradients) {
+    add(&effects.persistent_effects, cluster, x.transpose() * gradient);
+  }
+  return effects;
+}
+
+/// The cluster-robust (sandwich) correction of the marginal, from the rows' effects v_k (clusterEffects):
+///   P = sum_c a_c a_c^T - sum_k p_k^2 v_k v_k^T  (the persistent errors, CovarianceOptions::
+///       persistent_satellite_errors: the model's independent part made one shared error per cluster), with
+///       a_c = sum_{k in c} p_k v_k + X^T d_c, d_c the marginalization prior's gradient change for the cluster's
+///       persistent errors in the measurements it holds (WindowInformation::prior_shared_error_gradients),
 ///   B = ratio^2 sum_c g_c g_c^T,  g_c = sum_{k in c} s_k v_k  (the shared bias, CovarianceOptions::SatelliteBias),
 ///   D = G / (G - 1) sum_c (sum_{k in c} r_k v_k)(...)^T - sum_k v_k v_k^T,
-/// i.e. the clustered residuals' empirical information in place of the model's. Returned: A + (B - A)_+ with
-/// A = D_+ (X_+: the positive part), which is at least A and at least B (its difference to B is (A - B)_+), so the
-/// covariance is never below the model's, the sandwich's or the shared bias's. G: the number of clusters; s_k
-/// the row's response to a bias of one sigma on its measurement.
+/// i.e. the clustered residuals' empirical information in place of the model's. Returned: C + (B - C)_+ with
+/// C = P_+ + (D - P_+)_+ (X_+: the positive part), which is at least P_+, at least D and at least B, so the
+/// covariance is never below the model's, the persistent errors', the sandwich's or the shared bias's. G: the
+/// number of clusters; s_k (p_k) the row's response to a bias of one sigma (of the persistent sigma) on its
+/// measurement. The prior's own independent share of the persistent variance is not taken out of the model's
+/// part (it is 1/N of the shared one after N epochs), which leaves the sum slightly conservative.
 /// With `sensitivity`, also the window's satellite-bias sensitivity (protection levels).
 TangentCovariance clusteredCorrection(const WindowInformation& window, const Factor& factor, const Eigen::VectorXd& scale,
                                       const CovarianceOptions& options, SatelliteBiasSensitivity* sensitivity) {
@@ -307,27 +370,16 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
   Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(window.columns, 9);
   for (int i = 0; i < 9; ++i) unit(first + i, i) = scale(first + i);
   const Eigen::MatrixXd x = scale.asDiagonal() * factor.solve(unit);  // H^-1 E
-  std::map<int, Eigen::Matrix<double, 9, 1>> scores, bias_effects, metre_effects;
-  Eigen::Matrix<double, 9, 9> model = Eigen::Matrix<double, 9, 9>::Zero();
-  for (const ClusteredRow& row : window.clustered_rows) {
-    Eigen::Matrix<double, 9, 1> v = Eigen::Matrix<double, 9, 1>::Zero();
-    for (const auto& [column, value] : row.jacobian) v += value * x.row(column).transpose();
-    model += v * v.transpose();
-    auto [entry, inserted] = scores.emplace(row.cluster, Eigen::Matrix<double, 9, 1>::Zero());
-    entry->second += row.residual * v;
-    if (row.bias_response != 0.0) {
-      auto [effect, added] = bias_effects.emplace(row.cluster, Eigen::Matrix<double, 9, 1>::Zero());
-      effect->second += row.bias_response * v;
-      if (sensitivity) {
-        auto [metre, inserted_metre] = metre_effects.emplace(row.cluster, Eigen::Matrix<double, 9, 1>::Zero());
-        metre->second += row.metre_response * v;
-      }
-    }
-  }
-  const double clusters = static_cast<double>(scores.size());
+  const ClusterEffects effects = clusterEffects(window, x, sensitivity != nullptr);
+  const double clusters = static_cast<double>(effects.scores.size());
   Eigen::Matrix<double, 9, 9> empirical = Eigen::Matrix<double, 9, 9>::Zero();
-  for (const auto& [cluster, score] : scores) empirical += score * score.transpose();
+  for (const auto& [cluster, score] : effects.scores) empirical += score * score.transpose();
   if (clusters > 1.0) empirical *= clusters / (clusters - 1.0);
+  Eigen::Matrix<double, 9, 9> persistent = Eigen::Matrix<double, 9, 9>::Zero();
+  if (options.persistent_satellite_errors) {
+    for (const auto& [cluster, effect] : effects.persistent_effects) persistent += effect * effect.transpose();
+    persistent -= effects.persistent_independent;
+  }
   // The shared biases the model does not have: a bias of ratio x sigma on all of a cluster's rows moves the
   // newest state by ratio x sum_k bias_response_k v_k.
   Eigen::Matrix<double, 9, 9> shared = Eigen::Matrix<double, 9, 9>::Zero();
@@ -339,13 +391,15 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
   }
   if (sensitivity) {
     *sensitivity = satelliteBiasSensitivity(
-        window, projectSharedBiases(window, factor, scale, &ClusteredRow::metre_response), metre_effects);
+        window, projectSharedBiases(window, factor, scale, &ClusteredRow::metre_response), effects.metre_effects);
   }
   if (ratio2 > 0.0) {
-    for (const auto& [cluster, effect] : bias_effects) shared += ratio2 * effect * effect.transpose();
+    for (const auto& [cluster, effect] : effects.bias_effects) shared += ratio2 * effect * effect.transpose();
   }
-  const Eigen::Matrix<double, 9, 9> sandwich = positivePart(empirical - model);
-  return sandwich + positivePart(shared - sandwich);  // at least the sandwich's excess and the shared bias's
+  const Eigen::Matrix<double, 9, 9> persistent_part = positivePart(persistent);
+  const Eigen::Matrix<double, 9, 9> correction =
+      persistent_part + positivePart(empirical - effects.model - persistent_part);
+  return correction + positivePart(shared - correction);  // at least the sandwich's excess and the shared bias's
 }
 
 /// The marginal from the normal equations: H = J^T J in the tangent space, accumulated residual block by

@@ -26,6 +26,10 @@ struct ResidualCluster {
   /// `bias_sigma` on it moves the whitened row by (that column) × bias_sigma. -1: no shared-bias model.
   int bias_parameter = -1;
   double bias_sigma = 0.0;
+  /// The part of `bias_sigma` the variance model says persists over minutes (GnssMeasurement), which the
+  /// normal equations count as independent per epoch: with it the correction treats it as one error shared by
+  /// the cluster's rows (CovarianceOptions::persistent_satellite_errors).
+  double persistent_sigma = 0.0;
   gnss::SatelliteId satellite;  ///< whose measurements the group holds
 };
 using ResidualClusters = std::unordered_map<const ceres::CostFunction*, ResidualCluster>;

@@ -57,6 +57,7 @@ struct WindowFactor {
   int cluster = -1;                    ///< the residual group of a GNSS factor (clusterOf), -1 for the others
   int bias_parameter = -1;             ///< pseudoranges: the clock's index in `blocks` (ResidualCluster)
   double bias_sigma = 0.0;             ///< pseudoranges: the measurement's sigma [m]
+  double persistent_sigma = 0.0;       ///< pseudoranges: its persistent part [m] (ResidualCluster)
 };
 
 enum class GnssFactorKind { kPseudorange = 0, kDoppler = 1, kCarrierPhase = 2 };
@@ -84,11 +85,12 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
     const int pseudorange_cluster = clusterOf(signal.measurement.satellite, GnssFactorKind::kPseudorange);
     const int doppler_cluster = clusterOf(signal.measurement.satellite, GnssFactorKind::kDoppler);
     const double sigma = signal.measurement.pseudorange_sigma_m;
+    const double persistent = signal.measurement.pseudorange_persistent_sigma_m;
     if (context.time_offset_s && signal.shifted_pseudorange_factor) {
       factors.push_back({signal.shifted_pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                          {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index], b.velocity_enu_m_per_s,
                           context.time_offset_s},
-                         context.pseudorange_prior_minimum_weight, pseudorange_cluster, 2, sigma});
+                         context.pseudorange_prior_minimum_weight, pseudorange_cluster, 2, sigma, persistent});
       if (signal.shifted_doppler_factor) {
         factors.push_back({signal.shifted_doppler_factor.get(), context.doppler,
                            {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases,
@@ -99,7 +101,7 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
     if (signal.body_origin_pseudorange_factor) {  // zero lever arm: only the blocks the factors depend on
       factors.push_back({signal.body_origin_pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                          {b.position_enu_m, &b.clock_bias_m[signal.clock_index]}, context.pseudorange_prior_minimum_weight,
-                         pseudorange_cluster, 1, sigma});
+                         pseudorange_cluster, 1, sigma, persistent});
       if (signal.body_origin_doppler_factor) {
         factors.push_back({signal.body_origin_doppler_factor.get(), context.doppler,
                            {b.position_enu_m, b.velocity_enu_m_per_s, b.clock_drift_m_per_s}, 0.0, doppler_cluster});
@@ -108,7 +110,7 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
     }
     factors.push_back({signal.pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                        {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index]},
-                       context.pseudorange_prior_minimum_weight, pseudorange_cluster, 2, sigma});
+                       context.pseudorange_prior_minimum_weight, pseudorange_cluster, 2, sigma, persistent});
     if (signal.doppler_factor) {
       factors.push_back({signal.doppler_factor.get(), context.doppler,
                          {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases,
@@ -189,14 +191,19 @@ void addToProblem(const std::vector<WindowFactor>& factors, ceres::Problem* prob
   for (const WindowFactor& factor : factors) {
     problem->AddResidualBlock(factor.cost, factor.loss, factor.blocks);
     if (clusters && factor.cluster >= 0) {
-      (*clusters)[factor.cost] = {factor.cluster, factor.bias_parameter, factor.bias_sigma, satelliteOfCluster(factor.cluster)};
+      (*clusters)[factor.cost] = {factor.cluster, factor.bias_parameter, factor.bias_sigma, factor.persistent_sigma,
+                                  satelliteOfCluster(factor.cluster)};
     }
   }
 }
 
 void addToMarginalization(const std::vector<WindowFactor>& factors, MarginalizationInput* input) {
   for (const WindowFactor& factor : factors) {
-    input->factors.push_back({factor.cost, factor.loss, factor.blocks, factor.minimum_robust_weight});
+    // A pseudorange's persistent error stays one error of its satellite in the prior (the covariance's
+    // persistent-error term sees the marginalized epochs too).
+    const bool persistent = factor.bias_parameter >= 0 && factor.persistent_sigma > 0.0;
+    input->factors.push_back({factor.cost, factor.loss, factor.blocks, factor.minimum_robust_weight,
+                              persistent ? factor.cluster : -1, factor.bias_parameter, factor.persistent_sigma});
   }
 }
 

@@ -40,9 +40,9 @@ struct SimulatedDrive {
   }
 };
 
-/// Runs rfgo_sim on config/sim/<scenario>.yaml (simulate()) and reads its output; an empty drive when it failed.
-inline SimulatedDrive simulateDrive(const std::string& scenario) {
-  const SimulatedDataset dataset = simulate(scenario);
+/// Runs rfgo_sim on config/sim/<scenario>.yaml (simulate(), with `options`) and reads its output; an empty drive when it failed.
+inline SimulatedDrive simulateDrive(const std::string& scenario, const SimulateOptions& options = {}) {
+  const SimulatedDataset dataset = simulate(scenario, options);
   SimulatedDrive drive;
   if (!dataset.ok()) return drive;
   drive.navigation = gnss::readRinexNavigation(dataset.navigation_file.string()).data;

@@ -34,8 +34,7 @@ struct Consistency {
   int epochs = 0, fused = 0, with_covariance = 0;
 };
 
-Consistency evaluate(const test::SimulatedDrive& drive, const EstimatorOptions& options) {
-  const app::ReplayResult replay = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
+Consistency evaluate(const test::SimulatedDrive& drive, const app::ReplayResult& replay) {
   Consistency result;
   std::vector<double> nees;
   double error_sum = 0.0, variance_sum = 0.0;
@@ -73,12 +72,31 @@ Consistency evaluate(const test::SimulatedDrive& drive, const EstimatorOptions& 
   return result;
 }
 
+Consistency evaluate(const test::SimulatedDrive& drive, const EstimatorOptions& options) {
+  return evaluate(drive, app::runReplay(drive.epochs, drive.navigation, drive.imu, options));
+}
+
 void print(const char* scenario, const Consistency& c) {
   std::printf("%s: mean 2D NEES %.3f (expected 2), median %.3f (chi2(2) median 1.386), %.1f %% below the 95 %% "
               "quantile; 2D RMS error %.3f m vs RMS sigma %.3f m; %d of %d fused epochs with a covariance; "
               "solve %.2f ms + covariance %.2f ms per epoch\n",
               scenario, c.mean_nees_2d, c.median_nees_2d, 100.0 * c.fraction_within_95_percent, c.rms_error_2d_m,
               c.rms_sigma_2d_m, c.with_covariance, c.fused, 1e3 * c.mean_solve_time_s, 1e3 * c.mean_covariance_time_s);
+}
+
+/// Two runs of the same drive that differ only in the covariance: the estimates must be equal. Returns the epochs
+/// compared (those with a covariance in both).
+int sameEstimate(const app::ReplayResult& first, const app::ReplayResult& second) {
+  EXPECT_EQ(first.solutions.size(), second.solutions.size());
+  int compared = 0;
+  for (std::size_t e = 0; e < std::min(first.solutions.size(), second.solutions.size()); ++e) {
+    const EpochSolution& a = first.solutions[e];
+    const EpochSolution& b = second.solutions[e];
+    if (!a.covariance_valid || !b.covariance_valid) continue;
+    ++compared;
+    EXPECT_NEAR((a.position_ecef_m - b.position_ecef_m).norm(), 0.0, 1e-9) << "the covariance changed the estimate";
+  }
+  return compared;
 }
 
 /// Two runs of the same drive that differ only in the covariance: the estimates must be equal and the second
@@ -213,6 +231,57 @@ TEST(CovarianceConsistency, EstimatedSatelliteBiasCoversTheCanyonAndLeavesOpenSk
       EXPECT_GE(estimated.mean_nees_2d, 1.0);
     }
   }
+}
+
+// The variance model's persistent part (orbit and clock, code bias, the ionosphere and troposphere models' errors)
+// counted as one error per satellite over the window and the prior (covariance.persistent_satellite_errors, off
+// for the simulated drives by config/sim_drive.yaml) against the same errors as independent noise, on the open-sky
+// drive whose ionosphere and troposphere residuals have the size the model budgets (open_sky_atmosphere), over
+// three seeds, since each run draws its persistent errors once: the same estimate, and a covariance that no longer
+// shrinks with the epochs it has seen. Each seed's NEES is one draw of its persistent errors, so the mean of
+// the three is asserted, not each.
+TEST(CovarianceConsistency, PersistentSatelliteErrorsCoverBroadcastModelErrorsOfTheBudgetedSize) {
+  double independent_nees = 0.0, persistent_nees = 0.0;
+  for (std::uint32_t seed : {5u, 6u, 7u}) {
+    test::SimulateOptions simulation;
+    simulation.seed = seed;
+    const test::SimulatedDrive drive = test::simulateDrive("open_sky_atmosphere", simulation);
+    ASSERT_FALSE(drive.epochs.empty());
+    EstimatorOptions options = driveOptions();
+    ASSERT_FALSE(options.covariance.persistent_satellite_errors);
+    const app::ReplayResult independent_run = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
+    const Consistency independent = evaluate(drive, independent_run);
+    options.covariance.persistent_satellite_errors = true;
+    const app::ReplayResult persistent_run = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
+    const Consistency persistent = evaluate(drive, persistent_run);
+    const std::string name = "open_sky_atmosphere seed " + std::to_string(seed);
+    print((name + " independent").c_str(), independent);
+    print((name + " persistent").c_str(), persistent);
+    EXPECT_GT(sameEstimate(independent_run, persistent_run), 300) << name;
+    EXPECT_GT(persistent.rms_sigma_2d_m, 1.2 * independent.rms_sigma_2d_m) << name;
+    independent_nees += independent.mean_nees_2d / 3.0;
+    persistent_nees += persistent.mean_nees_2d / 3.0;
+  }
+  std::printf("mean 2D NEES over the seeds: %.2f independent, %.2f persistent\n", independent_nees, persistent_nees);
+  EXPECT_GT(independent_nees, 3.0 * 2.0);  // the independent-error covariance is overconfident here
+  EXPECT_LT(persistent_nees, 0.5 * independent_nees);
+  EXPECT_LT(persistent_nees, 3.0 * 2.0);
+}
+
+// In the urban canyon, the persistent part of the model, which the window's residuals hardly show, brings the
+// covariance closer to consistency: lower mean NEES, more epochs inside the 95 % ellipse.
+TEST(CovarianceConsistency, PersistentSatelliteErrorsMakeTheCanyonLessOverconfident) {
+  const test::SimulatedDrive drive = test::simulateDrive("urban_canyon");
+  ASSERT_FALSE(drive.epochs.empty());
+  EstimatorOptions options = driveOptions();
+  const Consistency independent = evaluate(drive, options);
+  options.covariance.persistent_satellite_errors = true;
+  const Consistency persistent = evaluate(drive, options);
+  print("urban_canyon independent", independent);
+  print("urban_canyon persistent", persistent);
+  EXPECT_NEAR(persistent.rms_error_2d_m, independent.rms_error_2d_m, 1e-9);
+  EXPECT_LT(persistent.mean_nees_2d, 0.6 * independent.mean_nees_2d);
+  EXPECT_GT(persistent.fraction_within_95_percent, independent.fraction_within_95_percent + 0.05);
 }
 
 TEST(CovarianceConsistency, TurnedOffLeavesNoCovarianceAndNoStandardDeviation) {

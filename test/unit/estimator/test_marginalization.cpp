@@ -193,6 +193,91 @@ TEST(Marginalization, SolvingWithThePriorEqualsSolvingTheFullProblem) {
   for (auto& factor : full.factors) factor.release();
 }
 
+// The factor's Jacobians (constant: the problem is linear), per block, at the toy's states.
+std::vector<Eigen::MatrixXd> jacobiansOf(ToyProblem& toy, std::size_t f) {
+  const auto& blocks = toy.factor_blocks[f];
+  const int rows = toy.factors[f]->num_residuals();
+  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> jacobians(blocks.size());
+  std::vector<double*> pointers;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    jacobians[b].resize(rows, static_cast<int>(toy.states[blocks[b]].size()));
+    pointers.push_back(jacobians[b].data());
+  }
+  Eigen::VectorXd residual(rows);
+  auto parameters = toy.pointers(blocks);
+  toy.factors[f]->Evaluate(parameters.data(), residual.data(), pointers.data());
+  return {jacobians.begin(), jacobians.end()};
+}
+
+// A persistent error of one sigma on the measurement of "x0 with the clock" (its response: the clock column
+// times sigma), marginalized with x0 and then with x1: the two priors' shared-error residuals must move the
+// remaining problem's solution (x2 and the clock) exactly as the error moves the full problem's solution.
+TEST(Marginalization, SharedErrorResidualsCarryAPersistentErrorThroughTwoMarginalizations) {
+  ToyProblem toy(31);
+  constexpr int kGroup = 7;
+  constexpr double kSigma = 0.7;
+  const std::size_t persistent_factor = 1;  // x0 with the clock, blocks {0, 3}: the clock is parameter 1
+  std::vector<MarginalizationBlock> known;
+  for (auto& state : toy.states) known.push_back({state.data(), static_cast<int>(state.size()), nullptr});
+  std::vector<MarginalizationFactor> first;
+  for (std::size_t f : {0, 1, 2}) first.push_back({toy.factors[f].get(), nullptr, toy.pointers(toy.factor_blocks[f])});
+  first[persistent_factor].shared_error_group = kGroup;
+  first[persistent_factor].shared_error_parameter = 1;
+  first[persistent_factor].shared_error_sigma = kSigma;
+  const LinearizedPrior prior_one = marginalize(first, known, {toy.states[0].data()});
+  ASSERT_EQ(prior_one.shared_error_residuals.size(), 1u);
+  MarginalizationPrior prior_one_factor(prior_one);
+  std::vector<double*> prior_one_blocks;
+  for (const auto& block : prior_one.blocks) prior_one_blocks.push_back(block.data);
+  std::vector<MarginalizationFactor> second{{&prior_one_factor, nullptr, prior_one_blocks}};
+  for (std::size_t f : {3, 4}) second.push_back({toy.factors[f].get(), nullptr, toy.pointers(toy.factor_blocks[f])});
+  const LinearizedPrior prior_two = marginalize(second, known, {toy.states[1].data()});
+  ASSERT_EQ(prior_two.shared_error_residuals.size(), 1u);
+  EXPECT_EQ(prior_two.shared_error_residuals[0].first, kGroup);
+
+  // Reduced problem over [x2 (3), c0 (1)]: the second prior and "x2 with the clock".
+  const auto offset_in_reduced = [&](const double* block) { return block == toy.states[2].data() ? 0 : 3; };
+  Eigen::MatrixXd prior_jacobian = Eigen::MatrixXd::Zero(prior_two.jacobian.rows(), 4);
+  int column = 0;
+  for (const auto& block : prior_two.blocks) {
+    prior_jacobian.middleCols(offset_in_reduced(block.data), block.ambient_size) =
+        prior_two.jacobian.middleCols(column, block.ambient_size);
+    column += block.ambient_size;
+  }
+  const std::vector<Eigen::MatrixXd> last = jacobiansOf(toy, 5);
+  Eigen::MatrixXd last_jacobian(last[0].rows(), 4);
+  last_jacobian << last[0], last[1];
+  const Eigen::MatrixXd reduced_information =
+      prior_jacobian.transpose() * prior_jacobian + last_jacobian.transpose() * last_jacobian;
+  const Eigen::Vector4d predicted =
+      -reduced_information.ldlt().solve(prior_jacobian.transpose() * prior_two.shared_error_residuals[0].second);
+
+  // The full problem's response: its solution's change when that measurement's residual moves by clock column x
+  // sigma, from the normal equations of all six factors (no marginalization involved).
+  Eigen::MatrixXd information = Eigen::MatrixXd::Zero(10, 10);
+  const int offsets[] = {0, 3, 6, 9};
+  for (std::size_t f = 0; f < toy.factors.size(); ++f) {
+    const std::vector<Eigen::MatrixXd> jacobians = jacobiansOf(toy, f);
+    const auto& blocks = toy.factor_blocks[f];
+    for (std::size_t a = 0; a < blocks.size(); ++a) {
+      for (std::size_t b = 0; b < blocks.size(); ++b) {
+        information.block(offsets[blocks[a]], offsets[blocks[b]], jacobians[a].cols(), jacobians[b].cols()) +=
+            jacobians[a].transpose() * jacobians[b];
+      }
+    }
+  }
+  const std::vector<Eigen::MatrixXd> persistent = jacobiansOf(toy, persistent_factor);
+  const Eigen::VectorXd residual_change = persistent[1].col(0) * kSigma;
+  Eigen::VectorXd gradient_change = Eigen::VectorXd::Zero(10);
+  gradient_change.segment(0, 3) = persistent[0].transpose() * residual_change;
+  gradient_change.segment(9, 1) = persistent[1].transpose() * residual_change;
+  const Eigen::VectorXd full = -information.ldlt().solve(gradient_change);
+  Eigen::Vector4d expected;
+  expected << full.segment(6, 3), full(9);
+  EXPECT_GT(expected.norm(), 1e-3);
+  EXPECT_LT((predicted - expected).norm(), 1e-9 * expected.norm()) << predicted.transpose() << "\n" << expected.transpose();
+}
+
 TEST(Marginalization, ManifoldBlocksUseTheirTangentSpace) {
   // A quaternion observed directly, marginalized away from a 1-D block it is coupled with; the prior must be
   // 1 x 3 in the quaternion's tangent space and vanish at the linearization point's optimum.
