@@ -80,8 +80,9 @@ LinearizedPrior marginalize(const std::vector<MarginalizationFactor>& factors,
 /// the prior was linearized: the information H = J^T J becomes (H^-1 + variance e e^T)^-1 (Woodbury),
 ///   H' = H - (H e)(H e)^T / (e^T H e + 1 / variance),  b' likewise,
 /// applied in square-root form as J' = (I - beta u u^T) J, r' = (I - beta u u^T) r with u = J e and
-/// beta = (1 - sqrt(1 - e^T H e / (e^T H e + 1 / variance))) / e^T H e (the shared-error residuals likewise). An infinite variance removes the block's
-/// information (and its correlations) from the prior. Returns false if `block` is not a Euclidean size-1 block of it.
+/// beta = (1 - sqrt(1 - e^T H e / (e^T H e + 1 / variance))) / e^T H e; the shared-error residuals likewise. An
+/// infinite variance removes the block's information (and its correlations) from the prior. Returns false if
+/// `block` is not a Euclidean size-1 block of it.
 bool addScalarRandomWalk(LinearizedPrior* prior, const double* block, double variance);
 
 /// The prior as a Ceres cost function over the kept blocks (in LinearizedPrior::blocks order).

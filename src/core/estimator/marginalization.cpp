@@ -138,7 +138,8 @@ std::vector<std::pair<int, Eigen::VectorXd>> sharedErrorResponses(
 }
 
 // Adds one factor, linearized at the current estimate with its robust weight, to the system.
-void accumulateFactor(const MarginalizationFactor& factor, std::unordered_map<const double*, MarginalizationBlock>& known,
+void accumulateFactor(const MarginalizationFactor& factor,
+                      std::unordered_map<const double*, MarginalizationBlock>& known,
                       std::unordered_map<const double*, int>& offset_of, LinearSystem* system) {
   const int residual_size = factor.cost_function->num_residuals();
   const std::vector<int32_t>& sizes = factor.cost_function->parameter_block_sizes();
@@ -164,7 +165,9 @@ void accumulateFactor(const MarginalizationFactor& factor, std::unordered_map<co
   }
   residual *= weight;
   std::vector<Eigen::MatrixXd> tangent(sizes.size());
-  for (std::size_t b = 0; b < sizes.size(); ++b) tangent[b] = weight * toTangent(ambient[b], known[factor.parameter_blocks[b]]);
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
+    tangent[b] = weight * toTangent(ambient[b], known[factor.parameter_blocks[b]]);
+  }
   const auto responses = sharedErrorResponses(factor, ambient);
   for (std::size_t a = 0; a < sizes.size(); ++a) {
     const int row = offset_of[factor.parameter_blocks[a]];
@@ -174,7 +177,8 @@ void accumulateFactor(const MarginalizationFactor& factor, std::unordered_map<co
       system->hessian.block(row, column, tangent[a].cols(), tangent[b].cols()) += tangent[a].transpose() * tangent[b];
     }
     for (const auto& [group, response] : responses) {
-      auto [entry, inserted] = system->shared_error_gradients.emplace(group, Eigen::VectorXd::Zero(system->gradient.size()));
+      auto [entry, inserted] =
+          system->shared_error_gradients.emplace(group, Eigen::VectorXd::Zero(system->gradient.size()));
       entry->second.segment(row, tangent[a].cols()) += tangent[a].transpose() * (weight * response);
     }
   }

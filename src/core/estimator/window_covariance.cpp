@@ -136,7 +136,8 @@ void addPriorSharedErrors(const MarginalizationPrior& prior, const std::vector<C
                           const std::vector<double*>& jacobians, WindowInformation* window) {
   const int rows = prior.num_residuals();
   for (const auto& [group, residual] : prior.prior().shared_error_residuals) {
-    auto [entry, inserted] = window->prior_shared_error_gradients.emplace(group, Eigen::VectorXd::Zero(window->columns));
+    auto [entry, inserted] =
+        window->prior_shared_error_gradients.emplace(group, Eigen::VectorXd::Zero(window->columns));
     for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
       if (!jacobians[i]) continue;
       const Eigen::Map<const RowMajorMatrix> jacobian(jacobians[i], rows, parameter_columns[i].size);
@@ -327,7 +328,8 @@ struct ClusterEffects {
 
 ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::MatrixXd& x, bool metre) {
   ClusterEffects effects;
-  const auto add = [](std::map<int, Eigen::Matrix<double, 9, 1>>* sums, int cluster, const Eigen::Matrix<double, 9, 1>& v) {
+  using Effect = Eigen::Matrix<double, 9, 1>;
+  const auto add = [](std::map<int, Effect>* sums, int cluster, const Effect& v) {
     auto [entry, inserted] = sums->emplace(cluster, Eigen::Matrix<double, 9, 1>::Zero());
     entry->second += v;
   };

@@ -40,7 +40,8 @@ struct SimulatedDrive {
   }
 };
 
-/// Runs rfgo_sim on config/sim/<scenario>.yaml (simulate(), with `options`) and reads its output; an empty drive when it failed.
+/// Runs rfgo_sim on config/sim/<scenario>.yaml (simulate(), with `options`) and reads its output; an empty drive
+/// when it failed.
 inline SimulatedDrive simulateDrive(const std::string& scenario, const SimulateOptions& options = {}) {
   const SimulatedDataset dataset = simulate(scenario, options);
   SimulatedDrive drive;

@@ -84,25 +84,11 @@ void print(const char* scenario, const Consistency& c) {
               c.rms_sigma_2d_m, c.with_covariance, c.fused, 1e3 * c.mean_solve_time_s, 1e3 * c.mean_covariance_time_s);
 }
 
-/// Two runs of the same drive that differ only in the covariance: the estimates must be equal. Returns the epochs
-/// compared (those with a covariance in both).
-int sameEstimate(const app::ReplayResult& first, const app::ReplayResult& second) {
-  EXPECT_EQ(first.solutions.size(), second.solutions.size());
-  int compared = 0;
-  for (std::size_t e = 0; e < std::min(first.solutions.size(), second.solutions.size()); ++e) {
-    const EpochSolution& a = first.solutions[e];
-    const EpochSolution& b = second.solutions[e];
-    if (!a.covariance_valid || !b.covariance_valid) continue;
-    ++compared;
-    EXPECT_NEAR((a.position_ecef_m - b.position_ecef_m).norm(), 0.0, 1e-9) << "the covariance changed the estimate";
-  }
-  return compared;
-}
-
-/// Two runs of the same drive that differ only in the covariance: the estimates must be equal and the second
-/// covariance never below the first (their difference positive semi-definite). Returns the epochs compared.
-int sameEstimateWithNoSmallerCovariance(const app::ReplayResult& first, const app::ReplayResult& second,
-                                        const std::string& scenario) {
+/// Two runs of the same drive that differ only in the covariance: the estimates must be equal and, with
+/// `no_smaller_covariance`, the second covariance never below the first (their difference positive
+/// semi-definite). Returns the epochs compared (those with a covariance in both).
+int compareRuns(const app::ReplayResult& first, const app::ReplayResult& second, const std::string& scenario,
+                bool no_smaller_covariance) {
   EXPECT_EQ(first.solutions.size(), second.solutions.size()) << scenario;
   int compared = 0;
   for (std::size_t e = 0; e < std::min(first.solutions.size(), second.solutions.size()); ++e) {
@@ -111,6 +97,7 @@ int sameEstimateWithNoSmallerCovariance(const app::ReplayResult& first, const ap
     if (!a.covariance_valid || !b.covariance_valid) continue;
     ++compared;
     EXPECT_NEAR((a.position_ecef_m - b.position_ecef_m).norm(), 0.0, 1e-9) << "the covariance changed the estimate";
+    if (!no_smaller_covariance) continue;
     const Eigen::Matrix<double, 9, 9> excess =
         b.covariance_position_velocity_orientation - a.covariance_position_velocity_orientation;
     const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>>(excess).eigenvalues().minCoeff();
@@ -192,7 +179,7 @@ TEST(CovarianceConsistency, ClusteredSandwichIsNeverBelowTheModelAndMoreConsiste
     const app::ReplayResult clustered_run = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
     print((std::string(scenario) + " model").c_str(), model);
     print((std::string(scenario) + " clustered sandwich").c_str(), clustered);
-    EXPECT_GT(sameEstimateWithNoSmallerCovariance(model_run, clustered_run, scenario), 300) << scenario;
+    EXPECT_GT(compareRuns(model_run, clustered_run, scenario, true), 300) << scenario;
     if (std::string(scenario) == "urban_canyon") {
       // The prior keeps all its information (the marginalization's rank test is on the Jacobi-scaled matrix), so
       // the model covariance is already less overconfident there than it was; the sandwich is still never worse.
@@ -222,7 +209,7 @@ TEST(CovarianceConsistency, EstimatedSatelliteBiasCoversTheCanyonAndLeavesOpenSk
     const Consistency estimated = evaluate(drive, options);
     print((std::string(scenario) + " sandwich").c_str(), sandwich);
     print((std::string(scenario) + " sandwich + estimated satellite bias").c_str(), estimated);
-    EXPECT_GT(sameEstimateWithNoSmallerCovariance(sandwich_run, estimated_run, scenario), 300) << scenario;
+    EXPECT_GT(compareRuns(sandwich_run, estimated_run, scenario, true), 300) << scenario;
     if (std::string(scenario) == "urban_canyon") {
       EXPECT_GT(estimated.fraction_within_95_percent, sandwich.fraction_within_95_percent + 0.1);
       EXPECT_LT(estimated.mean_nees_2d, 0.85 * sandwich.mean_nees_2d);
@@ -257,7 +244,7 @@ TEST(CovarianceConsistency, PersistentSatelliteErrorsCoverBroadcastModelErrorsOf
     const std::string name = "open_sky_atmosphere seed " + std::to_string(seed);
     print((name + " independent").c_str(), independent);
     print((name + " persistent").c_str(), persistent);
-    EXPECT_GT(sameEstimate(independent_run, persistent_run), 300) << name;
+    EXPECT_GT(compareRuns(independent_run, persistent_run, name, false), 300) << name;
     EXPECT_GT(persistent.rms_sigma_2d_m, 1.2 * independent.rms_sigma_2d_m) << name;
     independent_nees += independent.mean_nees_2d / 3.0;
     persistent_nees += persistent.mean_nees_2d / 3.0;

@@ -275,7 +275,8 @@ TEST(Marginalization, SharedErrorResidualsCarryAPersistentErrorThroughTwoMargina
   Eigen::Vector4d expected;
   expected << full.segment(6, 3), full(9);
   EXPECT_GT(expected.norm(), 1e-3);
-  EXPECT_LT((predicted - expected).norm(), 1e-9 * expected.norm()) << predicted.transpose() << "\n" << expected.transpose();
+  EXPECT_LT((predicted - expected).norm(), 1e-9 * expected.norm())
+      << predicted.transpose() << "\n" << expected.transpose();
 }
 
 TEST(Marginalization, ManifoldBlocksUseTheirTangentSpace) {
