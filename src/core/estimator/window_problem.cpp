@@ -85,7 +85,8 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
     const int pseudorange_cluster = clusterOf(signal.measurement.satellite, GnssFactorKind::kPseudorange);
     const int doppler_cluster = clusterOf(signal.measurement.satellite, GnssFactorKind::kDoppler);
     const double sigma = signal.measurement.pseudorange_sigma_m;
-    const double persistent = signal.measurement.pseudorange_persistent_sigma_m;
+    const double persistent =
+        context.persistent_satellite_errors ? signal.measurement.pseudorange_persistent_sigma_m : 0.0;
     if (context.time_offset_s && signal.shifted_pseudorange_factor) {
       factors.push_back({signal.shifted_pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                          {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index], b.velocity_enu_m_per_s,

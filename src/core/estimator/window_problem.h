@@ -57,6 +57,10 @@ struct WindowFactorContext {
   /// (vehicle.wheel_speed.enabled).
   robust::RobustLoss* non_holonomic = nullptr;
   bool odometer_scale_estimated = false;
+  /// Whether the pseudoranges' persistent errors are one error per satellite for the covariance
+  /// (CovarianceOptions::persistent_satellite_errors, with the clustered covariance): then their persistent sigma
+  /// goes with the residual clusters and into the prior (MarginalizationFactor::shared_error_group).
+  bool persistent_satellite_errors = false;
 };
 
 /// Adds every factor of the window (and the prior) to `problem`; with `clusters`, also the GNSS factors by
