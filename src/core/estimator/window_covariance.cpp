@@ -330,11 +330,11 @@ ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::Matr
   ClusterEffects effects;
   using Effect = Eigen::Matrix<double, 9, 1>;
   const auto add = [](std::map<int, Effect>* sums, int cluster, const Effect& v) {
-    auto [entry, inserted] = sums->emplace(cluster, Eigen::Matrix<double, 9, 1>::Zero());
+    auto [entry, inserted] = sums->emplace(cluster, Effect::Zero());
     entry->second += v;
   };
   for (const ClusteredRow& row : window.clustered_rows) {
-    Eigen::Matrix<double, 9, 1> v = Eigen::Matrix<double, 9, 1>::Zero();
+    Effect v = Effect::Zero();
     for (const auto& [column, value] : row.jacobian) v += value * x.row(column).transpose();
     effects.model += v * v.transpose();
     add(&effects.scores, row.cluster, row.residual * v);
@@ -377,11 +377,10 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
   Eigen::Matrix<double, 9, 9> empirical = Eigen::Matrix<double, 9, 9>::Zero();
   for (const auto& [cluster, score] : effects.scores) empirical += score * score.transpose();
   if (clusters > 1.0) empirical *= clusters / (clusters - 1.0);
+  // Empty unless the estimator gave the clusters a persistent sigma (CovarianceOptions::persistent_satellite_errors).
   Eigen::Matrix<double, 9, 9> persistent = Eigen::Matrix<double, 9, 9>::Zero();
-  if (options.persistent_satellite_errors) {
-    for (const auto& [cluster, effect] : effects.persistent_effects) persistent += effect * effect.transpose();
-    persistent -= effects.persistent_independent;
-  }
+  for (const auto& [cluster, effect] : effects.persistent_effects) persistent += effect * effect.transpose();
+  persistent -= effects.persistent_independent;
   // The shared biases the model does not have: a bias of ratio x sigma on all of a cluster's rows moves the
   // newest state by ratio x sum_k bias_response_k v_k.
   Eigen::Matrix<double, 9, 9> shared = Eigen::Matrix<double, 9, 9>::Zero();

@@ -28,7 +28,7 @@ struct ResidualCluster {
   double bias_sigma = 0.0;
   /// The part of `bias_sigma` the variance model says persists over minutes (GnssMeasurement), which the
   /// normal equations count as independent per epoch: with it the correction treats it as one error shared by
-  /// the cluster's rows (CovarianceOptions::persistent_satellite_errors).
+  /// the cluster's rows. 0 (no persistent term) unless CovarianceOptions::persistent_satellite_errors is on.
   double persistent_sigma = 0.0;
   gnss::SatelliteId satellite;  ///< whose measurements the group holds
 };
