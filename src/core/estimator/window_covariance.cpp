@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <unordered_map>
 #include <unordered_set>
@@ -88,9 +89,30 @@ bool assignColumns(ceres::Problem* problem, const std::vector<double*>& blocks, 
 }
 
 /// Adds one evaluated residual block to J^T J (lower block triangle) and, when clustered, keeps its rows.
+/// The cluster's multipath σ with what a robust weight w adds to its variance (CovarianceOptions::
+/// correlated_downweighting), √(σ_m² + σ²(1/w − 1)) [m]: the rows, scaled by √w, then respond to it by
+/// √(w σ_m²/σ² + 1 − w) of one σ, at most all of it. A weight above 1 (a loss steeper than L2) adds nothing.
+double multipathWithDownweightingSigma(const ResidualCluster& cluster, double robust_weight) {
+  const double weight = std::clamp(robust_weight, 1e-12, 1.0);
+  return std::sqrt(cluster.multipath_sigma * cluster.multipath_sigma +
+                   cluster.bias_sigma * cluster.bias_sigma * (1.0 - weight) / weight);
+}
+
+/// The residual block's robust weight ρ'(s) at the current parameters (s its squared norm), 1 without a loss.
+double robustWeightOf(ceres::Problem* problem, ceres::ResidualBlockId id) {
+  const ceres::LossFunction* loss = problem->GetLossFunctionForResidualBlock(id);
+  double cost = 0.0;
+  if (!loss || !problem->EvaluateResidualBlock(id, false, &cost, nullptr, nullptr)) return 1.0;
+  double rho[3] = {0.0, 1.0, 0.0};
+  loss->Evaluate(2.0 * cost, rho);
+  return std::isfinite(rho[1]) ? rho[1] : 1.0;
+}
+
+/// `robust_weight`: the block's ρ' at the solution (1 without a loss); with `correlated_downweighting`
+/// (CovarianceOptions) the variance it adds counts as multipath.
 void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const std::vector<double*>& jacobians,
                              const std::vector<double>& residuals, const ResidualCluster& cluster,
-                             std::unordered_set<long long>* seen,
+                             double robust_weight, bool correlated_downweighting, std::unordered_set<long long>* seen,
                              WindowInformation* window) {
   const int rows = static_cast<int>(residuals.size());
   for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
@@ -117,10 +139,13 @@ void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const
   const int bias = cluster.bias_parameter;
   const bool has_bias = bias >= 0 && static_cast<std::size_t>(bias) < jacobians.size() && jacobians[bias] &&
                         parameter_columns[bias].size == 1;
+  const double multipath_sigma = correlated_downweighting && has_bias
+                                     ? multipathWithDownweightingSigma(cluster, robust_weight)
+                                     : cluster.multipath_sigma;
   for (int r = 0; r < rows; ++r) {
     const double response = has_bias ? jacobians[bias][r] : 0.0;
     ClusteredRow row{cluster.id, residuals[static_cast<std::size_t>(r)], response * cluster.bias_sigma, response,
-                     response * cluster.persistent_sigma, response * cluster.multipath_sigma, {}};
+                     response * cluster.persistent_sigma, response * multipath_sigma, {}};
     for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
       if (!jacobians[i]) continue;
       for (int a = 0; a < parameter_columns[i].size; ++a) {
@@ -149,7 +174,7 @@ void addPriorSharedErrors(const MarginalizationPrior& prior, const std::vector<C
 
 /// J^T J of every residual block, evaluated as the solver's last linearization (manifolds and robust losses).
 bool buildInformation(ceres::Problem* problem, const std::vector<double*>& blocks, KeyframeBlocks* newest,
-                      const ResidualClusters* clusters, WindowInformation* window) {
+                      const ResidualClusters* clusters, bool correlated_downweighting, WindowInformation* window) {
   std::unordered_map<const double*, Column> column_of;
   if (!assignColumns(problem, blocks, newest, &column_of, window)) return false;
   window->information = RowMajorMatrix::Zero(window->columns, window->columns);
@@ -185,7 +210,9 @@ bool buildInformation(ceres::Problem* problem, const std::vector<double*>& block
       const auto found = clusters->find(cost);
       if (found != clusters->end()) cluster = found->second;
     }
-    accumulateResidualBlock(parameter_columns, jacobian_pointers, residuals, cluster, &seen, window);
+    const double weight = cluster.id >= 0 && correlated_downweighting ? robustWeightOf(problem, id) : 1.0;
+    accumulateResidualBlock(parameter_columns, jacobian_pointers, residuals, cluster, weight, correlated_downweighting,
+                            &seen, window);
     if (const auto* prior = dynamic_cast<const MarginalizationPrior*>(cost)) {
       addPriorSharedErrors(*prior, parameter_columns, jacobian_pointers, window);
     }
@@ -422,7 +449,7 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
                                         const ResidualClusters* clusters, TangentCovariance* tangent,
                                         SatelliteBiasSensitivity* sensitivity) {
   WindowInformation window;
-  if (!buildInformation(problem, blocks, newest, clusters, &window)) return false;
+  if (!buildInformation(problem, blocks, newest, clusters, options.correlated_downweighting, &window)) return false;
   Factor factor;
   Eigen::VectorXd scale;
   if (!factorScaled(window, options.minimum_relative_pivot, &factor, &scale)) return false;

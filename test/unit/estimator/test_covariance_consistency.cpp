@@ -256,8 +256,12 @@ TEST(CovarianceConsistency, PersistentSatelliteErrorsCoverBroadcastModelErrorsOf
     ASSERT_FALSE(drive.epochs.empty());
     ASSERT_TRUE(driveOptions().covariance.persistent_satellite_errors);
     const std::string name = "open_sky_atmosphere seed " + std::to_string(seed);
-    const FlagRuns runs = runWithoutAndWith(drive, driveOptions(), &CovarianceOptions::persistent_satellite_errors,
-                                            name, "independent", "persistent");
+    // Without the down-weighting's share, which grows both covariances where the loss down-weights the satellites
+    // with the largest atmosphere errors (tested on its own below).
+    EstimatorOptions options = driveOptions();
+    options.covariance.correlated_downweighting = false;
+    const FlagRuns runs = runWithoutAndWith(drive, options, &CovarianceOptions::persistent_satellite_errors, name,
+                                            "independent", "persistent");
     const Consistency& independent = runs.off;
     const Consistency& persistent = runs.on;
     EXPECT_GT(compareRuns(runs.off_run, runs.on_run, name, false), 300) << name;
@@ -286,15 +290,18 @@ TEST(CovarianceConsistency, PersistentSatelliteErrorsMakeTheCanyonLessOverconfid
 }
 
 // The variance model's multipath part (its elevation and C/N0 terms) counted as one error per satellite over the
-// window (covariance.correlated_multipath, the default) against the same errors as independent noise: the same
-// estimate; in the urban canyon, where NLOS delays and multipath last while the street does, a lower mean NEES and
-// more epochs inside the 95 % ellipse; in open sky, where the C/N0 is high, the mean NEES still in [1, 3].
+// window (covariance.correlated_multipath, the default) against the same errors as independent noise, both without
+// the down-weighting's share (correlated_downweighting, tested below): the same estimate; in the urban canyon,
+// where NLOS delays and multipath last while the street does, a lower mean NEES and more epochs inside the 95 %
+// ellipse; in open sky, where the C/N0 is high, the mean NEES still in [1, 3].
 TEST(CovarianceConsistency, CorrelatedMultipathMakesTheCanyonLessOverconfident) {
   for (const char* scenario : {"urban_canyon", "open_sky"}) {
     const test::SimulatedDrive drive = test::simulateDrive(scenario);
     ASSERT_FALSE(drive.epochs.empty());
     ASSERT_TRUE(driveOptions().covariance.correlated_multipath);
-    const FlagRuns runs = runWithoutAndWith(drive, driveOptions(), &CovarianceOptions::correlated_multipath, scenario,
+    EstimatorOptions options = driveOptions();
+    options.covariance.correlated_downweighting = false;
+    const FlagRuns runs = runWithoutAndWith(drive, options, &CovarianceOptions::correlated_multipath, scenario,
                                             "independent multipath", "correlated multipath");
     const Consistency& independent = runs.off;
     const Consistency& correlated = runs.on;
@@ -305,6 +312,29 @@ TEST(CovarianceConsistency, CorrelatedMultipathMakesTheCanyonLessOverconfident) 
     } else {
       EXPECT_GE(correlated.mean_nees_2d, 1.0);
       EXPECT_LE(correlated.mean_nees_2d, 3.0);
+    }
+  }
+}
+
+// What the robust loss adds to a down-weighted pseudorange's variance counted as part of its satellite's multipath
+// error over the window (covariance.correlated_downweighting, the default) against the same variance as independent
+// noise: the same estimate; in the urban canyon, where the loss down-weights NLOS satellites whose delays last
+// while the street does, a lower mean NEES and more epochs inside the 95 % ellipse (measured 4.85 -> 3.89 and
+// 77.3 -> 86.9 %); in open sky, where the loss hardly down-weights, the mean NEES still in [1, 3] (1.33 -> 1.23).
+TEST(CovarianceConsistency, CorrelatedDownweightingMakesTheCanyonLessOverconfident) {
+  for (const char* scenario : {"urban_canyon", "open_sky"}) {
+    const test::SimulatedDrive drive = test::simulateDrive(scenario);
+    ASSERT_FALSE(drive.epochs.empty());
+    ASSERT_TRUE(driveOptions().covariance.correlated_downweighting);
+    const FlagRuns runs = runWithoutAndWith(drive, driveOptions(), &CovarianceOptions::correlated_downweighting,
+                                            scenario, "independent down-weighting", "correlated down-weighting");
+    EXPECT_GT(compareRuns(runs.off_run, runs.on_run, scenario, false), 300) << scenario;
+    if (std::string(scenario) == "urban_canyon") {
+      EXPECT_LT(runs.on.mean_nees_2d, 0.9 * runs.off.mean_nees_2d);
+      EXPECT_GT(runs.on.fraction_within_95_percent, runs.off.fraction_within_95_percent + 0.05);
+    } else {
+      EXPECT_GE(runs.on.mean_nees_2d, 1.0);
+      EXPECT_LE(runs.on.mean_nees_2d, 3.0);
     }
   }
 }
