@@ -109,12 +109,12 @@ struct CovarianceOptions {
   /// marginalized epochs' (the window's span is its correlation time): Σ_c m_c m_cᵀ − Σ_k q_k² v_k v_kᵀ is added
   /// with m_c = Σ_{k∈c} q_k v_k, q_k the row's response to its multipath σ. false: as independent noise.
   bool correlated_multipath = true;
-  /// clustered_sandwich: what a robust down-weighting adds to a pseudorange's variance, σ²/w − σ² (w = ρ' its
-  /// robust weight at the solution, σ its model σ: the weighted fit treats the measurement as having σ²/w), is
-  /// the outlier the loss suspects there, an NLOS delay or a strong multipath, and lasts as long: it is counted as
-  /// part of the satellite's multipath error over the window (its row's response to the multipath σ becomes
-  /// the one to √(σ_m² + σ²(1/w − 1))), not as noise that averages out. Without it a down-weighted satellite's
-  /// error is counted as independent per epoch, the robust fit's own doubt averaged away over the window.
+  /// clustered_sandwich: what a robust down-weighting adds to a pseudorange's variance beyond what the loss gives a
+  /// residual that follows the model, σ²(1/w − 1/w̄)₊ (w = ρ' its robust weight at the solution, w̄ = E[ρ'(z²)] for
+  /// z ~ N(0, 1), σ its model σ: the weighted fit treats the measurement as having σ²/w), is the outlier the loss
+  /// suspects there, an NLOS delay or a strong multipath, and lasts as long: it is counted as part of the
+  /// satellite's multipath error over the window (its row's response to the multipath σ becomes the one to
+  /// √(σ_m² + σ²(1/w − 1/w̄)₊)), not as noise that averages out over the window's epochs.
   bool correlated_downweighting = true;
   /// Raise the position covariance to the error that the persistent satellite residuals of the window (their
   /// robust-weighted means) leave in a single epoch's solution (estimator_covariance_floor.cpp).

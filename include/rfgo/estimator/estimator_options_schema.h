@@ -98,8 +98,9 @@ void visit(Visitor& v, CovarianceOptions& o) {
          "clustered_sandwich: the variance model's multipath part (its elevation and C/N0 terms) as one error per "
          "satellite over the window (independent of the marginalized epochs), not as noise that averages out");
   v.flag("correlated_downweighting", o.correlated_downweighting,
-         "clustered_sandwich: the variance a robust down-weighting adds to a pseudorange (sigma^2/w - sigma^2, w its "
-         "robust weight) as part of its satellite's multipath error over the window, not as noise that averages out");
+         "clustered_sandwich: the variance a robust down-weighting adds to a pseudorange beyond what the loss gives a "
+         "residual that follows the model (sigma^2 (1/w - 1/w_model), w its robust weight) as part of its satellite's "
+         "multipath error over the window, not as noise that averages out");
   v.flag("satellite_bias_floor", o.satellite_bias_floor,
          "raise the position covariance to what the window's persistent satellite residuals leave in one epoch");
   v.number("minimum_relative_pivot", o.minimum_relative_pivot,

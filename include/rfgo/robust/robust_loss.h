@@ -93,6 +93,11 @@ std::unique_ptr<RobustLoss> makeRobustLoss(const std::string& name, double alpha
 /// (1 = full weight; rho'(s) itself where rho'(0) is not positive).
 double relativeWeight(const ceres::LossFunction& loss, double squared_residual);
 
+/// E[rho'(z^2)] for a whitened residual z ~ N(0, 1): the weight the loss gives, on average, to residuals that
+/// follow their variance model (1 for L2; below 1 for a robust loss, whose weight falls from the first sigma on).
+/// Simpson's rule on |z| <= 8.
+double expectedWeightOfModelResiduals(const ceres::LossFunction& loss);
+
 /// Validates the options (the checks of makeKernelOptions); throws std::invalid_argument.
 void validateKernelOptions(const RobustKernelOptions& options);
 

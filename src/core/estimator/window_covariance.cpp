@@ -1,6 +1,7 @@
 #include "window_covariance.h"
 
 #include "rfgo/estimator/marginalization.h"
+#include "rfgo/robust/robust_loss.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -89,30 +90,34 @@ bool assignColumns(ceres::Problem* problem, const std::vector<double*>& blocks, 
 }
 
 /// Adds one evaluated residual block to J^T J (lower block triangle) and, when clustered, keeps its rows.
-/// The cluster's multipath σ with what a robust weight w adds to its variance (CovarianceOptions::
-/// correlated_downweighting), √(σ_m² + σ²(1/w − 1)) [m]: the rows, scaled by √w, then respond to it by
-/// √(w σ_m²/σ² + 1 − w) of one σ, at most all of it. A weight above 1 (a loss steeper than L2) adds nothing.
-double multipathWithDownweightingSigma(const ResidualCluster& cluster, double robust_weight) {
-  const double weight = std::clamp(robust_weight, 1e-12, 1.0);
-  return std::sqrt(cluster.multipath_sigma * cluster.multipath_sigma +
-                   cluster.bias_sigma * cluster.bias_sigma * (1.0 - weight) / weight);
+/// The cluster's multipath σ with what a robust down-weighting adds to its variance (CovarianceOptions::
+/// correlated_downweighting), √(σ_m² + σ² x) [m] with x = (1/w − 1/w̄)₊ (downweightingExcess): the rows, scaled by
+/// √w, then respond to it by √(w σ_m²/σ² + 1 − w/w̄) of one σ, at most all of it.
+double multipathWithDownweightingSigma(const ResidualCluster& cluster, double excess) {
+  return std::sqrt(cluster.multipath_sigma * cluster.multipath_sigma + cluster.bias_sigma * cluster.bias_sigma * excess);
 }
 
-/// The residual block's robust weight ρ'(s) at the current parameters (s its squared norm), 1 without a loss.
-double robustWeightOf(ceres::Problem* problem, ceres::ResidualBlockId id) {
+/// What the residual block's robust weight w = ρ'(s) at the current parameters (s its squared norm) adds to its
+/// variance beyond what the loss gives a residual that follows the model: (1/w − 1/w̄)₊ in units of σ², 0 without
+/// a loss; w̄ = E[ρ'(z²)], z ~ N(0, 1) (robust::expectedWeightOfModelResiduals), per loss in `expected_weights`.
+double downweightingExcess(ceres::Problem* problem, ceres::ResidualBlockId id,
+                           std::unordered_map<const ceres::LossFunction*, double>* expected_weights) {
   const ceres::LossFunction* loss = problem->GetLossFunctionForResidualBlock(id);
   double cost = 0.0;
-  if (!loss || !problem->EvaluateResidualBlock(id, false, &cost, nullptr, nullptr)) return 1.0;
+  if (!loss || !problem->EvaluateResidualBlock(id, false, &cost, nullptr, nullptr)) return 0.0;
+  auto [entry, inserted] = expected_weights->emplace(loss, 0.0);
+  if (inserted) entry->second = robust::expectedWeightOfModelResiduals(*loss);
   double rho[3] = {0.0, 1.0, 0.0};
   loss->Evaluate(2.0 * cost, rho);
-  return std::isfinite(rho[1]) ? rho[1] : 1.0;
+  if (!std::isfinite(rho[1]) || !(entry->second > 0.0)) return 0.0;
+  return std::max(1.0 / std::max(rho[1], 1e-12) - 1.0 / entry->second, 0.0);
 }
 
-/// `robust_weight`: the block's ρ' at the solution (1 without a loss); with `correlated_downweighting`
-/// (CovarianceOptions) the variance it adds counts as multipath.
+/// `downweighting_excess`: downweightingExcess of the block; with `correlated_downweighting` (CovarianceOptions)
+/// the variance it adds counts as multipath.
 void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const std::vector<double*>& jacobians,
                              const std::vector<double>& residuals, const ResidualCluster& cluster,
-                             double robust_weight, bool correlated_downweighting, std::unordered_set<long long>* seen,
+                             double downweighting_excess, bool correlated_downweighting, std::unordered_set<long long>* seen,
                              WindowInformation* window) {
   const int rows = static_cast<int>(residuals.size());
   for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
@@ -140,7 +145,7 @@ void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const
   const bool has_bias = bias >= 0 && static_cast<std::size_t>(bias) < jacobians.size() && jacobians[bias] &&
                         parameter_columns[bias].size == 1;
   const double multipath_sigma = correlated_downweighting && has_bias
-                                     ? multipathWithDownweightingSigma(cluster, robust_weight)
+                                     ? multipathWithDownweightingSigma(cluster, downweighting_excess)
                                      : cluster.multipath_sigma;
   for (int r = 0; r < rows; ++r) {
     const double response = has_bias ? jacobians[bias][r] : 0.0;
@@ -179,6 +184,7 @@ bool buildInformation(ceres::Problem* problem, const std::vector<double*>& block
   if (!assignColumns(problem, blocks, newest, &column_of, window)) return false;
   window->information = RowMajorMatrix::Zero(window->columns, window->columns);
   std::unordered_set<long long> seen;
+  std::unordered_map<const ceres::LossFunction*, double> expected_weights;
   std::vector<ceres::ResidualBlockId> residual_blocks;
   problem->GetResidualBlocks(&residual_blocks);
   std::vector<double*> parameters, jacobian_pointers;
@@ -210,8 +216,9 @@ bool buildInformation(ceres::Problem* problem, const std::vector<double*>& block
       const auto found = clusters->find(cost);
       if (found != clusters->end()) cluster = found->second;
     }
-    const double weight = cluster.id >= 0 && correlated_downweighting ? robustWeightOf(problem, id) : 1.0;
-    accumulateResidualBlock(parameter_columns, jacobian_pointers, residuals, cluster, weight, correlated_downweighting,
+    const double excess =
+        cluster.id >= 0 && correlated_downweighting ? downweightingExcess(problem, id, &expected_weights) : 0.0;
+    accumulateResidualBlock(parameter_columns, jacobian_pointers, residuals, cluster, excess, correlated_downweighting,
                             &seen, window);
     if (const auto* prior = dynamic_cast<const MarginalizationPrior*>(cost)) {
       addPriorSharedErrors(*prior, parameter_columns, jacobian_pointers, window);

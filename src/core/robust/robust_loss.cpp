@@ -128,4 +128,18 @@ double relativeWeight(const ceres::LossFunction& loss, double squared_residual) 
   return rho_at_zero[1] > 0.0 ? rho[1] / rho_at_zero[1] : rho[1];
 }
 
+double expectedWeightOfModelResiduals(const ceres::LossFunction& loss) {
+  constexpr int kIntervals = 160;  // even, for Simpson's rule
+  constexpr double kUpper = 8.0, kStep = kUpper / kIntervals;
+  double sum = 0.0;
+  for (int i = 0; i <= kIntervals; ++i) {
+    const double z = i * kStep;
+    double rho[3] = {0.0, 1.0, 0.0};
+    loss.Evaluate(z * z, rho);
+    const double simpson = (i == 0 || i == kIntervals) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+    sum += simpson * std::exp(-0.5 * z * z) * (std::isfinite(rho[1]) ? rho[1] : 0.0);
+  }
+  return 2.0 * sum * kStep / 3.0 / std::sqrt(2.0 * M_PI);  // both halves of the symmetric density
+}
+
 }  // namespace rfgo::robust

@@ -316,11 +316,12 @@ TEST(CovarianceConsistency, CorrelatedMultipathMakesTheCanyonLessOverconfident) 
   }
 }
 
-// What the robust loss adds to a down-weighted pseudorange's variance counted as part of its satellite's multipath
-// error over the window (covariance.correlated_downweighting, the default) against the same variance as independent
-// noise: the same estimate; in the urban canyon, where the loss down-weights NLOS satellites whose delays last
-// while the street does, a lower mean NEES and more epochs inside the 95 % ellipse (measured 4.85 -> 3.89 and
-// 77.3 -> 86.9 %); in open sky, where the loss hardly down-weights, the mean NEES still in [1, 3] (1.33 -> 1.23).
+// What the robust loss adds to a down-weighted pseudorange's variance, beyond what it gives a residual that follows
+// the model, counted as part of its satellite's multipath error over the window (covariance.correlated_downweighting,
+// the default) against the same variance as independent noise: the same estimate; in the urban canyon, where the
+// loss down-weights NLOS satellites whose delays last while the street does, a lower mean NEES and more epochs
+// inside the 95 % ellipse (measured 4.85 -> 4.43 and 77.3 -> 81.4 %); in open sky, where the residuals follow the
+// model, the mean NEES still in [1, 3] (1.33 -> 1.31).
 TEST(CovarianceConsistency, CorrelatedDownweightingMakesTheCanyonLessOverconfident) {
   for (const char* scenario : {"urban_canyon", "open_sky"}) {
     const test::SimulatedDrive drive = test::simulateDrive(scenario);
@@ -330,8 +331,8 @@ TEST(CovarianceConsistency, CorrelatedDownweightingMakesTheCanyonLessOverconfide
                                             scenario, "independent down-weighting", "correlated down-weighting");
     EXPECT_GT(compareRuns(runs.off_run, runs.on_run, scenario, false), 300) << scenario;
     if (std::string(scenario) == "urban_canyon") {
-      EXPECT_LT(runs.on.mean_nees_2d, 0.9 * runs.off.mean_nees_2d);
-      EXPECT_GT(runs.on.fraction_within_95_percent, runs.off.fraction_within_95_percent + 0.05);
+      EXPECT_LT(runs.on.mean_nees_2d, 0.95 * runs.off.mean_nees_2d);
+      EXPECT_GT(runs.on.fraction_within_95_percent, runs.off.fraction_within_95_percent + 0.03);
     } else {
       EXPECT_GE(runs.on.mean_nees_2d, 1.0);
       EXPECT_LE(runs.on.mean_nees_2d, 3.0);

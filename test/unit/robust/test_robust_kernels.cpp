@@ -155,5 +155,18 @@ TEST(RobustLossFactory, KernelChangesBetweenSolvesWithoutRebuildingTheProblem) {
   }
 }
 
+// The weight a loss gives, on average, to residuals that follow their model, E[rho'(z^2)] for z ~ N(0, 1), against
+// closed forms: 1 for L2; Cauchy (rho' = 1 / (1 + z^2/a^2)) a sqrt(pi/2) exp(a^2/2) erfc(a/sqrt 2); Huber
+// (rho' = min(1, a/|z|)) erf(a/sqrt 2) + a E1(a^2/2) / sqrt(2 pi), E1 the exponential integral.
+TEST(RobustKernels, ExpectedWeightOfModelResidualsMatchesClosedForms) {
+  EXPECT_NEAR(expectedWeightOfModelResiduals(RobustLoss(makeKernelOptions("l2"))), 1.0, 1e-9);
+  for (double a : {0.5, 1.0, 2.0}) {
+    const double cauchy = a * std::sqrt(M_PI / 2.0) * std::exp(0.5 * a * a) * std::erfc(a / std::sqrt(2.0));
+    EXPECT_NEAR(expectedWeightOfModelResiduals(RobustLoss(makeKernelOptions("cauchy", 0.0, a))), cauchy, 1e-6) << a;
+    const double huber = std::erf(a / std::sqrt(2.0)) - a * std::expint(-0.5 * a * a) / std::sqrt(2.0 * M_PI);
+    EXPECT_NEAR(expectedWeightOfModelResiduals(RobustLoss(makeKernelOptions("huber", 0.0, a))), huber, 1e-4) << a;
+  }
+}
+
 }  // namespace
 }  // namespace rfgo::robust
