@@ -159,6 +159,59 @@ TEST(PrecomputedSatellites, UnusableGivenStatesAreRejected) {
   EXPECT_FALSE(m.hasRangeRate());  // no Doppler
 }
 
+// A producer's pseudorange sigma replaces the variance model's, and the model's persistent and multipath parts
+// (the covariance's shared errors, CovarianceOptions) are capped to it, the persistent part first: never more
+// shared variance than the measurement has. A producer's sigma above the model's leaves both parts as the model
+// has them. Zenith satellite, no C/N0 (no C/N0 term), no ionosphere coefficients.
+TEST(PrecomputedSatellites, GivenSigmaCapsTheSharedVarianceParts) {
+  const gnss::GnssTime time = gnss::GnssTime::fromGpsWeekSeconds(2300, 1000.0);
+  const Eigen::Vector3d receiver(-2.418e6, 5.386e6, 2.405e6);
+  gnss::MeasurementModelOptions options;
+  options.variance.include_ephemeris_variance = false;
+  const auto prepared = [&](double producer_sigma_m) {
+    gnss::EphemerisStore store;
+    gnss::PreparedMeasurement m;
+    m.satellite = {gnss::Constellation::kGps, 7};
+    m.signal_code = "1C";
+    m.frequency_hz = gnss::kGpsL1FrequencyHz;
+    PrecomputedSatelliteState state;
+    state.position_ecef_m = receiver.normalized() * (receiver.norm() + 2.02e7);  // at the zenith
+    state.velocity_ecef_m_per_s = {0.0, 0.0, 3000.0};
+    state.clock_bias_m = 0.0;
+    state.corrections_applied = gnss::kAppliedSatelliteClock | gnss::kAppliedRelativity | gnss::kAppliedGroupDelay;
+    state.pseudorange_std_m = producer_sigma_m;
+    m.pseudorange_m = (state.position_ecef_m - receiver).norm();
+    EXPECT_EQ(gnss::preparePrecomputedSatellite(state, time, store, &m), gnss::MeasurementRejection::kNone);
+    std::vector<gnss::PreparedMeasurement> measurements{m};
+    gnss::applyReceiverGeometry(receiver, time, store.ionosphere(), options, &measurements);
+    return measurements.front();
+  };
+  const gnss::PreparedMeasurement model = prepared(PrecomputedSatelliteState::kAbsent);
+  ASSERT_GT(model.pseudorange_persistent_variance_m2, 0.0);
+  ASSERT_GT(model.pseudorange_multipath_variance_m2, 0.0);
+  ASSERT_GT(model.pseudorange_variance_m2,
+            model.pseudorange_persistent_variance_m2 + model.pseudorange_multipath_variance_m2);  // a white part
+  const double model_sigma_m = std::sqrt(model.pseudorange_variance_m2);
+
+  const gnss::PreparedMeasurement large = prepared(2.0 * model_sigma_m);
+  EXPECT_DOUBLE_EQ(large.pseudorange_variance_m2, 4.0 * model.pseudorange_variance_m2);
+  EXPECT_DOUBLE_EQ(large.pseudorange_persistent_variance_m2, model.pseudorange_persistent_variance_m2);
+  EXPECT_DOUBLE_EQ(large.pseudorange_multipath_variance_m2, model.pseudorange_multipath_variance_m2);
+
+  // Between the persistent part and the two parts together: the multipath part gets what is left, no white part.
+  const double between_m2 =
+      model.pseudorange_persistent_variance_m2 + 0.5 * model.pseudorange_multipath_variance_m2;
+  const gnss::PreparedMeasurement between = prepared(std::sqrt(between_m2));
+  EXPECT_NEAR(between.pseudorange_variance_m2, between_m2, 1e-12);
+  EXPECT_DOUBLE_EQ(between.pseudorange_persistent_variance_m2, model.pseudorange_persistent_variance_m2);
+  EXPECT_NEAR(between.pseudorange_multipath_variance_m2, 0.5 * model.pseudorange_multipath_variance_m2, 1e-12);
+
+  // Below the persistent part: all of it persistent, no multipath.
+  const gnss::PreparedMeasurement small = prepared(0.5 * std::sqrt(model.pseudorange_persistent_variance_m2));
+  EXPECT_NEAR(small.pseudorange_persistent_variance_m2, small.pseudorange_variance_m2, 1e-15);
+  EXPECT_EQ(small.pseudorange_multipath_variance_m2, 0.0);
+}
+
 TEST(PrecomputedSatellites, RelativisticTermMatchesTheKeplerForm) {
   // -2 r.v / c^2 against the broadcast form F e sqrt(A) sin E of a Kepler ephemeris, at several instants.
   gnss::KeplerEphemeris e;
