@@ -89,7 +89,6 @@ bool assignColumns(ceres::Problem* problem, const std::vector<double*>& blocks, 
   return window->columns - window->first_requested_column == 9;  // else a requested block is held constant
 }
 
-/// Adds one evaluated residual block to J^T J (lower block triangle) and, when clustered, keeps its rows.
 /// The cluster's multipath σ with what a robust down-weighting adds to its variance (CovarianceOptions::
 /// correlated_downweighting), √(σ_m² + σ² x) [m] with x = (1/w − 1/w̄)₊ (downweightingExcess): the rows, scaled by
 /// √w, then respond to it by √(w σ_m²/σ² + 1 − w/w̄) of one σ, at most all of it.
@@ -113,6 +112,7 @@ double downweightingExcess(ceres::Problem* problem, ceres::ResidualBlockId id,
   return std::max(1.0 / std::max(rho[1], 1e-12) - 1.0 / entry->second, 0.0);
 }
 
+/// Adds one evaluated residual block to J^T J (lower block triangle) and, when clustered, keeps its rows.
 /// `downweighting_excess`: downweightingExcess of the block; with `correlated_downweighting` (CovarianceOptions)
 /// the variance it adds counts as multipath.
 void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const std::vector<double*>& jacobians,
