@@ -58,11 +58,11 @@ double downweightingExcess(ceres::Problem* problem, ceres::ResidualBlockId id,
 }
 
 /// Adds one evaluated residual block to J^T J (lower block triangle) and, when clustered, keeps its rows.
-/// `downweighting_excess`: downweightingExcess of the block; with `correlated_downweighting` (CovarianceOptions)
-/// the variance it adds counts as multipath.
+/// `downweighting_excess`: downweightingExcess of the block (0 without CovarianceOptions::correlated_downweighting),
+/// the variance its robust weight adds, counted as multipath.
 void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const std::vector<double*>& jacobians,
                              const std::vector<double>& residuals, const ResidualCluster& cluster,
-                             double downweighting_excess, bool correlated_downweighting, std::unordered_set<long long>* seen,
+                             double downweighting_excess, std::unordered_set<long long>* seen,
                              WindowInformation* window) {
   const int rows = static_cast<int>(residuals.size());
   for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
@@ -89,9 +89,8 @@ void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const
   const int bias = cluster.bias_parameter;
   const bool has_bias = bias >= 0 && static_cast<std::size_t>(bias) < jacobians.size() && jacobians[bias] &&
                         parameter_columns[bias].size == 1;
-  const double multipath_sigma = correlated_downweighting && has_bias
-                                     ? multipathWithDownweightingSigma(cluster, downweighting_excess)
-                                     : cluster.multipath_sigma;
+  const double multipath_sigma =
+      downweighting_excess > 0.0 ? multipathWithDownweightingSigma(cluster, downweighting_excess) : cluster.multipath_sigma;
   for (int r = 0; r < rows; ++r) {
     const double response = has_bias ? jacobians[bias][r] : 0.0;
     ClusteredRow row{cluster.id, residuals[static_cast<std::size_t>(r)], response * cluster.bias_sigma, response,
@@ -162,10 +161,11 @@ bool buildInformation(ceres::Problem* problem, const std::vector<double*>& block
       const auto found = clusters->find(cost);
       if (found != clusters->end()) cluster = found->second;
     }
-    const double excess =
-        cluster.id >= 0 && correlated_downweighting ? downweightingExcess(problem, id, &expected_weights) : 0.0;
-    accumulateResidualBlock(parameter_columns, jacobian_pointers, residuals, cluster, excess, correlated_downweighting,
-                            &seen, window);
+    // Only pseudoranges (a cluster with a bias column) carry a multipath error.
+    const double excess = correlated_downweighting && cluster.id >= 0 && cluster.bias_parameter >= 0
+                              ? downweightingExcess(problem, id, &expected_weights)
+                              : 0.0;
+    accumulateResidualBlock(parameter_columns, jacobian_pointers, residuals, cluster, excess, &seen, window);
     if (const auto* prior = dynamic_cast<const MarginalizationPrior*>(cost)) {
       addPriorSharedErrors(*prior, parameter_columns, jacobian_pointers, window);
     }

@@ -289,31 +289,39 @@ TEST(CovarianceConsistency, PersistentSatelliteErrorsMakeTheCanyonLessOverconfid
   EXPECT_GT(persistent.fraction_within_95_percent, independent.fraction_within_95_percent + 0.05);
 }
 
+/// A covariance flag off, then on, on urban_canyon and open_sky (the other options as given): the same estimate;
+/// in the canyon a mean NEES below `nees_ratio` x and `inside_gain` more of the epochs inside the 95 % ellipse; in
+/// open sky the mean NEES in [1, 3].
+void expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(const EstimatorOptions& options,
+                                                              bool CovarianceOptions::*flag, const std::string& off_name,
+                                                              const std::string& on_name, double nees_ratio,
+                                                              double inside_gain) {
+  for (const char* scenario : {"urban_canyon", "open_sky"}) {
+    const test::SimulatedDrive drive = test::simulateDrive(scenario);
+    ASSERT_FALSE(drive.epochs.empty());
+    const FlagRuns runs = runWithoutAndWith(drive, options, flag, scenario, off_name, on_name);
+    EXPECT_GT(compareRuns(runs.off_run, runs.on_run, scenario, false), 300) << scenario;
+    if (std::string(scenario) == "urban_canyon") {
+      EXPECT_LT(runs.on.mean_nees_2d, nees_ratio * runs.off.mean_nees_2d);
+      EXPECT_GT(runs.on.fraction_within_95_percent, runs.off.fraction_within_95_percent + inside_gain);
+    } else {
+      EXPECT_GE(runs.on.mean_nees_2d, 1.0);
+      EXPECT_LE(runs.on.mean_nees_2d, 3.0);
+    }
+  }
+}
+
 // The variance model's multipath part (its elevation and C/N0 terms) counted as one error per satellite over the
 // window (covariance.correlated_multipath, the default) against the same errors as independent noise, both without
 // the down-weighting's share (correlated_downweighting, tested below): the same estimate; in the urban canyon,
 // where NLOS delays and multipath last while the street does, a lower mean NEES and more epochs inside the 95 %
 // ellipse; in open sky, where the C/N0 is high, the mean NEES still in [1, 3].
 TEST(CovarianceConsistency, CorrelatedMultipathMakesTheCanyonLessOverconfident) {
-  for (const char* scenario : {"urban_canyon", "open_sky"}) {
-    const test::SimulatedDrive drive = test::simulateDrive(scenario);
-    ASSERT_FALSE(drive.epochs.empty());
-    ASSERT_TRUE(driveOptions().covariance.correlated_multipath);
-    EstimatorOptions options = driveOptions();
-    options.covariance.correlated_downweighting = false;
-    const FlagRuns runs = runWithoutAndWith(drive, options, &CovarianceOptions::correlated_multipath, scenario,
-                                            "independent multipath", "correlated multipath");
-    const Consistency& independent = runs.off;
-    const Consistency& correlated = runs.on;
-    EXPECT_GT(compareRuns(runs.off_run, runs.on_run, scenario, false), 300) << scenario;
-    if (std::string(scenario) == "urban_canyon") {
-      EXPECT_LT(correlated.mean_nees_2d, 0.9 * independent.mean_nees_2d);
-      EXPECT_GT(correlated.fraction_within_95_percent, independent.fraction_within_95_percent + 0.02);
-    } else {
-      EXPECT_GE(correlated.mean_nees_2d, 1.0);
-      EXPECT_LE(correlated.mean_nees_2d, 3.0);
-    }
-  }
+  ASSERT_TRUE(driveOptions().covariance.correlated_multipath);
+  EstimatorOptions options = driveOptions();
+  options.covariance.correlated_downweighting = false;
+  expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(options, &CovarianceOptions::correlated_multipath,
+                                                           "independent multipath", "correlated multipath", 0.9, 0.02);
 }
 
 // What the robust loss adds to a down-weighted pseudorange's variance, beyond what it gives a residual that follows
@@ -323,21 +331,10 @@ TEST(CovarianceConsistency, CorrelatedMultipathMakesTheCanyonLessOverconfident) 
 // inside the 95 % ellipse (measured 4.85 -> 4.43 and 77.3 -> 81.4 %); in open sky, where the residuals follow the
 // model, the mean NEES still in [1, 3] (1.33 -> 1.31).
 TEST(CovarianceConsistency, CorrelatedDownweightingMakesTheCanyonLessOverconfident) {
-  for (const char* scenario : {"urban_canyon", "open_sky"}) {
-    const test::SimulatedDrive drive = test::simulateDrive(scenario);
-    ASSERT_FALSE(drive.epochs.empty());
-    ASSERT_TRUE(driveOptions().covariance.correlated_downweighting);
-    const FlagRuns runs = runWithoutAndWith(drive, driveOptions(), &CovarianceOptions::correlated_downweighting,
-                                            scenario, "independent down-weighting", "correlated down-weighting");
-    EXPECT_GT(compareRuns(runs.off_run, runs.on_run, scenario, false), 300) << scenario;
-    if (std::string(scenario) == "urban_canyon") {
-      EXPECT_LT(runs.on.mean_nees_2d, 0.95 * runs.off.mean_nees_2d);
-      EXPECT_GT(runs.on.fraction_within_95_percent, runs.off.fraction_within_95_percent + 0.03);
-    } else {
-      EXPECT_GE(runs.on.mean_nees_2d, 1.0);
-      EXPECT_LE(runs.on.mean_nees_2d, 3.0);
-    }
-  }
+  ASSERT_TRUE(driveOptions().covariance.correlated_downweighting);
+  expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(driveOptions(), &CovarianceOptions::correlated_downweighting,
+                                                           "independent down-weighting", "correlated down-weighting",
+                                                           0.95, 0.03);
 }
 
 TEST(CovarianceConsistency, TurnedOffLeavesNoCovarianceAndNoStandardDeviation) {
