@@ -116,6 +116,12 @@ struct CovarianceOptions {
   /// satellite's multipath error over the window (its row's response to the multipath σ becomes the one to
   /// √(σ_m² + σ²(1/w − 1/w̄)₊)), not as noise that averages out over the window's epochs.
   bool correlated_downweighting = true;
+  /// clustered_sandwich, with correlated_multipath: the multipath errors of satellites on one side of the vehicle
+  /// are one error of that side, as NLOS delays off the facade across the street are: each pseudorange's multipath
+  /// error (with what correlated_downweighting adds) is s_k of its side's shared error and √(1 − s_k²) of its
+  /// satellite's own, s_k = |sin(azimuth − heading)| (its keyframe's heading, the body's forward axis), so the
+  /// satellites abeam on one side share one error and those along the street none. false: independent satellites.
+  bool multipath_street_sides = true;
   /// Raise the position covariance to the error that the persistent satellite residuals of the window (their
   /// robust-weighted means) leave in a single epoch's solution (estimator_covariance_floor.cpp).
   bool satellite_bias_floor = false;

@@ -101,6 +101,10 @@ void visit(Visitor& v, CovarianceOptions& o) {
          "clustered_sandwich: the variance a robust down-weighting adds to a pseudorange beyond what the loss gives a "
          "residual that follows the model (sigma^2 (1/w - 1/w_model), w its robust weight) as part of its satellite's "
          "multipath error over the window, not as noise that averages out");
+  v.flag("multipath_street_sides", o.multipath_street_sides,
+         "clustered_sandwich, with correlated_multipath: the multipath errors of the satellites on one side of the "
+         "vehicle are |sin(azimuth - heading)| of one error of that side (the facade across the street that reflects "
+         "them), the rest their own");
   v.flag("satellite_bias_floor", o.satellite_bias_floor,
          "raise the position covariance to what the window's persistent satellite residuals leave in one epoch");
   v.number("minimum_relative_pivot", o.minimum_relative_pivot,

@@ -16,6 +16,7 @@ WindowFactorContext EstimatorCore::factorContext(double pseudorange_prior_minimu
                          options_.covariance.uncertainty == CovarianceOptions::Uncertainty::kClusteredSandwich;
   context.persistent_satellite_errors = clustered && options_.covariance.persistent_satellite_errors;
   context.correlated_multipath = clustered && options_.covariance.correlated_multipath;
+  context.multipath_street_sides = context.correlated_multipath && options_.covariance.multipath_street_sides;
   if (options_.time_offset_estimation.enabled) {
     context.time_offset_s = time_offset_correction_s_;
     context.time_offset_bound_s = options_.time_offset_estimation.maximum_abs_s;

@@ -118,6 +118,10 @@ struct ClusterEffects {
   /// sum_k (p_k^2 + q_k^2) v_k v_k^T: the model's independent count of the persistent and multipath errors
   Eigen::Matrix<double, 9, 9> shared_independent = Eigen::Matrix<double, 9, 9>::Zero();
   std::map<int, Eigen::Matrix<double, 9, 1>> scores, bias_effects, metre_effects, persistent_effects, multipath_effects;
+  /// The effects of the multipath errors the satellites on the left and on the right share
+  /// (CovarianceOptions::multipath_street_sides): sum_k |s_k| q_k v_k over the rows with s_k < 0 and s_k > 0.
+  Eigen::Matrix<double, 9, 1> left_side = Eigen::Matrix<double, 9, 1>::Zero();
+  Eigen::Matrix<double, 9, 1> right_side = Eigen::Matrix<double, 9, 1>::Zero();
 };
 
 ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::MatrixXd& x, bool metre) {
@@ -139,7 +143,10 @@ ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::Matr
                            row.multipath_response * row.multipath_response;
     if (shared2 == 0.0) continue;
     add(&effects.persistent_effects, row.cluster, row.persistent_response * v);
-    add(&effects.multipath_effects, row.cluster, row.multipath_response * v);
+    // The multipath error: |s| of its side's (s = street_side) and sqrt(1 - s^2) of the satellite's own.
+    const double side = std::clamp(row.street_side, -1.0, 1.0);
+    add(&effects.multipath_effects, row.cluster, std::sqrt(1.0 - side * side) * row.multipath_response * v);
+    (side < 0.0 ? effects.left_side : effects.right_side) += std::abs(side) * row.multipath_response * v;
     effects.shared_independent += shared2 * v * v.transpose();
   }
   for (const auto& [cluster, gradient] : window.prior_shared_error_gradients) {
@@ -153,8 +160,10 @@ ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::Matr
 ///       persistent_satellite_errors: the model's independent part made one shared error per cluster), with
 ///       a_c = sum_{k in c} p_k v_k + X^T d_c, d_c the marginalization prior's gradient change for the cluster's
 ///       persistent errors in the measurements it holds (WindowInformation::prior_shared_error_gradients),
-///     + sum_c m_c m_c^T - sum_k q_k^2 v_k v_k^T  (the multipath errors, CovarianceOptions::correlated_multipath:
-///       one shared error per cluster over the window, independent of the persistent one), m_c = sum_{k in c} q_k v_k,
+///     + sum_c m_c m_c^T + l l^T + r r^T - sum_k q_k^2 v_k v_k^T  (the multipath errors, CovarianceOptions::
+///       correlated_multipath: one shared error per cluster over the window, independent of the persistent one),
+///       m_c = sum_{k in c} sqrt(1 - s_k^2) q_k v_k, l (r) = sum_k |s_k| q_k v_k over the rows whose satellite is on the
+///       left (right) of the heading, s_k = sin(azimuth - heading) (CovarianceOptions::multipath_street_sides; else 0),
 ///   B = ratio^2 sum_c g_c g_c^T,  g_c = sum_{k in c} s_k v_k  (the shared bias, CovarianceOptions::SatelliteBias),
 ///   D = G / (G - 1) sum_c (sum_{k in c} r_k v_k)(...)^T - sum_k v_k v_k^T,
 /// i.e. the clustered residuals' empirical information in place of the model's. Returned: C + (B - C)_+ with
@@ -180,6 +189,7 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
   Eigen::Matrix<double, 9, 9> persistent = Eigen::Matrix<double, 9, 9>::Zero();
   for (const auto& [cluster, effect] : effects.persistent_effects) persistent += effect * effect.transpose();
   for (const auto& [cluster, effect] : effects.multipath_effects) persistent += effect * effect.transpose();
+  persistent += effects.left_side * effects.left_side.transpose() + effects.right_side * effects.right_side.transpose();
   persistent -= effects.shared_independent;
   // The shared biases the model does not have: a bias of ratio x sigma on all of a cluster's rows moves the
   // newest state by ratio x sum_k bias_response_k v_k.

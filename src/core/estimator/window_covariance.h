@@ -33,6 +33,10 @@ struct ResidualCluster {
   /// The part of `bias_sigma` from multipath (GnssMeasurement), one error shared by the cluster's rows in the
   /// window only (not carried by the prior). 0 unless CovarianceOptions::correlated_multipath is on.
   double multipath_sigma = 0.0;
+  /// sin(azimuth − heading) of the satellite from its keyframe's heading (positive: to the right), whose size is
+  /// the share of the multipath error that the satellites on that side have in common
+  /// (CovarianceOptions::multipath_street_sides). 0: none, the satellite's own.
+  double street_side = 0.0;
   gnss::SatelliteId satellite;  ///< whose measurements the group holds
 };
 using ResidualClusters = std::unordered_map<const ceres::CostFunction*, ResidualCluster>;

@@ -94,7 +94,7 @@ void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const
   for (int r = 0; r < rows; ++r) {
     const double response = has_bias ? jacobians[bias][r] : 0.0;
     ClusteredRow row{cluster.id, residuals[static_cast<std::size_t>(r)], response * cluster.bias_sigma, response,
-                     response * cluster.persistent_sigma, response * multipath_sigma, {}};
+                     response * cluster.persistent_sigma, response * multipath_sigma, cluster.street_side, {}};
     for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
       if (!jacobians[i]) continue;
       for (int a = 0; a < parameter_columns[i].size; ++a) {

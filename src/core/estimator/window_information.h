@@ -35,6 +35,7 @@ struct ClusteredRow {
   double metre_response = 0.0;  ///< the row's change for a bias of 1 m on its measurement, 0: none
   double persistent_response = 0.0;  ///< the row's change for its persistent σ (ResidualCluster), 0: none
   double multipath_response = 0.0;   ///< the row's change for its multipath σ (ResidualCluster), 0: none
+  double street_side = 0.0;          ///< sin(azimuth − heading) of its satellite (ResidualCluster), 0: none
   std::vector<std::pair<int, double>> jacobian;  ///< (column, value), non-zero entries
 };
 

@@ -1,7 +1,10 @@
 #include "window_problem.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace rfgo::estimator::internal {
 namespace {
@@ -59,6 +62,7 @@ struct WindowFactor {
   double bias_sigma = 0.0;             ///< pseudoranges: the measurement's sigma [m]
   double persistent_sigma = 0.0;       ///< pseudoranges: its persistent part [m] (ResidualCluster)
   double multipath_sigma = 0.0;        ///< pseudoranges: its multipath part [m] (ResidualCluster)
+  double street_side = 0.0;            ///< pseudoranges: sin(azimuth − heading) (ResidualCluster)
 };
 
 enum class GnssFactorKind { kPseudorange = 0, kDoppler = 1, kCarrierPhase = 2 };
@@ -70,6 +74,16 @@ int clusterOf(const gnss::SatelliteId& satellite, GnssFactorKind kind) {
 gnss::SatelliteId satelliteOfCluster(int cluster) {
   const int satellite = cluster / 3;
   return {static_cast<gnss::Constellation>(satellite / 1000), satellite % 1000};
+}
+
+// sin(azimuth − heading) of the signal's satellite from the keyframe's heading (the body's forward axis, in the
+// orientation the window starts from), positive to the right; 0 without CovarianceOptions::multipath_street_sides.
+double streetSideOf(const UsedSignal& signal, const KeyframeBlocks& b, const WindowFactorContext& context) {
+  if (!context.multipath_street_sides) return 0.0;
+  const Eigen::Vector3d forward_enu =
+      Eigen::Map<const Eigen::Quaterniond>(b.orientation_xyzw).normalized() * Eigen::Vector3d::UnitX();
+  const double heading_rad = std::atan2(forward_enu.x(), forward_enu.y());  // clockwise from north
+  return std::sin(signal.measurement.azimuth_rad - heading_rad);
 }
 
 // The factors on one keyframe alone: pseudorange and Doppler per used signal, the zero-velocity factor.
@@ -89,11 +103,12 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
     const double persistent =
         context.persistent_satellite_errors ? signal.measurement.pseudorange_persistent_sigma_m : 0.0;
     const double multipath = context.correlated_multipath ? signal.measurement.pseudorange_multipath_sigma_m : 0.0;
+    const double side = streetSideOf(signal, b, context);
     if (context.time_offset_s && signal.shifted_pseudorange_factor) {
       factors.push_back({signal.shifted_pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                          {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index], b.velocity_enu_m_per_s,
                           context.time_offset_s},
-                         context.pseudorange_prior_minimum_weight, pseudorange_cluster, 2, sigma, persistent, multipath});
+                         context.pseudorange_prior_minimum_weight, pseudorange_cluster, 2, sigma, persistent, multipath, side});
       if (signal.shifted_doppler_factor) {
         factors.push_back({signal.shifted_doppler_factor.get(), context.doppler,
                            {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases,
@@ -104,7 +119,7 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
     if (signal.body_origin_pseudorange_factor) {  // zero lever arm: only the blocks the factors depend on
       factors.push_back({signal.body_origin_pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                          {b.position_enu_m, &b.clock_bias_m[signal.clock_index]}, context.pseudorange_prior_minimum_weight,
-                         pseudorange_cluster, 1, sigma, persistent, multipath});
+                         pseudorange_cluster, 1, sigma, persistent, multipath, side});
       if (signal.body_origin_doppler_factor) {
         factors.push_back({signal.body_origin_doppler_factor.get(), context.doppler,
                            {b.position_enu_m, b.velocity_enu_m_per_s, b.clock_drift_m_per_s}, 0.0, doppler_cluster});
@@ -113,7 +128,7 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
     }
     factors.push_back({signal.pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                        {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index]},
-                       context.pseudorange_prior_minimum_weight, pseudorange_cluster, 2, sigma, persistent, multipath});
+                       context.pseudorange_prior_minimum_weight, pseudorange_cluster, 2, sigma, persistent, multipath, side});
     if (signal.doppler_factor) {
       factors.push_back({signal.doppler_factor.get(), context.doppler,
                          {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s, b.imu_biases,
@@ -195,7 +210,8 @@ void addToProblem(const std::vector<WindowFactor>& factors, ceres::Problem* prob
     problem->AddResidualBlock(factor.cost, factor.loss, factor.blocks);
     if (clusters && factor.cluster >= 0) {
       (*clusters)[factor.cost] = {factor.cluster,          factor.bias_parameter,  factor.bias_sigma,
-                                  factor.persistent_sigma, factor.multipath_sigma, satelliteOfCluster(factor.cluster)};
+                                  factor.persistent_sigma, factor.multipath_sigma, factor.street_side,
+                                  satelliteOfCluster(factor.cluster)};
     }
   }
 }

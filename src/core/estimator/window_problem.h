@@ -65,6 +65,8 @@ struct WindowFactorContext {
   /// (CovarianceOptions::correlated_multipath, with the clustered covariance): then their multipath sigma goes
   /// with the residual clusters (not into the prior).
   bool correlated_multipath = false;
+  /// Whether the clusters carry their satellite's side of the vehicle (CovarianceOptions::multipath_street_sides).
+  bool multipath_street_sides = false;
 };
 
 /// Adds every factor of the window (and the prior) to `problem`; with `clusters`, also the GNSS factors by

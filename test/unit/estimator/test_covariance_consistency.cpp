@@ -313,13 +313,15 @@ void expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(const EstimatorOpt
 
 // The variance model's multipath part (its elevation and C/N0 terms) counted as one error per satellite over the
 // window (covariance.correlated_multipath, the default) against the same errors as independent noise, both without
-// the down-weighting's share (correlated_downweighting, tested below): the same estimate; in the urban canyon,
+// the down-weighting's share and the street sides (correlated_downweighting, multipath_street_sides, tested below):
+// the same estimate; in the urban canyon,
 // where NLOS delays and multipath last while the street does, a lower mean NEES and more epochs inside the 95 %
 // ellipse; in open sky, where the C/N0 is high, the mean NEES still in [1, 3].
 TEST(CovarianceConsistency, CorrelatedMultipathMakesTheCanyonLessOverconfident) {
   ASSERT_TRUE(driveOptions().covariance.correlated_multipath);
   EstimatorOptions options = driveOptions();
   options.covariance.correlated_downweighting = false;
+  options.covariance.multipath_street_sides = false;
   expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(options, &CovarianceOptions::correlated_multipath,
                                                            "independent multipath", "correlated multipath", 0.9, 0.02);
 }
@@ -332,9 +334,22 @@ TEST(CovarianceConsistency, CorrelatedMultipathMakesTheCanyonLessOverconfident) 
 // model, the mean NEES still in [1, 3] (1.33 -> 1.31).
 TEST(CovarianceConsistency, CorrelatedDownweightingMakesTheCanyonLessOverconfident) {
   ASSERT_TRUE(driveOptions().covariance.correlated_downweighting);
-  expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(driveOptions(), &CovarianceOptions::correlated_downweighting,
+  EstimatorOptions options = driveOptions();
+  options.covariance.multipath_street_sides = false;  // tested on its own below
+  expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(options, &CovarianceOptions::correlated_downweighting,
                                                            "independent down-weighting", "correlated down-weighting",
                                                            0.95, 0.03);
+}
+
+// The multipath errors of the satellites on one side of the vehicle as |sin(azimuth - heading)| of one error of that
+// side (covariance.multipath_street_sides, the default) against independent satellites: the same estimate; in the
+// urban canyon, where the NLOS satellites on one side are delayed alike by the facade across the street and pull the
+// position the same way, a lower mean NEES and more epochs inside the 95 % ellipse (measured 4.43 -> 3.80 and
+// 81.4 -> 85.5 %); in open sky the mean NEES still in [1, 3] (1.31 -> 1.12).
+TEST(CovarianceConsistency, MultipathStreetSidesMakeTheCanyonLessOverconfident) {
+  ASSERT_TRUE(driveOptions().covariance.multipath_street_sides);
+  expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(driveOptions(), &CovarianceOptions::multipath_street_sides,
+                                                           "independent satellites", "street sides", 0.9, 0.03);
 }
 
 TEST(CovarianceConsistency, TurnedOffLeavesNoCovarianceAndNoStandardDeviation) {
