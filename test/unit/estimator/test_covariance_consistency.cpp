@@ -314,9 +314,8 @@ void expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(const EstimatorOpt
 // The variance model's multipath part (its elevation and C/N0 terms) counted as one error per satellite over the
 // window (covariance.correlated_multipath, the default) against the same errors as independent noise, both without
 // the down-weighting's share and the street sides (correlated_downweighting, multipath_street_sides, tested below):
-// the same estimate; in the urban canyon,
-// where NLOS delays and multipath last while the street does, a lower mean NEES and more epochs inside the 95 %
-// ellipse; in open sky, where the C/N0 is high, the mean NEES still in [1, 3].
+// the same estimate; in the urban canyon, where NLOS delays and multipath last while the street does, a lower mean
+// NEES and more epochs inside the 95 % ellipse; in open sky, where the C/N0 is high, the mean NEES still in [1, 3].
 TEST(CovarianceConsistency, CorrelatedMultipathMakesTheCanyonLessOverconfident) {
   ASSERT_TRUE(driveOptions().covariance.correlated_multipath);
   EstimatorOptions options = driveOptions();
