@@ -76,14 +76,12 @@ gnss::SatelliteId satelliteOfCluster(int cluster) {
   return {static_cast<gnss::Constellation>(satellite / 1000), satellite % 1000};
 }
 
-// sin(azimuth − heading) of the signal's satellite from the keyframe's heading (the body's forward axis, in the
-// orientation the window starts from), positive to the right; 0 without CovarianceOptions::multipath_street_sides.
-double streetSideOf(const UsedSignal& signal, const KeyframeBlocks& b, const WindowFactorContext& context) {
-  if (!context.multipath_street_sides) return 0.0;
+// The keyframe's heading [rad, clockwise from north]: its body's forward axis, in the orientation the window
+// starts from (the satellites' side of the street, CovarianceOptions::multipath_street_sides).
+double headingRad(const KeyframeBlocks& b) {
   const Eigen::Vector3d forward_enu =
       Eigen::Map<const Eigen::Quaterniond>(b.orientation_xyzw).normalized() * Eigen::Vector3d::UnitX();
-  const double heading_rad = std::atan2(forward_enu.x(), forward_enu.y());  // clockwise from north
-  return std::sin(signal.measurement.azimuth_rad - heading_rad);
+  return std::atan2(forward_enu.x(), forward_enu.y());
 }
 
 // The factors on one keyframe alone: pseudorange and Doppler per used signal, the zero-velocity factor.
@@ -95,6 +93,7 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
                        keyframe.from_position_fix ? context.position_fix : context.pseudorange,
                        {b.position_enu_m, b.orientation_xyzw, b.velocity_enu_m_per_s}, context.pseudorange_prior_minimum_weight});
   }
+  const double heading_rad = context.multipath_street_sides ? headingRad(b) : 0.0;
   for (UsedSignal& signal : keyframe.signals) {
     if (keyframe.loosely_coupled) break;  // LC: the signals are reported, not fused
     const int pseudorange_cluster = clusterOf(signal.measurement.satellite, GnssFactorKind::kPseudorange);
@@ -103,7 +102,8 @@ std::vector<WindowFactor> ownFactors(Keyframe& keyframe, const WindowFactorConte
     const double persistent =
         context.persistent_satellite_errors ? signal.measurement.pseudorange_persistent_sigma_m : 0.0;
     const double multipath = context.correlated_multipath ? signal.measurement.pseudorange_multipath_sigma_m : 0.0;
-    const double side = streetSideOf(signal, b, context);
+    // sin(azimuth − heading), positive to the right; 0 without the street sides.
+    const double side = context.multipath_street_sides ? std::sin(signal.measurement.azimuth_rad - heading_rad) : 0.0;
     if (context.time_offset_s && signal.shifted_pseudorange_factor) {
       factors.push_back({signal.shifted_pseudorange_factor.get(), pseudorangeLossOf(keyframe, context),
                          {b.position_enu_m, b.orientation_xyzw, &b.clock_bias_m[signal.clock_index], b.velocity_enu_m_per_s,
