@@ -43,7 +43,8 @@ function(rfgo_add_unit_test test_file)
     add_test(NAME ${test_name} COMMAND ${test_name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
     add_dependencies(tests ${test_name})
   endif()
-  target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test/unit)
+  # src/core: the tests of internal numerics include their private headers ("estimator/window_information.h").
+  target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test/unit ${CMAKE_CURRENT_SOURCE_DIR}/src/core)
   target_link_libraries(${test_name} rfgo_core rfgo_test_main)
   target_compile_options(${test_name} PRIVATE ${RFGO_WARNING_FLAGS})
   target_compile_definitions(${test_name} PRIVATE

@@ -234,6 +234,7 @@ covariance:
   correlated_multipath: true                # clustered_sandwich: the variance model's multipath part (its elevation and C/N0 terms) as one error per satellite over the window (independent of the marginalized epochs), not as noise that averages out
   correlated_downweighting: true            # clustered_sandwich: the variance a robust down-weighting adds to a pseudorange beyond what the loss gives a residual that follows the model (sigma^2 (1/w - 1/w_model), w its robust weight) as part of its satellite's multipath error over the window, not as noise that averages out
   multipath_street_sides: true              # clustered_sandwich, with correlated_multipath: the multipath errors of the satellites on one side of the vehicle are |sin(azimuth - heading)| of one error of that side (the facade across the street that reflects them), the rest their own
+  pseudorange_variance_factor: true         # clustered_sandwich: scale the covariance by the window's pseudorange variance factor, the squared robust scale (1.4826 x median) of the pseudoranges' studentized residuals, when it is above 1
   satellite_bias_floor: false               # raise the position covariance to what the window's persistent satellite residuals leave in one epoch
   minimum_relative_pivot: 1e-12             # normal_equations: smallest pivot of the unit-diagonal information; below it the window is rank deficient; [0, 1]
 # HPL / VPL from the covariance at an integrity risk

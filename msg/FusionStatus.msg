@@ -41,6 +41,7 @@ float64[3] position_std_enu_m  # [m] 1-sigma in East, North, Up from the window'
 
 # covariance and time offset (EpochSolution)
 bool covariance_valid          # the marginal covariance of the newest keyframe was computed
+float64 pseudorange_variance_factor  # [-] >= 1: the window's pseudorange residuals are sqrt(this) wider than their variance model, and the covariance was scaled by it (covariance.pseudorange_variance_factor); NaN if none
 float64 horizontal_protection_level_m  # [m] HPL at the configured integrity risk (protection_levels); NaN if none
 float64 vertical_protection_level_m    # [m] VPL; NaN if none
 bool protection_level_alert    # a protection level exceeds its alert limit

@@ -415,6 +415,7 @@ rfgo::FusionStatus toFusionStatusMessage(const estimator::EpochSolution& solutio
   message.robust_outlier_scale = solution.robust_outlier_scale;
   for (int i = 0; i < 3; ++i) message.position_std_enu_m[i] = solution.position_std_enu_m(i);
   message.covariance_valid = solution.covariance_valid;
+  message.pseudorange_variance_factor = solution.pseudorange_variance_factor;
   message.horizontal_protection_level_m = solution.horizontal_protection_level_m;
   message.vertical_protection_level_m = solution.vertical_protection_level_m;
   message.wheel_speed_used = solution.wheel_speed_used;

@@ -105,6 +105,9 @@ void visit(Visitor& v, CovarianceOptions& o) {
          "clustered_sandwich, with correlated_multipath: the multipath errors of the satellites on one side of the "
          "vehicle are |sin(azimuth - heading)| of one error of that side (the facade across the street that reflects "
          "them), the rest their own");
+  v.flag("pseudorange_variance_factor", o.pseudorange_variance_factor,
+         "clustered_sandwich: scale the covariance by the window's pseudorange variance factor, the squared robust scale "
+         "(1.4826 x median) of the pseudoranges' studentized residuals, when it is above 1");
   v.flag("satellite_bias_floor", o.satellite_bias_floor,
          "raise the position covariance to what the window's persistent satellite residuals leave in one epoch");
   v.number("minimum_relative_pivot", o.minimum_relative_pivot,

@@ -17,7 +17,8 @@
 /// shift left undetected is
 ///   H_S = sqrt(lambda_|S| lambda_max(G_S,EN E_S^-1 G_S,EN^T)),   V_S = sqrt(lambda_|S| g_S,up^T E_S^-1 g_S,up)
 /// (for one satellite: its minimal detectable bias sqrt(lambda_1 / E_c) times |g_c|), and
-///   HPL = HPL_0 + max_S H_S,   VPL = VPL_0 + max_S V_S.
+///   HPL = HPL_0 + sqrt(F) max_S H_S,   VPL = VPL_0 + sqrt(F) max_S V_S
+/// (F: SatelliteBiasSensitivity::residual_variance_factor, 1 when the residuals follow their model).
 /// A set whose bias the window cannot see (E_S singular: e.g. more satellites than the residuals have
 /// dimensions) makes the level large, as it should. The levels are only as good as the covariance and the
 /// linearization, and hold only if no more than that many satellites are biased at once: rfgo_eval counts the
@@ -49,6 +50,10 @@ struct SatelliteBiasSensitivity {
   std::vector<gnss::SatelliteId> satellites;
   Eigen::Matrix3Xd position_shift_enu;  ///< G, 3 x m: column c per metre of bias on satellites[c] [m/m]
   Eigen::MatrixXd residual_energy_per_m2;  ///< E, m x m, symmetric positive semi-definite [1/m^2]
+  /// F >= 1: the window's pseudorange residuals are sqrt(F) wider than their variance model
+  /// (CovarianceOptions::pseudorange_variance_factor), so a bias b shows against the residuals' own scatter as
+  /// b^T E b / F and the undetected shifts grow by sqrt(F). 1: as the model says.
+  double residual_variance_factor = 1.0;
 };
 
 struct ProtectionLevels {

@@ -38,7 +38,7 @@ void writeStatusCsvHeader(std::ostream& stream) {
             "window_keyframes,window_span_s,satellites_received,satellites_used,satellites_downweighted,"
             "carrier_phases_used,cycle_slips_detected,"
             "loss,alpha,scale,inlier_share,outlier_scale,imu_time_offset_s,imu_time_offset_estimated,imu_time_offset_std_s,"
-            "time_offset_acquisition,covariance_valid,hpl_m,vpl_m,protection_level_alert,"
+            "time_offset_acquisition,covariance_valid,pseudorange_variance_factor,hpl_m,vpl_m,protection_level_alert,"
             "hpl_satellite,hpl_satellite_bias_m,wheel_speed_used,non_holonomic_used,"
             "wheel_speed_m_per_s,wheel_speed_residual_m_per_s,lateral_velocity_m_per_s,odometer_scale,state_reason\n";
 }
@@ -47,7 +47,7 @@ void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& sol
   char numbers[704];
   std::snprintf(numbers, sizeof(numbers),
                 "%d,%.3f,%s,%d,%d,%.6f,%.6f,%d,%.6g,%.6g,%d,%d,%.3f,%d,%d,%d,%d,%d,%s,%.4f,%.4f,%.4f,%.4f,%.6f,%d,%.6f,%s,"
-                "%d,%.3f,%.3f,%d,%s,%.3f,%d,%d,%.4f,%.4f,%.4f,%.5f,",
+                "%d,%.4f,%.3f,%.3f,%d,%s,%.3f,%d,%d,%.4f,%.4f,%.4f,%.5f,",
                 solution.time.gpsWeek(), solution.time.gpsTimeOfWeek(),
                 estimator::estimatorStateName(solution.state).c_str(), solution.valid ? 1 : 0, solution.gnss_only ? 1 : 0,
                 solution.solve_time_s, solution.covariance_time_s, solution.iterations, solution.initial_cost, solution.final_cost,
@@ -58,7 +58,8 @@ void writeStatusCsvRow(std::ostream& stream, const estimator::EpochSolution& sol
                 solution.robust_outlier_scale, solution.imu_time_offset_s, solution.imu_time_offset_estimated ? 1 : 0,
                 solution.imu_time_offset_std_s,
                 estimator::timeOffsetAcquisitionStateName(solution.time_offset_acquisition_state).c_str(),
-                solution.covariance_valid ? 1 : 0, solution.horizontal_protection_level_m,
+                solution.covariance_valid ? 1 : 0, solution.pseudorange_variance_factor,
+                solution.horizontal_protection_level_m,
                 solution.vertical_protection_level_m, solution.protection_level_alert ? 1 : 0,
                 estimator::satelliteSetName(solution.protection_level_satellites).c_str(),
                 solution.protection_level_satellite_bias_m,

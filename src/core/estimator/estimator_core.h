@@ -2,6 +2,7 @@
 // Internal: the state behind SlidingWindowEstimator.
 #include <deque>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -199,6 +200,7 @@ class EstimatorCore {
   bool newest_covariance_valid_ = false;
   Eigen::Matrix<double, 9, 9> newest_covariance_ = Eigen::Matrix<double, 9, 9>::Zero();
   SatelliteBiasSensitivity newest_satellite_bias_sensitivity_;  ///< of the window solved with the covariance
+  double newest_pseudorange_variance_factor_ = std::numeric_limits<double>::quiet_NaN();  ///< NaN: none computed
 };
 
 }  // namespace rfgo::estimator::internal

@@ -70,6 +70,7 @@ void EstimatorCore::solvePass(const ceres::Solver::Options& solver_options, bool
   if (!last_pass) return;
   // The covariance at the solution, from the same problem (before any re-propagation moves the factors).
   newest_covariance_valid_ = false;
+  newest_pseudorange_variance_factor_ = std::numeric_limits<double>::quiet_NaN();
   if (!options_.covariance.enabled) return;
   const auto covariance_started = std::chrono::steady_clock::now();
   releaseHeadingGauge(window_, context, &problem);
@@ -78,7 +79,8 @@ void EstimatorCore::solvePass(const ceres::Solver::Options& solver_options, bool
   newest_covariance_valid_ = newestKeyframeCovariance(&problem, parameterBlocksInWindowOrder(window_, context, problem),
                                                       &window_.back()->blocks, options_.covariance, &newest_covariance_,
                                                       clustered_covariance ? &clusters : nullptr,
-                                                      sensitivity ? &newest_satellite_bias_sensitivity_ : nullptr);
+                                                      sensitivity ? &newest_satellite_bias_sensitivity_ : nullptr,
+                                                      &newest_pseudorange_variance_factor_);
   if (!sensitivity || !newest_covariance_valid_) newest_satellite_bias_sensitivity_ = SatelliteBiasSensitivity{};
   if (newest_covariance_valid_ && options_.covariance.satellite_bias_floor) applySatelliteBiasFloor();
   solution->covariance_time_s = secondsSince(covariance_started);

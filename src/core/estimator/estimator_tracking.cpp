@@ -217,6 +217,7 @@ void EstimatorCore::reportTrackedEpoch(EpochSolution* solution) {
     solution->covariance_valid = true;
     solution->covariance_position_velocity_orientation = newest_covariance_;
     for (int i = 0; i < 3; ++i) solution->position_std_enu_m(i) = std::sqrt(newest_covariance_(i, i));
+    solution->pseudorange_variance_factor = newest_pseudorange_variance_factor_;
     if (options_.protection_levels.enabled) {
       const ProtectionLevels levels =
           computeProtectionLevels(newest_covariance_.topLeftCorner<3, 3>(), options_.protection_levels,

@@ -141,8 +141,11 @@ ProtectionLevels computeProtectionLevels(const Eigen::Matrix3d& covariance, cons
     largestUndetectedShifts<2>(satellites, detectableNonCentrality(2, risk, risk), &levels, &horizontal_shift_m,
                                &vertical_shift_m);
   }
-  levels.horizontal_m = levels.horizontal_fault_free_m + horizontal_shift_m;
-  levels.vertical_m = levels.vertical_fault_free_m + vertical_shift_m;
+  // Residuals sqrt(F) wider than the model's hide a bias sqrt(F) times larger (E / F in place of E).
+  const double widening = std::sqrt(std::max(satellites.residual_variance_factor, 1.0));
+  levels.horizontal_limiting_bias_m *= widening;
+  levels.horizontal_m = levels.horizontal_fault_free_m + widening * horizontal_shift_m;
+  levels.vertical_m = levels.vertical_fault_free_m + widening * vertical_shift_m;
   levels.alert = levels.horizontal_m > options.horizontal_alert_limit_m || levels.vertical_m > options.vertical_alert_limit_m;
   return levels;
 }

@@ -1,12 +1,14 @@
 #include "window_covariance.h"
 
 #include "window_information.h"
+#include "window_variance_factor.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -217,11 +219,13 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
 /// residual block (Problem::EvaluateResidualBlock applies the manifolds and the robust losses, as the solver's
 /// last linearization), scaled to unit diagonal, factored by a simplicial LDL^T in the window's (banded) order
 /// with the newest keyframe's [p, d, v] last, whose marginal is the inverse of the factor's trailing 9 x 9:
-/// Cov = S (L22 D2 L22^T)^-1 S; with `clusters`, plus the cluster-robust correction.
+/// Cov = S (L22 D2 L22^T)^-1 S; with `clusters`, plus the cluster-robust correction, and with
+/// CovarianceOptions::pseudorange_variance_factor all of it times F (`variance_factor`), the a posteriori variance
+/// factor's classical use.
 bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vector<double*>& blocks,
                                         KeyframeBlocks* newest, const CovarianceOptions& options,
                                         const ResidualClusters* clusters, TangentCovariance* tangent,
-                                        SatelliteBiasSensitivity* sensitivity) {
+                                        SatelliteBiasSensitivity* sensitivity, double* variance_factor) {
   WindowInformation window;
   if (!buildInformation(problem, blocks, newest, clusters, options.correlated_downweighting, &window)) return false;
   Factor factor;
@@ -233,6 +237,11 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
   if (clusters && (!window.clustered_rows.empty() || !window.prior_shared_error_gradients.empty())) {
     *tangent += clusteredCorrection(window, factor, scale, options, sensitivity);
   }
+  if (clusters && options.pseudorange_variance_factor) {
+    *variance_factor = pseudorangeVarianceFactor(window, factor, scale);
+    *tangent *= *variance_factor;
+    if (sensitivity) sensitivity->residual_variance_factor = *variance_factor;
+  }
   return true;
 }
 
@@ -241,13 +250,19 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
 bool newestKeyframeCovariance(ceres::Problem* problem, const std::vector<double*>& blocks_in_window_order,
                               KeyframeBlocks* newest, const CovarianceOptions& options,
                               Eigen::Matrix<double, 9, 9>* covariance, const ResidualClusters* clusters,
-                              SatelliteBiasSensitivity* satellite_bias_sensitivity) {
+                              SatelliteBiasSensitivity* satellite_bias_sensitivity,
+                              double* pseudorange_variance_factor) {
   TangentCovariance tangent;
   if (satellite_bias_sensitivity) *satellite_bias_sensitivity = SatelliteBiasSensitivity{};
+  double variance_factor = std::numeric_limits<double>::quiet_NaN();
   const bool computed = options.algorithm == CovarianceOptions::Algorithm::kSparseQr
                             ? tangentCovarianceBySparseQr(problem, newest, &tangent)
                             : tangentCovarianceByNormalEquations(problem, blocks_in_window_order, newest, options,
-                                                                 clusters, &tangent, satellite_bias_sensitivity);
+                                                                 clusters, &tangent, satellite_bias_sensitivity,
+                                                                 &variance_factor);
+  if (pseudorange_variance_factor) {
+    *pseudorange_variance_factor = computed ? variance_factor : std::numeric_limits<double>::quiet_NaN();
+  }
   if (!computed || !tangent.allFinite()) return false;
   // Reorder to [p, v, d] and turn the body perturbation d into the ENU rotation vector e = R d.
   Eigen::Matrix<double, 9, 9> transform = Eigen::Matrix<double, 9, 9>::Zero();

@@ -50,9 +50,12 @@ using ResidualClusters = std::unordered_map<const ceres::CostFunction*, Residual
 /// (the covariance is then not filled).
 /// `satellite_bias_sensitivity` (normal_equations with clusters only; else left empty): how biases on the
 /// window's satellites move the newest position and show in the residuals (protection levels).
+/// `pseudorange_variance_factor`: the factor that scaled the covariance (CovarianceOptions::
+/// pseudorange_variance_factor, normal_equations with clusters), NaN when none was computed.
 bool newestKeyframeCovariance(ceres::Problem* problem, const std::vector<double*>& blocks_in_window_order,
                               KeyframeBlocks* newest, const CovarianceOptions& options,
                               Eigen::Matrix<double, 9, 9>* covariance, const ResidualClusters* clusters = nullptr,
-                              SatelliteBiasSensitivity* satellite_bias_sensitivity = nullptr);
+                              SatelliteBiasSensitivity* satellite_bias_sensitivity = nullptr,
+                              double* pseudorange_variance_factor = nullptr);
 
 }  // namespace rfgo::estimator::internal

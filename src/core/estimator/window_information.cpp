@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -41,28 +42,29 @@ double multipathWithDownweightingSigma(const ResidualCluster& cluster, double ex
   return std::sqrt(cluster.multipath_sigma * cluster.multipath_sigma + cluster.bias_sigma * cluster.bias_sigma * excess);
 }
 
-/// What the residual block's robust weight w = ρ'(s) at the current parameters (s its squared norm) adds to its
-/// variance beyond what the loss gives a residual that follows the model: (1/w − 1/w̄)₊ in units of σ², 0 without
-/// a loss; w̄ = E[ρ'(z²)], z ~ N(0, 1) (robust::expectedWeightOfModelResiduals), per loss in `expected_weights`.
-double downweightingExcess(ceres::Problem* problem, ceres::ResidualBlockId id,
+/// What the residual block's robust weight w = ρ'(s) at the current parameters (s = 2 `model_cost`, its squared
+/// norm without the loss) adds to its variance beyond what the loss gives a residual that follows the model:
+/// (1/w − 1/w̄)₊ in units of σ², 0 without a loss; w̄ = E[ρ'(z²)], z ~ N(0, 1)
+/// (robust::expectedWeightOfModelResiduals), per loss in `expected_weights`.
+double downweightingExcess(ceres::Problem* problem, ceres::ResidualBlockId id, double model_cost,
                            std::unordered_map<const ceres::LossFunction*, double>* expected_weights) {
   const ceres::LossFunction* loss = problem->GetLossFunctionForResidualBlock(id);
-  double cost = 0.0;
-  if (!loss || !problem->EvaluateResidualBlock(id, false, &cost, nullptr, nullptr)) return 0.0;
+  if (!loss) return 0.0;
   auto [entry, inserted] = expected_weights->emplace(loss, 0.0);
   if (inserted) entry->second = robust::expectedWeightOfModelResiduals(*loss);
   double rho[3] = {0.0, 1.0, 0.0};
-  loss->Evaluate(2.0 * cost, rho);
+  loss->Evaluate(2.0 * model_cost, rho);
   if (!std::isfinite(rho[1]) || !(entry->second > 0.0)) return 0.0;
   return std::max(1.0 / std::max(rho[1], 1e-12) - 1.0 / entry->second, 0.0);
 }
 
 /// Adds one evaluated residual block to J^T J (lower block triangle) and, when clustered, keeps its rows.
 /// `downweighting_excess`: downweightingExcess of the block (0 without CovarianceOptions::correlated_downweighting),
-/// the variance its robust weight adds, counted as multipath.
+/// the variance its robust weight adds, counted as multipath; `model_residual`: its norm without the loss (NaN: not
+/// evaluated).
 void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const std::vector<double*>& jacobians,
                              const std::vector<double>& residuals, const ResidualCluster& cluster,
-                             double downweighting_excess, std::unordered_set<long long>* seen,
+                             double downweighting_excess, double model_residual, std::unordered_set<long long>* seen,
                              WindowInformation* window) {
   const int rows = static_cast<int>(residuals.size());
   for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
@@ -94,7 +96,8 @@ void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const
   for (int r = 0; r < rows; ++r) {
     const double response = has_bias ? jacobians[bias][r] : 0.0;
     ClusteredRow row{cluster.id, residuals[static_cast<std::size_t>(r)], response * cluster.bias_sigma, response,
-                     response * cluster.persistent_sigma, response * multipath_sigma, cluster.street_side, {}};
+                     response * cluster.persistent_sigma, response * multipath_sigma, cluster.street_side,
+                     model_residual, {}};
     for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
       if (!jacobians[i]) continue;
       for (int a = 0; a < parameter_columns[i].size; ++a) {
@@ -161,11 +164,17 @@ bool buildInformation(ceres::Problem* problem, const std::vector<double*>& block
       const auto found = clusters->find(cost);
       if (found != clusters->end()) cluster = found->second;
     }
-    // Only pseudoranges (a cluster with a bias column) carry a multipath error.
-    const double excess = correlated_downweighting && cluster.id >= 0 && cluster.bias_parameter >= 0
-                              ? downweightingExcess(problem, id, &expected_weights)
+    // Only pseudoranges (a cluster with a bias column) carry a multipath error and a model residual.
+    double model_cost = std::numeric_limits<double>::quiet_NaN();
+    if (cluster.id >= 0 && cluster.bias_parameter >= 0 &&
+        !problem->EvaluateResidualBlock(id, false, &model_cost, nullptr, nullptr)) {
+      model_cost = std::numeric_limits<double>::quiet_NaN();
+    }
+    const double excess = correlated_downweighting && std::isfinite(model_cost)
+                              ? downweightingExcess(problem, id, model_cost, &expected_weights)
                               : 0.0;
-    accumulateResidualBlock(parameter_columns, jacobian_pointers, residuals, cluster, excess, &seen, window);
+    accumulateResidualBlock(parameter_columns, jacobian_pointers, residuals, cluster, excess,
+                            std::sqrt(2.0 * model_cost), &seen, window);
     if (const auto* prior = dynamic_cast<const MarginalizationPrior*>(cost)) {
       addPriorSharedErrors(*prior, parameter_columns, jacobian_pointers, window);
     }

@@ -8,6 +8,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include <limits>
 #include <map>
 #include <utility>
 #include <vector>
@@ -36,6 +37,8 @@ struct ClusteredRow {
   double persistent_response = 0.0;  ///< the row's change for its persistent σ (ResidualCluster), 0: none
   double multipath_response = 0.0;   ///< the row's change for its multipath σ (ResidualCluster), 0: none
   double street_side = 0.0;          ///< sin(azimuth − heading) of its satellite (ResidualCluster), 0: none
+  /// Its whitened residual without the robust loss (pseudorange rows: the block's norm, ≥ 0), NaN: not evaluated.
+  double model_residual = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::pair<int, double>> jacobian;  ///< (column, value), non-zero entries
 };
 

@@ -139,6 +139,7 @@ void FusionNode::reportEstimator(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("robust inlier share (scale_mixture)", last.robust_inlier_share);
   status.add("robust outlier scale (scale_mixture)", last.robust_outlier_scale);
   status.add("covariance valid", last.covariance_valid);
+  status.add("pseudorange variance factor (covariance scale)", last.pseudorange_variance_factor);
   status.add("horizontal protection level [m]", last.horizontal_protection_level_m);
   status.add("vertical protection level [m]", last.vertical_protection_level_m);
   status.add("protection level alert", last.protection_level_alert);

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -313,7 +314,7 @@ void expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(const EstimatorOpt
 
 // The variance model's multipath part (its elevation and C/N0 terms) counted as one error per satellite over the
 // window (covariance.correlated_multipath, the default) against the same errors as independent noise, both without
-// the down-weighting's share and the street sides (correlated_downweighting, multipath_street_sides, tested below):
+// the down-weighting's share, the street sides and the variance factor (tested below):
 // the same estimate; in the urban canyon, where NLOS delays and multipath last while the street does, a lower mean
 // NEES and more epochs inside the 95 % ellipse; in open sky, where the C/N0 is high, the mean NEES still in [1, 3].
 TEST(CovarianceConsistency, CorrelatedMultipathMakesTheCanyonLessOverconfident) {
@@ -321,6 +322,7 @@ TEST(CovarianceConsistency, CorrelatedMultipathMakesTheCanyonLessOverconfident) 
   EstimatorOptions options = driveOptions();
   options.covariance.correlated_downweighting = false;
   options.covariance.multipath_street_sides = false;
+  options.covariance.pseudorange_variance_factor = false;
   expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(options, &CovarianceOptions::correlated_multipath,
                                                            "independent multipath", "correlated multipath", 0.9, 0.02);
 }
@@ -335,6 +337,7 @@ TEST(CovarianceConsistency, CorrelatedDownweightingMakesTheCanyonLessOverconfide
   ASSERT_TRUE(driveOptions().covariance.correlated_downweighting);
   EstimatorOptions options = driveOptions();
   options.covariance.multipath_street_sides = false;  // tested on its own below
+  options.covariance.pseudorange_variance_factor = false;  // likewise
   expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(options, &CovarianceOptions::correlated_downweighting,
                                                            "independent down-weighting", "correlated down-weighting",
                                                            0.95, 0.03);
@@ -344,11 +347,51 @@ TEST(CovarianceConsistency, CorrelatedDownweightingMakesTheCanyonLessOverconfide
 // side (covariance.multipath_street_sides, the default) against independent satellites: the same estimate; in the
 // urban canyon, where the NLOS satellites on one side are delayed alike by the facade across the street and pull the
 // position the same way, a lower mean NEES and more epochs inside the 95 % ellipse (measured 4.43 -> 3.80 and
-// 81.4 -> 85.5 %); in open sky the mean NEES still in [1, 3] (1.31 -> 1.12).
+// 81.4 -> 85.5 %); in open sky the mean NEES still in [1, 3] (1.31 -> 1.12). Without the variance factor (below).
 TEST(CovarianceConsistency, MultipathStreetSidesMakeTheCanyonLessOverconfident) {
   ASSERT_TRUE(driveOptions().covariance.multipath_street_sides);
-  expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(driveOptions(), &CovarianceOptions::multipath_street_sides,
+  EstimatorOptions options = driveOptions();
+  options.covariance.pseudorange_variance_factor = false;  // tested on its own below
+  expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(options, &CovarianceOptions::multipath_street_sides,
                                                            "independent satellites", "street sides", 0.9, 0.03);
+}
+
+// The covariance scaled by the window's pseudorange variance factor (covariance.pseudorange_variance_factor, the
+// default: F = max(1, s^2), s the robust scale of the pseudoranges' studentized residuals) against the same
+// covariance unscaled: the same estimate and never a smaller covariance. In the urban canyon, where NLOS delays on
+// a quarter of the pseudoranges widen the residuals beyond their model (most at the first stop, where two NLOS
+// satellites hold the solution off), a lower mean NEES and more epochs inside the 95 % ellipse (measured 3.80 ->
+// 3.02 and 85.5 -> 95.1 %); in open sky, whose residuals are no wider than their model, F = 1 on nearly every epoch
+// and the NEES unchanged (1.12). F is reported on every epoch with a covariance, and only with the option.
+TEST(CovarianceConsistency, PseudorangeVarianceFactorCoversTheCanyonAndLeavesOpenSkyAlone) {
+  ASSERT_TRUE(driveOptions().covariance.pseudorange_variance_factor);
+  for (const char* scenario : {"urban_canyon", "open_sky"}) {
+    const test::SimulatedDrive drive = test::simulateDrive(scenario);
+    ASSERT_FALSE(drive.epochs.empty());
+    const FlagRuns runs = runWithoutAndWith(drive, driveOptions(), &CovarianceOptions::pseudorange_variance_factor,
+                                            scenario, "unscaled", "variance factor");
+    EXPECT_GT(compareRuns(runs.off_run, runs.on_run, scenario, true), 300) << scenario;
+    int scaled = 0, with_factor = 0;
+    for (std::size_t e = 0; e < runs.on_run.solutions.size(); ++e) {
+      const EpochSolution& on = runs.on_run.solutions[e];
+      EXPECT_TRUE(std::isnan(runs.off_run.solutions[e].pseudorange_variance_factor)) << scenario << " epoch " << e;
+      if (!on.covariance_valid) continue;
+      ASSERT_TRUE(std::isfinite(on.pseudorange_variance_factor)) << scenario << " epoch " << e;
+      EXPECT_GE(on.pseudorange_variance_factor, 1.0);
+      ++with_factor;
+      scaled += on.pseudorange_variance_factor > 1.0;
+    }
+    std::printf("%s: %d of %d covariances scaled\n", scenario, scaled, with_factor);
+    if (std::string(scenario) == "urban_canyon") {
+      EXPECT_LT(runs.on.mean_nees_2d, 0.85 * runs.off.mean_nees_2d);
+      EXPECT_GT(runs.on.fraction_within_95_percent, runs.off.fraction_within_95_percent + 0.05);
+      EXPECT_GT(scaled, with_factor / 4);
+    } else {
+      EXPECT_LT(scaled, with_factor / 20);
+      EXPECT_NEAR(runs.on.mean_nees_2d, runs.off.mean_nees_2d, 0.02 * runs.off.mean_nees_2d);
+      EXPECT_GE(runs.on.mean_nees_2d, 1.0);
+    }
+  }
 }
 
 TEST(CovarianceConsistency, TurnedOffLeavesNoCovarianceAndNoStandardDeviation) {
