@@ -131,7 +131,8 @@ struct EpochSolution {
       Eigen::Matrix<double, 9, 9>::Constant(std::numeric_limits<double>::quiet_NaN());
   /// F >= 1, the window's pseudorange variance factor that scaled the covariance
   /// (covariance.pseudorange_variance_factor): the pseudoranges' residuals are sqrt(F) wider than their variance
-  /// model. NaN when none was computed (the option off, no covariance, covariance.uncertainty model).
+  /// model. NaN when none was computed (the option off, no covariance, covariance.uncertainty model or
+  /// covariance.algorithm sparse_qr).
   double pseudorange_variance_factor = std::numeric_limits<double>::quiet_NaN();
   /// Horizontal and vertical protection levels [m] at the configured integrity risk (protection_levels.h);
   /// NaN when not computed. protection_level_alert: a level exceeds its configured alert limit.

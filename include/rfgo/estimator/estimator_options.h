@@ -122,13 +122,14 @@ struct CovarianceOptions {
   /// satellite's own, s_k = |sin(azimuth − heading)| (its keyframe's heading, the body's forward axis), so the
   /// satellites abeam on one side share one error and those along the street none. false: independent satellites.
   bool multipath_street_sides = true;
-  /// clustered_sandwich: the covariance (and the protection levels' undetected biases) scaled by the window's
-  /// pseudorange variance factor F = max(1, s²), s = 1.4826 median_k |z_k| / √(1 − h_k) the robust scale of the
-  /// pseudoranges' studentized residuals over the window (z_k the whitened residual without the loss, h_k its
-  /// leverage in the window's fit): the a posteriori variance factor, taken robustly. F says how much wider the
-  /// residuals are than their model, whatever the cause; residuals that follow the model (or are smaller) leave the
-  /// covariance unchanged, and the covariance is never made smaller. Reported per epoch
-  /// (EpochSolution::pseudorange_variance_factor).
+  /// clustered_sandwich: the model's covariance and the terms sized by the variance model (persistent, multipath,
+  /// down-weighting, street sides), and the protection levels' undetected biases, scaled by the window's pseudorange
+  /// variance factor F = max(1, s²), s = 1.4826 median_k |z_k| / √(1 − h_k) the robust scale of the pseudoranges'
+  /// studentized residuals over the window (z_k the whitened residual without the loss, h_k its leverage in the
+  /// window's fit): the a posteriori variance factor, taken robustly. The sandwich and the estimated shared bias,
+  /// which read the residuals themselves, are measured against the scaled terms. F says how much wider the
+  /// residuals are than their model, whatever the cause; it is 1 for residuals narrower than the model and scatters
+  /// just above 1 for residuals that follow it. Reported per epoch (EpochSolution::pseudorange_variance_factor).
   bool pseudorange_variance_factor = true;
   /// Raise the position covariance to the error that the persistent satellite residuals of the window (their
   /// robust-weighted means) leave in a single epoch's solution (estimator_covariance_floor.cpp).

@@ -80,16 +80,18 @@ SharedBiasProjection projectSharedBiases(const WindowInformation& window, const 
 
 /// The shared-bias variance ratio of the window's pseudorange clusters, estimated from their residuals (the
 /// projection along the responses s to one sigma): per cluster the least-squares bias b_c = s^T r / s^T s, whose
-/// expectation under the model is (1 - h_c)^2 ratio^2 + 1 / s^T s, h_c = s^T H_cc s / s^T s the share of such a
-/// bias the fit absorbs; pooled with the weights s^T s, at least 0.
-double estimatedSharedBiasRatio2(const SharedBiasProjection& projection) {
+/// expectation under the model is (1 - h_c)^2 ratio^2 + F / s^T s, h_c = s^T H_cc s / s^T s the share of such a
+/// bias the fit absorbs, F the residuals' variance factor (1: the model's noise); pooled with the weights s^T s, at
+/// least 0.
+double estimatedSharedBiasRatio2(const SharedBiasProjection& projection, double variance_factor) {
   double numerator = 0.0, denominator = 0.0;
   for (Eigen::Index c = 0; c < projection.response_energy.size(); ++c) {
     const double energy = projection.response_energy(c);
     if (!(energy > 0.0)) continue;
     const double absorbed = std::min(projection.absorbed(c, c) / energy, 1.0 - 1e-3);
     const double remainder2 = (1.0 - absorbed) * (1.0 - absorbed);
-    numerator += (projection.response_residual(c) * projection.response_residual(c) / energy - 1.0) / remainder2;
+    numerator +=
+        (projection.response_residual(c) * projection.response_residual(c) / energy - variance_factor) / remainder2;
     denominator += energy;
   }
   return denominator > 0.0 ? std::max(numerator / denominator, 0.0) : 0.0;
@@ -170,13 +172,17 @@ ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::Matr
 ///   D = G / (G - 1) sum_c (sum_{k in c} r_k v_k)(...)^T - sum_k v_k v_k^T,
 /// i.e. the clustered residuals' empirical information in place of the model's. Returned: C + (B - C)_+ with
 /// C = P_+ + (D - P_+)_+ (X_+: the positive part), which is at least P_+, at least D and at least B, so the
-/// covariance is never below the model's, the shared errors', the sandwich's or the shared bias's. G: the
+/// covariance is never below the model's, the shared errors', the sandwich's or the shared bias's. With the
+/// pseudorange variance factor F (`variance_factor`, 1: none; the caller scales the model's marginal by it), P and
+/// the model's sum_k v_k v_k^T in D are F times as large and B's ratio takes F as the residuals' noise: the terms
+/// sized by the variance model grow with it, and those read from the residuals are measured against them. G: the
 /// number of clusters; s_k (p_k, q_k) the row's response to a bias of one sigma (of the persistent, the multipath
 /// sigma) on its measurement. The prior's own independent share of the persistent variance is not taken out of the
 /// model's part (it is 1/N of the shared one after N epochs), which leaves the sum slightly conservative.
 /// With `sensitivity`, also the window's satellite-bias sensitivity (protection levels).
 TangentCovariance clusteredCorrection(const WindowInformation& window, const Factor& factor, const Eigen::VectorXd& scale,
-                                      const CovarianceOptions& options, SatelliteBiasSensitivity* sensitivity) {
+                                      const CovarianceOptions& options, double variance_factor,
+                                      SatelliteBiasSensitivity* sensitivity) {
   const int first = window.first_requested_column;
   Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(window.columns, 9);
   for (int i = 0; i < 9; ++i) unit(first + i, i) = scale(first + i);
@@ -200,7 +206,8 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
   if (options.satellite_bias == CovarianceOptions::SatelliteBias::kFixed) {
     ratio2 = options.satellite_bias_sigma_ratio * options.satellite_bias_sigma_ratio;
   } else if (options.satellite_bias == CovarianceOptions::SatelliteBias::kEstimated) {
-    ratio2 = estimatedSharedBiasRatio2(projectSharedBiases(window, factor, scale, &ClusteredRow::bias_response));
+    ratio2 = estimatedSharedBiasRatio2(projectSharedBiases(window, factor, scale, &ClusteredRow::bias_response),
+                                       variance_factor);
   }
   if (sensitivity) {
     *sensitivity = satelliteBiasSensitivity(
@@ -209,9 +216,9 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
   if (ratio2 > 0.0) {
     for (const auto& [cluster, effect] : effects.bias_effects) shared += ratio2 * effect * effect.transpose();
   }
-  const Eigen::Matrix<double, 9, 9> persistent_part = positivePart(persistent);
+  const Eigen::Matrix<double, 9, 9> persistent_part = variance_factor * positivePart(persistent);
   const Eigen::Matrix<double, 9, 9> correction =
-      persistent_part + positivePart(empirical - effects.model - persistent_part);
+      persistent_part + positivePart(empirical - variance_factor * effects.model - persistent_part);
   return correction + positivePart(shared - correction);  // at least the sandwich's excess and the shared bias's
 }
 
@@ -232,15 +239,17 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
   Eigen::VectorXd scale;
   if (!factorScaled(window, options.minimum_relative_pivot, &factor, &scale)) return false;
   *tangent = trailingMarginal(window, factor, scale);
+  double factor_of_model = 1.0;
+  if (clusters && options.pseudorange_variance_factor) {
+    factor_of_model = pseudorangeVarianceFactor(window, factor, scale);
+    *variance_factor = factor_of_model;
+    *tangent *= factor_of_model;
+    if (sensitivity) sensitivity->residual_variance_factor = factor_of_model;
+  }
   // Also without GNSS rows in the window (an outage): the prior still holds the persistent errors of the epochs
   // it marginalized.
   if (clusters && (!window.clustered_rows.empty() || !window.prior_shared_error_gradients.empty())) {
-    *tangent += clusteredCorrection(window, factor, scale, options, sensitivity);
-  }
-  if (clusters && options.pseudorange_variance_factor) {
-    *variance_factor = pseudorangeVarianceFactor(window, factor, scale);
-    *tangent *= *variance_factor;
-    if (sensitivity) sensitivity->residual_variance_factor = *variance_factor;
+    *tangent += clusteredCorrection(window, factor, scale, options, factor_of_model, sensitivity);
   }
   return true;
 }

@@ -66,8 +66,8 @@ std::vector<double> clusteredRowLeverages(const WindowInformation& window, const
   std::vector<double> leverages;
   leverages.reserve(window.clustered_rows.size());
   for (const ClusteredRow& row : window.clustered_rows) {
-    if (row.metre_response == 0.0) {
-      leverages.push_back(std::numeric_limits<double>::quiet_NaN());  // not a pseudorange
+    if (!std::isfinite(row.model_residual)) {
+      leverages.push_back(std::numeric_limits<double>::quiet_NaN());  // not a pseudorange row
       continue;
     }
     double leverage = 0.0;  // j^T H^-1 j = (S j)^T (S H S)^-1 (S j)
@@ -86,7 +86,7 @@ double pseudorangeVarianceFactor(const WindowInformation& window, const Factor& 
   std::vector<double> studentized;
   for (std::size_t k = 0; k < window.clustered_rows.size(); ++k) {
     const ClusteredRow& row = window.clustered_rows[k];
-    if (row.metre_response == 0.0 || !std::isfinite(row.model_residual) || !(leverages[k] <= 0.99)) continue;
+    if (!std::isfinite(row.model_residual) || !(leverages[k] <= 0.99)) continue;
     studentized.push_back(std::abs(row.model_residual) / std::sqrt(1.0 - std::max(leverages[k], 0.0)));
   }
   if (studentized.empty()) return 1.0;

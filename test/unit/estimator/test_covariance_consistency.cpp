@@ -87,9 +87,9 @@ void print(const char* scenario, const Consistency& c) {
 
 /// Two runs of the same drive that differ only in the covariance: the estimates must be equal and, with
 /// `no_smaller_covariance`, the second covariance never below the first (their difference positive
-/// semi-definite). Returns the epochs compared (those with a covariance in both).
+/// semi-definite, to `tolerance` of the first's trace). Returns the epochs compared (those with a covariance in both).
 int compareRuns(const app::ReplayResult& first, const app::ReplayResult& second, const std::string& scenario,
-                bool no_smaller_covariance) {
+                bool no_smaller_covariance, double tolerance = 1e-9) {
   EXPECT_EQ(first.solutions.size(), second.solutions.size()) << scenario;
   int compared = 0;
   for (std::size_t e = 0; e < std::min(first.solutions.size(), second.solutions.size()); ++e) {
@@ -102,7 +102,7 @@ int compareRuns(const app::ReplayResult& first, const app::ReplayResult& second,
     const Eigen::Matrix<double, 9, 9> excess =
         b.covariance_position_velocity_orientation - a.covariance_position_velocity_orientation;
     const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>>(excess).eigenvalues().minCoeff();
-    EXPECT_GE(smallest, -1e-9 * a.covariance_position_velocity_orientation.trace()) << scenario << " epoch " << e;
+    EXPECT_GE(smallest, -tolerance * a.covariance_position_velocity_orientation.trace()) << scenario << " epoch " << e;
   }
   return compared;
 }
@@ -215,7 +215,7 @@ TEST(CovarianceConsistency, ClusteredSandwichIsNeverBelowTheModelAndMoreConsiste
 
 // The shared satellite bias estimated from the window (covariance.satellite_bias: estimated, the default) against
 // the sandwich alone, both without the model's shared errors (persistent, multipath), which cover most of what the
-// estimate finds when they are on: the same estimate, a covariance never below the sandwich's and, in the urban
+// estimate finds when they are on, and without the variance factor, against which the estimate is measured: the same estimate, a covariance never below the sandwich's and, in the urban
 // canyon (NLOS delays that persist over the window) and in open sky (each satellite's ionosphere residual, which
 // the residuals partly show), a clearly lower mean NEES; in the canyon more epochs inside the 95 % ellipse.
 TEST(CovarianceConsistency, EstimatedSatelliteBiasReducesTheSandwichsOverconfidence) {
@@ -225,6 +225,7 @@ TEST(CovarianceConsistency, EstimatedSatelliteBiasReducesTheSandwichsOverconfide
     ASSERT_EQ(options.covariance.satellite_bias, CovarianceOptions::SatelliteBias::kEstimated);
     options.covariance.persistent_satellite_errors = false;
     options.covariance.correlated_multipath = false;
+    options.covariance.pseudorange_variance_factor = false;  // tested on its own below
     options.covariance.satellite_bias = CovarianceOptions::SatelliteBias::kNone;
     const app::ReplayResult sandwich_run = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
     const Consistency sandwich = evaluate(drive, sandwich_run);
@@ -358,7 +359,9 @@ TEST(CovarianceConsistency, MultipathStreetSidesMakeTheCanyonLessOverconfident) 
 
 // The covariance scaled by the window's pseudorange variance factor (covariance.pseudorange_variance_factor, the
 // default: F = max(1, s^2), s the robust scale of the pseudoranges' studentized residuals) against the same
-// covariance unscaled: the same estimate and never a smaller covariance. In the urban canyon, where NLOS delays on
+// covariance unscaled: the same estimate and a covariance not smaller, to 1e-6 of its trace (the sandwich's and
+// the shared bias's excess are positive parts taken against the scaled terms, which are not exactly monotone: up to
+// 2e-7 of the trace measured). In the urban canyon, where NLOS delays on
 // a quarter of the pseudoranges widen the residuals beyond their model (most at the first stop, where two NLOS
 // satellites hold the solution off), a lower mean NEES and more epochs inside the 95 % ellipse (measured 3.80 ->
 // 3.02 and 85.5 -> 95.1 %); in open sky, whose residuals are no wider than their model, F = 1 on nearly every epoch
@@ -370,7 +373,7 @@ TEST(CovarianceConsistency, PseudorangeVarianceFactorCoversTheCanyonAndLeavesOpe
     ASSERT_FALSE(drive.epochs.empty());
     const FlagRuns runs = runWithoutAndWith(drive, driveOptions(), &CovarianceOptions::pseudorange_variance_factor,
                                             scenario, "unscaled", "variance factor");
-    EXPECT_GT(compareRuns(runs.off_run, runs.on_run, scenario, true), 300) << scenario;
+    EXPECT_GT(compareRuns(runs.off_run, runs.on_run, scenario, true, 1e-6), 300) << scenario;
     int scaled = 0, with_factor = 0;
     for (std::size_t e = 0; e < runs.on_run.solutions.size(); ++e) {
       const EpochSolution& on = runs.on_run.solutions[e];

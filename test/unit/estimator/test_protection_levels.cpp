@@ -88,6 +88,27 @@ TEST(ProtectionLevels, TheSatelliteWhoseUndetectedBiasMovesThePositionMostAddsIt
   EXPECT_TRUE(off.horizontal_limiting_satellites.empty());
 }
 
+// Residuals sqrt(F) wider than their model (SatelliteBiasSensitivity::residual_variance_factor, F = 4): the same
+// satellite sets a satellite term and an undetected bias twice as large; the fault-free part (from the covariance)
+// is unchanged, and F below 1 counts as 1.
+TEST(ProtectionLevels, WiderResidualsHideLargerBiases) {
+  ProtectionLevelOptions options;
+  options.simultaneous_satellite_faults = 1;
+  const ProtectionLevels model = computeProtectionLevels(Eigen::Matrix3d::Identity(), options, twoSatellites(-0.5));
+  SatelliteBiasSensitivity wide = twoSatellites(-0.5);
+  wide.residual_variance_factor = 4.0;
+  const ProtectionLevels widened = computeProtectionLevels(Eigen::Matrix3d::Identity(), options, wide);
+  EXPECT_DOUBLE_EQ(widened.horizontal_fault_free_m, model.horizontal_fault_free_m);
+  EXPECT_NEAR(widened.horizontal_m - widened.horizontal_fault_free_m,
+              2.0 * (model.horizontal_m - model.horizontal_fault_free_m), 1e-9);
+  EXPECT_NEAR(widened.vertical_m - widened.vertical_fault_free_m, 2.0 * (model.vertical_m - model.vertical_fault_free_m),
+              1e-9);
+  EXPECT_NEAR(widened.horizontal_limiting_bias_m, 2.0 * model.horizontal_limiting_bias_m, 1e-9);
+  EXPECT_EQ(widened.horizontal_limiting_satellites, model.horizontal_limiting_satellites);
+  wide.residual_variance_factor = 0.25;
+  EXPECT_DOUBLE_EQ(computeProtectionLevels(Eigen::Matrix3d::Identity(), options, wide).horizontal_m, model.horizontal_m);
+}
+
 // Two at once: the largest |G_EN b| over b^T E b <= lambda_2, checked against a brute-force search over the
 // ellipse's boundary; biases that partly cancel in the residuals (negative cross energy) move the position more.
 TEST(ProtectionLevels, APairOfBiasesThatHideEachOtherSetsTheLevelWithTwoFaults) {

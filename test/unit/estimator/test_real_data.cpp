@@ -93,7 +93,7 @@ TEST(RealData, UrbanNavTstRobustLossesBeatLeastSquares) {
   // The published covariance in the canyon (docs/estimator.md, "Covariance"), against the consistency targets:
   // mean 2D NEES at most 3 (2 if consistent), at least 90 % of the epochs inside the reported 95 % ellipse, and
   // the protection levels' misleading information (2D error above the HPL) on at most 0.1 % of the epochs
-  // (measured: 1.13, 100 %, none of 483; 1.94 and 96.9 % without the covariance's variance factor).
+  // (measured: 1.14, 100 %, none of 483; 1.94 and 96.9 % without the covariance's variance factor).
   const eval::ConsistencyStatistics& consistency = barron_metrics.consistency;
   std::printf("UrbanNav TST covariance: mean 2D NEES %.2f (consistent: 2), %.1f %% inside the 95 %% ellipse over %zu "
               "epochs; HPL median %.2f m, %zu epochs with the 2D error above it\n",

@@ -19,8 +19,9 @@ constexpr int kBlockSize = 3;
 
 /// A banded window: `blocks` blocks of 3 columns, each row touching two neighbouring blocks (as a keyframe's
 /// factors touch it and the next), plus a weak prior on every column so that it is well determined. Every row is a
-/// pseudorange row (a metre response), with no residual yet.
-WindowInformation bandedWindow(int blocks, int rows_per_pair, std::mt19937* random) {
+/// pseudorange row (a metre response and a model residual, 0 until drawn). With `first_block_shared` every row also
+/// touches the first block (a parameter shared by the window, ordered first), so the factor fills in completely.
+WindowInformation bandedWindow(int blocks, int rows_per_pair, std::mt19937* random, bool first_block_shared = false) {
   std::normal_distribution<double> normal(0.0, 1.0);
   WindowInformation window;
   window.columns = blocks * kBlockSize;
@@ -30,6 +31,7 @@ WindowInformation bandedWindow(int blocks, int rows_per_pair, std::mt19937* rand
     const Column block{b * kBlockSize, kBlockSize};
     window.touched.push_back({block, block});
     if (b > 0) window.touched.push_back({block, Column{(b - 1) * kBlockSize, kBlockSize}});
+    if (first_block_shared && b > 1) window.touched.push_back({block, Column{0, kBlockSize}});
     for (int c = 0; c < kBlockSize; ++c) window.information(block.first + c, block.first + c) += 0.1;
   }
   for (int b = 1; b < blocks; ++b) {
@@ -37,6 +39,10 @@ WindowInformation bandedWindow(int blocks, int rows_per_pair, std::mt19937* rand
       ClusteredRow row;
       row.cluster = r;
       row.metre_response = 1.0;
+      row.model_residual = 0.0;  // a pseudorange row; drawResiduals gives it a residual
+      if (first_block_shared && b > 1) {
+        for (int column = 0; column < kBlockSize; ++column) row.jacobian.emplace_back(column, 0.3 * normal(*random));
+      }
       for (int column = (b - 1) * kBlockSize; column < (b + 1) * kBlockSize; ++column) {
         row.jacobian.emplace_back(column, normal(*random));
       }
@@ -62,8 +68,8 @@ Eigen::MatrixXd symmetricInformation(const WindowInformation& window) {
 
 /// A banded window (bandedWindow) drawn from `seed` and its Jacobi-scaled factor.
 struct FactoredWindow {
-  FactoredWindow(int blocks, int rows_per_pair, unsigned seed)
-      : random(seed), window(bandedWindow(blocks, rows_per_pair, &random)) {
+  FactoredWindow(int blocks, int rows_per_pair, unsigned seed, bool first_block_shared = false)
+      : random(seed), window(bandedWindow(blocks, rows_per_pair, &random, first_block_shared)) {
     factored = factorScaled(window, 1e-12, &factor, &scale);
   }
   std::mt19937 random;
@@ -73,23 +79,31 @@ struct FactoredWindow {
   bool factored = false;
 };
 
-TEST(WindowVarianceFactor, InverseOnTheFactorPatternMatchesTheDenseInverse) {
-  FactoredWindow w(12, 4, 3);
-  ASSERT_TRUE(w.factored);
-  WindowInformation& window = w.window;
-  const Eigen::MatrixXd scaled = w.scale.asDiagonal() * symmetricInformation(window) * w.scale.asDiagonal();
+/// Z = H_s^-1 from the pattern against the dense inverse, on the entries `on_pattern` selects; returns how many.
+template <typename OnPattern>
+int expectPatternInverseMatchesDense(const FactoredWindow& w, OnPattern on_pattern) {
+  const Eigen::MatrixXd scaled = w.scale.asDiagonal() * symmetricInformation(w.window) * w.scale.asDiagonal();
   const Eigen::MatrixXd dense_inverse = scaled.inverse();
   const InverseOnFactorPattern pattern_inverse(w.factor);
   int compared = 0;
-  for (int i = 0; i < window.columns; ++i) {
-    for (int j = 0; j < window.columns; ++j) {
-      if (std::abs(i / kBlockSize - j / kBlockSize) > 1) continue;  // the band: on the factor's pattern
+  for (int i = 0; i < w.window.columns; ++i) {
+    for (int j = 0; j < w.window.columns; ++j) {
+      if (!on_pattern(i / kBlockSize, j / kBlockSize)) continue;
       EXPECT_NEAR(pattern_inverse.at(i, j), dense_inverse(i, j), 1e-9 * dense_inverse.diagonal().maxCoeff())
           << i << ", " << j;
       ++compared;
     }
   }
-  EXPECT_GT(compared, 300);
+  return compared;
+}
+
+TEST(WindowVarianceFactor, InverseOnTheFactorPatternMatchesTheDenseInverse) {
+  const FactoredWindow banded(12, 4, 3);  // block tridiagonal: L has no fill
+  ASSERT_TRUE(banded.factored);
+  EXPECT_GT(expectPatternInverseMatchesDense(banded, [](int a, int b) { return std::abs(a - b) <= 1; }), 300);
+  const FactoredWindow filled(12, 4, 5, true);  // the shared first block fills L in: every entry is on its pattern
+  ASSERT_TRUE(filled.factored);
+  EXPECT_EQ(expectPatternInverseMatchesDense(filled, [](int, int) { return true; }), 36 * 36);
 }
 
 TEST(WindowVarianceFactor, LeveragesAreTheHatMatrixDiagonal) {
@@ -127,8 +141,9 @@ void drawResiduals(double sigma, int outlier_every, FactoredWindow* w) {
 }
 
 TEST(WindowVarianceFactor, IsTheSquaredScaleOfResidualsWiderThanTheModelAndOneOtherwise) {
-  // 1592 rows on 600 columns: leverages about 0.38, so a factor that left out the studentization would be 0.62 x.
-  FactoredWindow w(200, 8, 7);
+  // 3192 rows on 1200 columns: leverages about 0.38, so a factor that left out the studentization would be 0.62 x;
+  // the median's own scatter is about 4 % of F here.
+  FactoredWindow w(400, 8, 7);
   ASSERT_TRUE(w.factored);
   WindowInformation& window = w.window;
   for (const double sigma : {1.5, 2.0, 3.0}) {
@@ -146,27 +161,38 @@ TEST(WindowVarianceFactor, IsTheSquaredScaleOfResidualsWiderThanTheModelAndOneOt
   EXPECT_LT(with_outliers, 4.0 * 1.5);
 }
 
-TEST(WindowVarianceFactor, RowsOtherThanPseudorangesAndUnevaluatedOnesAreLeftOut) {
+// Rows without a model residual (Dopplers, carrier phases) are not in the median: marking half of the rows so gives
+// exactly the factor of the window without them. Pseudorange rows the loss rejects outright (zero weight, an empty
+// robust-corrected Jacobian, leverage 0) are: their residuals widen the factor.
+TEST(WindowVarianceFactor, OnlyPseudorangeRowsAndAllOfThemSetTheFactor) {
   FactoredWindow w(20, 30, 11);
   ASSERT_TRUE(w.factored);
-  WindowInformation& window = w.window;
   drawResiduals(2.0, 0, &w);
-  const double pseudoranges_only = pseudorangeVarianceFactor(window, w.factor, w.scale);
-  for (std::size_t k = 0; k < window.clustered_rows.size(); k += 2) {
-    window.clustered_rows[k].metre_response = 0.0;  // a Doppler row: its residual is not a pseudorange's
-    window.clustered_rows[k].model_residual = 100.0;
+  WindowInformation marked = w.window, without = w.window;
+  without.clustered_rows.clear();
+  for (std::size_t k = 0; k < marked.clustered_rows.size(); ++k) {
+    if (k % 2 == 0) {
+      marked.clustered_rows[k].model_residual = std::numeric_limits<double>::quiet_NaN();  // e.g. a Doppler row
+    } else {
+      without.clustered_rows.push_back(marked.clustered_rows[k]);
+    }
   }
-  for (std::size_t k = 1; k < window.clustered_rows.size(); k += 4) {
-    window.clustered_rows[k].model_residual = std::numeric_limits<double>::quiet_NaN();  // not evaluated
-  }
-  const std::vector<double> leverages = clusteredRowLeverages(window, w.factor, w.scale);
-  EXPECT_TRUE(std::isnan(leverages[0]));  // no leverage for a row that is not a pseudorange's
+  const std::vector<double> leverages = clusteredRowLeverages(marked, w.factor, w.scale);
+  EXPECT_TRUE(std::isnan(leverages[0]));
   EXPECT_GT(leverages[1], 0.0);
-  const double half = pseudorangeVarianceFactor(window, w.factor, w.scale);
-  EXPECT_GT(half, 0.8 * pseudoranges_only);
-  EXPECT_LT(half, 1.2 * pseudoranges_only);
-  for (ClusteredRow& row : window.clustered_rows) row.metre_response = 0.0;
-  EXPECT_EQ(pseudorangeVarianceFactor(window, w.factor, w.scale), 1.0);  // no pseudorange: as the model says
+  const double without_factor = pseudorangeVarianceFactor(without, w.factor, w.scale);
+  EXPECT_DOUBLE_EQ(pseudorangeVarianceFactor(marked, w.factor, w.scale), without_factor);
+  EXPECT_GT(without_factor, 4.0 * 0.8);
+  EXPECT_LT(without_factor, 4.0 * 1.25);
+  ClusteredRow rejected;  // the loss's weight 0: no Jacobian, a residual of 50 sigmas
+  rejected.metre_response = 0.0;
+  rejected.model_residual = 50.0;
+  const std::size_t kept = without.clustered_rows.size();
+  for (std::size_t k = 0; k < kept / 4; ++k) without.clustered_rows.push_back(rejected);
+  EXPECT_EQ(clusteredRowLeverages(without, w.factor, w.scale).back(), 0.0);
+  EXPECT_GT(pseudorangeVarianceFactor(without, w.factor, w.scale), 1.15 * without_factor);
+  for (ClusteredRow& row : marked.clustered_rows) row.model_residual = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(pseudorangeVarianceFactor(marked, w.factor, w.scale), 1.0);  // no pseudorange: as the model says
 }
 
 }  // namespace
