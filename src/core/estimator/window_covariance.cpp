@@ -226,9 +226,10 @@ TangentCovariance clusteredCorrection(const WindowInformation& window, const Fac
 /// residual block (Problem::EvaluateResidualBlock applies the manifolds and the robust losses, as the solver's
 /// last linearization), scaled to unit diagonal, factored by a simplicial LDL^T in the window's (banded) order
 /// with the newest keyframe's [p, d, v] last, whose marginal is the inverse of the factor's trailing 9 x 9:
-/// Cov = S (L22 D2 L22^T)^-1 S; with `clusters`, plus the cluster-robust correction, and with
-/// CovarianceOptions::pseudorange_variance_factor all of it times F (`variance_factor`), the a posteriori variance
-/// factor's classical use.
+/// Cov = S (L22 D2 L22^T)^-1 S; with `clusters`, plus the cluster-robust correction. With
+/// CovarianceOptions::pseudorange_variance_factor the model's marginal and the correction's terms sized by the
+/// variance model are F times as large (`variance_factor`), and the correction's residual-based terms are measured
+/// against them (clusteredCorrection).
 bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vector<double*>& blocks,
                                         KeyframeBlocks* newest, const CovarianceOptions& options,
                                         const ResidualClusters* clusters, TangentCovariance* tangent,
