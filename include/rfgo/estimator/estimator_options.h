@@ -109,6 +109,14 @@ struct CovarianceOptions {
   /// marginalized epochs' (the window's span is its correlation time): Σ_c m_c m_cᵀ − Σ_k q_k² v_k v_kᵀ is added
   /// with m_c = Σ_{k∈c} q_k v_k, q_k the row's response to its multipath σ. false: as independent noise.
   bool correlated_multipath = true;
+  /// clustered_sandwich, with correlated_multipath: the multipath errors' correlation time [s] beyond the window.
+  /// With a positive value they are Gauss-Markov errors that the marginalization prior carries too (each
+  /// satellite's own and each street side's, LinearizedPrior::shared_error_residuals), faded by exp(−dt/τ) at each
+  /// marginalization: an epoch marginalized dt before the window's start shares exp(−dt/τ) of its multipath error
+  /// with the window's, so an NLOS delay that outlasts the window is not counted as news by the epochs the prior
+  /// holds. 0: the multipath error ends with the window (the prior holds it as independent noise). The default is
+  /// the span of the default window (20 keyframes at 1 Hz), the correlation time the window's term already assumes.
+  double multipath_correlation_time_s = 20.0;
   /// clustered_sandwich: what a robust down-weighting adds to a pseudorange's variance beyond what the loss gives a
   /// residual that follows the model, σ²(1/w − 1/w̄)₊ (w = ρ' its robust weight at the solution, w̄ = E[ρ'(z²)] for
   /// z ~ N(0, 1), σ its model σ: the weighted fit treats the measurement as having σ²/w), is the outlier the loss

@@ -96,7 +96,12 @@ void visit(Visitor& v, CovarianceOptions& o) {
          "one error per satellite over the window and the marginalized epochs, not as noise that averages out");
   v.flag("correlated_multipath", o.correlated_multipath,
          "clustered_sandwich: the variance model's multipath part (its elevation and C/N0 terms) as one error per "
-         "satellite over the window (independent of the marginalized epochs), not as noise that averages out");
+         "satellite over the window, not as noise that averages out");
+  v.number("multipath_correlation_time_s", o.multipath_correlation_time_s,
+           "clustered_sandwich, with correlated_multipath: the multipath errors' correlation time [s]; above 0 the "
+           "marginalization prior carries them too, faded by exp(-dt / this), so an NLOS delay that outlasts the "
+           "window is one error with the epochs the prior holds; 0: the multipath error ends with the window",
+           Range::atLeast(0.0));
   v.flag("correlated_downweighting", o.correlated_downweighting,
          "clustered_sandwich: the variance a robust down-weighting adds to a pseudorange beyond what the loss gives a "
          "residual that follows the model (sigma^2 (1/w - 1/w_model), w its robust weight) as part of its satellite's "

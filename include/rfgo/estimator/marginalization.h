@@ -31,6 +31,27 @@ struct MarginalizationBlock {
   const ceres::Manifold* manifold = nullptr;  ///< nullptr = Euclidean
 };
 
+/// What kind of error a shared-error group is (MarginalizationFactor::shared_errors): it decides whether the
+/// prior's record of it fades with time (decayTimeCorrelatedSharedErrors).
+enum class SharedErrorKind {
+  /// A satellite's persistent error (broadcast orbit and clock, code bias, atmosphere models): one error for as
+  /// long as the satellite is tracked. group: the satellite's residual cluster.
+  kPersistent = 0,
+  /// A satellite's own multipath error, a Gauss-Markov error that fades with time. group: its residual cluster.
+  kMultipath = 1,
+  /// The multipath error the satellites on one side of the vehicle share (the facade across the street), Gauss-
+  /// Markov too. group: -1 left, +1 right.
+  kStreetSideMultipath = 2,
+};
+
+/// One shared error a factor's measurement carries: its residual's response to the error is the Jacobian column
+/// of MarginalizationFactor::shared_error_parameter times `sigma`.
+struct SharedError {
+  SharedErrorKind kind = SharedErrorKind::kPersistent;
+  int group = 0;
+  double sigma = 0.0;  ///< in the shared-error parameter's unit (metres for a clock bias)
+};
+
 /// A factor to linearize. The cost and loss functions must outlive the call only.
 struct MarginalizationFactor {
   const ceres::CostFunction* cost_function = nullptr;
@@ -39,13 +60,12 @@ struct MarginalizationFactor {
   /// With a loss: the factor is left out when its relative weight rho'(s) / rho'(0) at the current estimate
   /// is below this (0: always kept). The estimator sets its down-weight threshold on pseudorange factors.
   double minimum_robust_weight = 0.0;
-  /// A measurement whose error is partly persistent, one error shared by its group's measurements (a
-  /// satellite's pseudoranges: CovarianceOptions::persistent_satellite_errors): the group (-1: none), the
-  /// parameter (index into parameter_blocks, a Euclidean block) whose Jacobian column is the residual's response
-  /// to a shift of the measurement, and the persistent error's sigma in that parameter's unit.
-  int shared_error_group = -1;
+  /// A measurement whose error is partly one error shared with other measurements (a satellite's pseudoranges:
+  /// CovarianceOptions::persistent_satellite_errors, multipath_correlation_time_s): the parameter (index into
+  /// parameter_blocks, a Euclidean block) whose Jacobian column is the residual's response to a shift of the
+  /// measurement (-1: none), and the shared errors, each with its group and sigma.
   int shared_error_parameter = -1;
-  double shared_error_sigma = 0.0;
+  std::vector<SharedError> shared_errors{};
 };
 
 /// Options of the Schur-complement step.
@@ -60,11 +80,17 @@ struct LinearizedPrior {
   std::vector<std::vector<double>> linearization_points;  ///< a copy of each kept block at linearization
   Eigen::MatrixXd jacobian;       ///< J, rows x (sum of tangent sizes)
   Eigen::VectorXd residual;       ///< r_lin
-  /// Per group of MarginalizationFactor::shared_error_group: the change of r_lin for the group's persistent
-  /// error of one sigma on every measurement the prior holds (those removed now and those earlier priors held),
-  /// so that the covariance can count it as one error with the window's measurements of the group, not as
-  /// independent noise. Entries follow every change of J and r_lin (addScalarRandomWalk).
-  std::vector<std::pair<int, Eigen::VectorXd>> shared_error_residuals;
+  /// Per kind and group of MarginalizationFactor::shared_errors: the change of r_lin for the group's error of one
+  /// sigma on every measurement the prior holds (those removed now and those earlier priors held, the time-
+  /// correlated kinds faded by decayTimeCorrelatedSharedErrors), so that the covariance can count it as one error
+  /// with the window's measurements of the group, not as independent noise. Entries follow every change of J and
+  /// r_lin (addScalarRandomWalk).
+  struct SharedErrorResidual {
+    SharedErrorKind kind = SharedErrorKind::kPersistent;
+    int group = 0;
+    Eigen::VectorXd residual;
+  };
+  std::vector<SharedErrorResidual> shared_error_residuals;
   bool empty() const { return blocks.empty() || jacobian.rows() == 0; }
   int tangentSize() const { return static_cast<int>(jacobian.cols()); }
 };
@@ -84,6 +110,14 @@ LinearizedPrior marginalize(const std::vector<MarginalizationFactor>& factors,
 /// infinite variance removes the block's information (and its correlations) from the prior. Returns false if
 /// `block` is not a Euclidean size-1 block of it.
 bool addScalarRandomWalk(LinearizedPrior* prior, const double* block, double variance);
+
+/// Fades the prior's time-correlated shared errors (every kind but kPersistent) by `correlation` in [0, 1], the
+/// Gauss-Markov correlation exp(-dt / tau) over the time dt between the keyframe just marginalized and the window's
+/// new oldest: the prior's record of a multipath error is then sum_j exp(-(t - t_j) / tau) r_j over the marginalized
+/// epochs t_j, t the window's start, the share of each epoch's error that is still the error the window sees.
+/// (The marginalized epochs' errors are thus correlated through the window's, exp(-(t - t_j) / tau) exp(-(t - t_k) /
+/// tau), which is below their own exp(-|t_j - t_k| / tau).) Records faded below 1e-9 (whitened) are removed.
+void decayTimeCorrelatedSharedErrors(LinearizedPrior* prior, double correlation);
 
 /// The prior as a Ceres cost function over the kept blocks (in LinearizedPrior::blocks order).
 class MarginalizationPrior final : public ceres::CostFunction {

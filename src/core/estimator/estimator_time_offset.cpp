@@ -17,6 +17,7 @@ WindowFactorContext EstimatorCore::factorContext(double pseudorange_prior_minimu
   context.persistent_satellite_errors = clustered && options_.covariance.persistent_satellite_errors;
   context.correlated_multipath = clustered && options_.covariance.correlated_multipath;
   context.multipath_street_sides = context.correlated_multipath && options_.covariance.multipath_street_sides;
+  context.multipath_in_prior = context.correlated_multipath && options_.covariance.multipath_correlation_time_s > 0.0;
   if (options_.time_offset_estimation.enabled) {
     context.time_offset_s = time_offset_correction_s_;
     context.time_offset_bound_s = options_.time_offset_estimation.maximum_abs_s;

@@ -338,10 +338,16 @@ void EstimatorCore::marginalizeOldest() {
   const ClockActivity activity = computeClockActivity(window_, prior_.get(), reference_clock_);
   const MarginalizationInput input = collectOldestKeyframe(window_, prior_.get(), activity, losses);
   LinearizedPrior linearized = marginalize(input.factors, input.known_blocks, input.removed);
+  const double marginalized_s = std::abs(window_[1]->time - window_[0]->time);
   const double random_walk = options_.time_offset_estimation.random_walk_std_s_per_sqrt_s;
   if (losses.time_offset_s && random_walk > 0.0) {
-    const double marginalized_s = std::abs(window_[1]->time - window_[0]->time);
     addScalarRandomWalk(&linearized, losses.time_offset_s, random_walk * random_walk * marginalized_s);
+  }
+  // The prior's multipath errors are Gauss-Markov: over the time to the window's new oldest keyframe they keep
+  // exp(-dt / tau) of their correlation with the window's.
+  if (losses.multipath_in_prior) {
+    decayTimeCorrelatedSharedErrors(&linearized,
+                                    std::exp(-marginalized_s / options_.covariance.multipath_correlation_time_s));
   }
   prior_ = std::make_unique<MarginalizationPrior>(std::move(linearized));
   if (losses.time_offset_prior) time_offset_prior_in_window_ = false;  // the prior holds its information now

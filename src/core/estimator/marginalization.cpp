@@ -67,8 +67,23 @@ bool addScalarRandomWalk(LinearizedPrior* prior, const double* block, double var
   const double u_t_residual = u.dot(prior->residual);
   prior->jacobian -= beta * u * u_t_jacobian;
   prior->residual -= beta * u_t_residual * u;
-  for (auto& [group, shared] : prior->shared_error_residuals) shared -= beta * u.dot(shared) * u;
+  for (auto& shared : prior->shared_error_residuals) shared.residual -= beta * u.dot(shared.residual) * u;
   return true;
+}
+
+void decayTimeCorrelatedSharedErrors(LinearizedPrior* prior, double correlation) {
+  const double kept = std::clamp(correlation, 0.0, 1.0);
+  auto& shared = prior->shared_error_residuals;
+  for (auto& entry : shared) {
+    if (entry.kind != SharedErrorKind::kPersistent) entry.residual *= kept;
+  }
+  // A record faded below 1e-9 of one whitened residual (a satellite set long ago) moves nothing any more.
+  shared.erase(std::remove_if(shared.begin(), shared.end(),
+                              [](const LinearizedPrior::SharedErrorResidual& entry) {
+                                return entry.kind != SharedErrorKind::kPersistent &&
+                                       !(entry.residual.norm() >= 1e-9);
+                              }),
+               shared.end());
 }
 
 namespace {
@@ -112,29 +127,41 @@ Eigen::MatrixXd factorizeSchurComplement(const Eigen::MatrixXd& schur, double th
   return residual_map;
 }
 
+// A shared-error group: its kind and group number.
+using SharedErrorKey = std::pair<SharedErrorKind, int>;
+
 // The Gauss-Newton system of the factors in the marginalization's column layout, with per shared-error group
-// the gradient's change for the group's persistent error of one sigma.
+// the gradient's change for the group's error of one sigma.
 struct LinearSystem {
   Eigen::MatrixXd hessian;
   Eigen::VectorXd gradient;
-  std::map<int, Eigen::VectorXd> shared_error_gradients;
+  std::map<SharedErrorKey, Eigen::VectorXd> shared_error_gradients;
   std::size_t factors_left_out = 0;
 };
 
-// The factor's residual responses to its group's persistent errors (a measurement's own, or those a prior
-// carries), before the robust weight.
-std::vector<std::pair<int, Eigen::VectorXd>> sharedErrorResponses(
+// The factor's residual responses to its shared errors (a measurement's own, or those a prior carries), before
+// the robust weight.
+std::vector<std::pair<SharedErrorKey, Eigen::VectorXd>> sharedErrorResponses(
     const MarginalizationFactor& factor,
     const std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>& ambient) {
+  std::vector<std::pair<SharedErrorKey, Eigen::VectorXd>> responses;
   if (const auto* prior = dynamic_cast<const MarginalizationPrior*>(factor.cost_function)) {
-    return prior->prior().shared_error_residuals;
+    for (const auto& entry : prior->prior().shared_error_residuals) {
+      responses.emplace_back(SharedErrorKey{entry.kind, entry.group}, entry.residual);
+    }
+    return responses;
   }
   const int parameter = factor.shared_error_parameter;
-  if (factor.shared_error_group < 0 || parameter < 0 || static_cast<std::size_t>(parameter) >= ambient.size() ||
-      ambient[static_cast<std::size_t>(parameter)].cols() != 1 || !(factor.shared_error_sigma > 0.0)) {
-    return {};
+  if (parameter < 0 || static_cast<std::size_t>(parameter) >= ambient.size() ||
+      ambient[static_cast<std::size_t>(parameter)].cols() != 1) {
+    return responses;
   }
-  return {{factor.shared_error_group, ambient[static_cast<std::size_t>(parameter)].col(0) * factor.shared_error_sigma}};
+  for (const SharedError& error : factor.shared_errors) {
+    if (!(error.sigma > 0.0)) continue;
+    responses.emplace_back(SharedErrorKey{error.kind, error.group},
+                           ambient[static_cast<std::size_t>(parameter)].col(0) * error.sigma);
+  }
+  return responses;
 }
 
 // Adds one factor, linearized at the current estimate with its robust weight, to the system.
@@ -176,9 +203,9 @@ void accumulateFactor(const MarginalizationFactor& factor,
       const int column = offset_of[factor.parameter_blocks[b]];
       system->hessian.block(row, column, tangent[a].cols(), tangent[b].cols()) += tangent[a].transpose() * tangent[b];
     }
-    for (const auto& [group, response] : responses) {
+    for (const auto& [key, response] : responses) {
       auto [entry, inserted] =
-          system->shared_error_gradients.emplace(group, Eigen::VectorXd::Zero(system->gradient.size()));
+          system->shared_error_gradients.emplace(key, Eigen::VectorXd::Zero(system->gradient.size()));
       entry->second.segment(row, tangent[a].cols()) += tangent[a].transpose() * (weight * response);
     }
   }
@@ -234,8 +261,8 @@ LinearizedPrior marginalize(const std::vector<MarginalizationFactor>& factors,
   const Eigen::MatrixXd residual_map =
       factorizeSchurComplement(0.5 * (schur + schur.transpose()), options.eigenvalue_threshold, &prior);
   prior.residual = residual_map * schur_gradient(system.gradient);
-  for (const auto& [group, gradient] : system.shared_error_gradients) {
-    prior.shared_error_residuals.emplace_back(group, residual_map * schur_gradient(gradient));
+  for (const auto& [key, gradient] : system.shared_error_gradients) {
+    prior.shared_error_residuals.push_back({key.first, key.second, residual_map * schur_gradient(gradient)});
   }
   for (std::size_t i = 0; i < ordered.size(); ++i) {
     if (offset_of[ordered[i].data] < removed_size) continue;

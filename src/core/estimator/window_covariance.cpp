@@ -153,8 +153,13 @@ ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::Matr
     (side < 0.0 ? effects.left_side : effects.right_side) += std::abs(side) * row.multipath_response * v;
     effects.shared_independent += shared2 * v * v.transpose();
   }
-  for (const auto& [cluster, gradient] : window.prior_shared_error_gradients) {
-    add(&effects.persistent_effects, cluster, x.transpose() * gradient);
+  // The prior's records of the same errors in the epochs it marginalized (its multipath ones faded with time).
+  for (const auto& [key, gradient] : window.prior_shared_error_gradients) {
+    const auto& [kind, group] = key;
+    const Effect effect = x.transpose() * gradient;
+    if (kind == SharedErrorKind::kPersistent) add(&effects.persistent_effects, group, effect);
+    if (kind == SharedErrorKind::kMultipath) add(&effects.multipath_effects, group, effect);
+    if (kind == SharedErrorKind::kStreetSideMultipath) (group < 0 ? effects.left_side : effects.right_side) += effect;
   }
   return effects;
 }
@@ -168,6 +173,8 @@ ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::Matr
 ///       correlated_multipath: one shared error per cluster over the window, independent of the persistent one),
 ///       m_c = sum_{k in c} sqrt(1 - s_k^2) q_k v_k, l (r) = sum_k |s_k| q_k v_k over the rows whose satellite is on the
 ///       left (right) of the heading, s_k = sin(azimuth - heading) (CovarianceOptions::multipath_street_sides; else 0),
+///       each plus X^T of the prior's record of the same error (faded, CovarianceOptions::
+///       multipath_correlation_time_s; none with 0),
 ///   B = ratio^2 sum_c g_c g_c^T,  g_c = sum_{k in c} s_k v_k  (the shared bias, CovarianceOptions::SatelliteBias),
 ///   D = G / (G - 1) sum_c (sum_{k in c} r_k v_k)(...)^T - sum_k v_k v_k^T,
 /// i.e. the clustered residuals' empirical information in place of the model's. Returned: C + (B - C)_+ with

@@ -113,9 +113,10 @@ void accumulateResidualBlock(const std::vector<Column>& parameter_columns, const
 void addPriorSharedErrors(const MarginalizationPrior& prior, const std::vector<Column>& parameter_columns,
                           const std::vector<double*>& jacobians, WindowInformation* window) {
   const int rows = prior.num_residuals();
-  for (const auto& [group, residual] : prior.prior().shared_error_residuals) {
-    auto [entry, inserted] =
-        window->prior_shared_error_gradients.emplace(group, Eigen::VectorXd::Zero(window->columns));
+  for (const auto& shared : prior.prior().shared_error_residuals) {
+    const Eigen::VectorXd& residual = shared.residual;
+    auto [entry, inserted] = window->prior_shared_error_gradients.emplace(
+        std::make_pair(shared.kind, shared.group), Eigen::VectorXd::Zero(window->columns));
     for (std::size_t i = 0; i < parameter_columns.size(); ++i) {
       if (!jacobians[i]) continue;
       const Eigen::Map<const RowMajorMatrix> jacobian(jacobians[i], rows, parameter_columns[i].size);

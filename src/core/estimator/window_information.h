@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rfgo/estimator/keyframe.h"
+#include "rfgo/estimator/marginalization.h"
 #include "rfgo/gnss/satellite_id.h"
 #include "window_covariance.h"
 
@@ -49,9 +50,10 @@ struct WindowInformation {
   std::vector<std::pair<Column, Column>> touched;  ///< the blocks written, each once
   std::vector<ClusteredRow> clustered_rows;        ///< rows of the residual blocks that `clusters` names
   std::map<int, gnss::SatelliteId> cluster_satellites;
-  /// Per cluster, the gradient's change (J^T dr, in the columns) for the persistent errors of one sigma that the
-  /// marginalization prior holds of the cluster's marginalized measurements (LinearizedPrior::shared_error_residuals).
-  std::map<int, Eigen::VectorXd> prior_shared_error_gradients;
+  /// Per kind and group of shared error (a cluster's persistent or multipath error, a street side's multipath), the
+  /// gradient's change (J^T dr, in the columns) for the errors of one sigma that the marginalization prior holds of
+  /// the group's marginalized measurements (LinearizedPrior::shared_error_residuals).
+  std::map<std::pair<SharedErrorKind, int>, Eigen::VectorXd> prior_shared_error_gradients;
 };
 
 /// J^T J of every residual block, evaluated as the solver's last linearization (manifolds and robust losses); the

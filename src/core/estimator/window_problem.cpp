@@ -216,13 +216,34 @@ void addToProblem(const std::vector<WindowFactor>& factors, ceres::Problem* prob
   }
 }
 
-void addToMarginalization(const std::vector<WindowFactor>& factors, MarginalizationInput* input) {
+// The errors a pseudorange shares with other measurements in the prior: its satellite's persistent error, and
+// with multipath_in_prior its multipath error (√(1 − s²) of it its satellite's own, |s| its side's, as in the
+// covariance's window terms).
+std::vector<SharedError> sharedErrorsOf(const WindowFactor& factor, bool multipath_in_prior) {
+  std::vector<SharedError> errors;
+  if (factor.bias_parameter < 0) return errors;
+  if (factor.persistent_sigma > 0.0) {
+    errors.push_back({SharedErrorKind::kPersistent, factor.cluster, factor.persistent_sigma});
+  }
+  if (multipath_in_prior && factor.multipath_sigma > 0.0) {
+    const double side = std::clamp(factor.street_side, -1.0, 1.0);
+    errors.push_back({SharedErrorKind::kMultipath, factor.cluster, std::sqrt(1.0 - side * side) * factor.multipath_sigma});
+    if (side != 0.0) {
+      errors.push_back(
+          {SharedErrorKind::kStreetSideMultipath, side < 0.0 ? -1 : 1, std::abs(side) * factor.multipath_sigma});
+    }
+  }
+  return errors;
+}
+
+void addToMarginalization(const std::vector<WindowFactor>& factors, bool multipath_in_prior,
+                          MarginalizationInput* input) {
   for (const WindowFactor& factor : factors) {
-    // A pseudorange's persistent error stays one error of its satellite in the prior (the covariance's
-    // persistent-error term sees the marginalized epochs too).
-    const bool persistent = factor.bias_parameter >= 0 && factor.persistent_sigma > 0.0;
+    // A pseudorange's shared errors stay in the prior (the covariance's shared-error terms see the marginalized
+    // epochs too).
+    std::vector<SharedError> shared = sharedErrorsOf(factor, multipath_in_prior);
     input->factors.push_back({factor.cost, factor.loss, factor.blocks, factor.minimum_robust_weight,
-                              persistent ? factor.cluster : -1, factor.bias_parameter, factor.persistent_sigma});
+                              shared.empty() ? -1 : factor.bias_parameter, std::move(shared)});
   }
 }
 
@@ -339,8 +360,8 @@ MarginalizationInput collectOldestKeyframe(const Window& window, const Marginali
   }
   // Pseudorange factors are linearized with their robust weight at the final estimate and left out below
   // context.pseudorange_prior_minimum_weight (outliers).
-  addToMarginalization(ownFactors(oldest, context), &input);
-  addToMarginalization(linkFactors(next, oldest, activity, 1, context), &input);
+  addToMarginalization(ownFactors(oldest, context), context.multipath_in_prior, &input);
+  addToMarginalization(linkFactors(next, oldest, activity, 1, context), context.multipath_in_prior, &input);
   return input;
 }
 

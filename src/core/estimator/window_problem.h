@@ -59,12 +59,15 @@ struct WindowFactorContext {
   bool odometer_scale_estimated = false;
   /// Whether the pseudoranges' persistent errors are one error per satellite for the covariance
   /// (CovarianceOptions::persistent_satellite_errors, with the clustered covariance): then their persistent sigma
-  /// goes with the residual clusters and into the prior (MarginalizationFactor::shared_error_group).
+  /// goes with the residual clusters and into the prior (MarginalizationFactor::shared_errors).
   bool persistent_satellite_errors = false;
   /// Whether their multipath errors are one error per satellite over the window for the covariance
   /// (CovarianceOptions::correlated_multipath, with the clustered covariance): then their multipath sigma goes
-  /// with the residual clusters (not into the prior).
+  /// with the residual clusters.
   bool correlated_multipath = false;
+  /// Whether the multipath errors also go into the prior, as Gauss-Markov errors that fade there
+  /// (CovarianceOptions::multipath_correlation_time_s > 0, with correlated_multipath).
+  bool multipath_in_prior = false;
   /// Whether the clusters carry their satellite's side of the vehicle (CovarianceOptions::multipath_street_sides).
   bool multipath_street_sides = false;
 };

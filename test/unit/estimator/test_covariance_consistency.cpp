@@ -322,6 +322,7 @@ TEST(CovarianceConsistency, CorrelatedMultipathMakesTheCanyonLessOverconfident) 
   ASSERT_TRUE(driveOptions().covariance.correlated_multipath);
   EstimatorOptions options = driveOptions();
   options.covariance.correlated_downweighting = false;
+  options.covariance.multipath_correlation_time_s = 0.0;  // the multipath ends with the window (below)
   options.covariance.multipath_street_sides = false;
   options.covariance.pseudorange_variance_factor = false;
   expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(options, &CovarianceOptions::correlated_multipath,
@@ -337,6 +338,7 @@ TEST(CovarianceConsistency, CorrelatedMultipathMakesTheCanyonLessOverconfident) 
 TEST(CovarianceConsistency, CorrelatedDownweightingMakesTheCanyonLessOverconfident) {
   ASSERT_TRUE(driveOptions().covariance.correlated_downweighting);
   EstimatorOptions options = driveOptions();
+  options.covariance.multipath_correlation_time_s = 0.0;  // the multipath ends with the window (below)
   options.covariance.multipath_street_sides = false;  // tested on its own below
   options.covariance.pseudorange_variance_factor = false;  // likewise
   expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(options, &CovarianceOptions::correlated_downweighting,
@@ -352,6 +354,7 @@ TEST(CovarianceConsistency, CorrelatedDownweightingMakesTheCanyonLessOverconfide
 TEST(CovarianceConsistency, MultipathStreetSidesMakeTheCanyonLessOverconfident) {
   ASSERT_TRUE(driveOptions().covariance.multipath_street_sides);
   EstimatorOptions options = driveOptions();
+  options.covariance.multipath_correlation_time_s = 0.0;  // the multipath ends with the window (below)
   options.covariance.pseudorange_variance_factor = false;  // tested on its own below
   expectLessOverconfidentInTheCanyonAndConsistentInOpenSky(options, &CovarianceOptions::multipath_street_sides,
                                                            "independent satellites", "street sides", 0.9, 0.03);
@@ -371,7 +374,9 @@ TEST(CovarianceConsistency, PseudorangeVarianceFactorCoversTheCanyonAndLeavesOpe
   for (const char* scenario : {"urban_canyon", "open_sky"}) {
     const test::SimulatedDrive drive = test::simulateDrive(scenario);
     ASSERT_FALSE(drive.epochs.empty());
-    const FlagRuns runs = runWithoutAndWith(drive, driveOptions(), &CovarianceOptions::pseudorange_variance_factor,
+    EstimatorOptions options = driveOptions();
+    options.covariance.multipath_correlation_time_s = 0.0;  // tested on its own below
+    const FlagRuns runs = runWithoutAndWith(drive, options, &CovarianceOptions::pseudorange_variance_factor,
                                             scenario, "unscaled", "variance factor");
     EXPECT_GT(compareRuns(runs.off_run, runs.on_run, scenario, true, 1e-6), 300) << scenario;
     int scaled = 0, with_factor = 0;
@@ -393,6 +398,50 @@ TEST(CovarianceConsistency, PseudorangeVarianceFactorCoversTheCanyonAndLeavesOpe
       EXPECT_LT(scaled, with_factor / 20);
       EXPECT_NEAR(runs.on.mean_nees_2d, runs.off.mean_nees_2d, 0.02 * runs.off.mean_nees_2d);
       EXPECT_GE(runs.on.mean_nees_2d, 1.0);
+    }
+  }
+}
+
+// The multipath errors as Gauss-Markov errors that the marginalization prior carries too, faded with the
+// correlation time (covariance.multipath_correlation_time_s, default 20 s), against multipath that ends with the
+// window (0): the same estimate. In the urban canyon, where NLOS satellites on one side of the street stay delayed
+// for longer than the window, a lower mean NEES and more epochs inside the 95 % ellipse (measured 3.02 -> 2.70 and
+// 95.1 -> 99.5 %); in open sky the mean NEES still in [1, 3] (1.12 -> 1.02) and the 2D variance larger on average.
+// A correlation time so short that the prior's record fades to nothing at the first marginalization gives exactly
+// the covariance without the term: the record changes no estimate and no information.
+TEST(CovarianceConsistency, MultipathCorrelationTimeCarriesNlosBeyondTheWindow) {
+  ASSERT_GT(driveOptions().covariance.multipath_correlation_time_s, 0.0);
+  for (const char* scenario : {"urban_canyon", "open_sky"}) {
+    const test::SimulatedDrive drive = test::simulateDrive(scenario);
+    ASSERT_FALSE(drive.epochs.empty());
+    EstimatorOptions options = driveOptions();
+    options.covariance.multipath_correlation_time_s = 0.0;
+    const app::ReplayResult window_run = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
+    options.covariance.multipath_correlation_time_s = 1e-6;
+    const app::ReplayResult faded_run = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
+    options.covariance.multipath_correlation_time_s = driveOptions().covariance.multipath_correlation_time_s;
+    const app::ReplayResult prior_run = app::runReplay(drive.epochs, drive.navigation, drive.imu, options);
+    const Consistency window = evaluate(drive, window_run), prior = evaluate(drive, prior_run);
+    print((std::string(scenario) + " multipath ending with the window").c_str(), window);
+    print((std::string(scenario) + " Gauss-Markov multipath through the prior").c_str(), prior);
+    EXPECT_GT(compareRuns(window_run, prior_run, scenario, false), 300) << scenario;
+    EXPECT_GT(compareRuns(window_run, faded_run, scenario, false), 300) << scenario;
+    for (std::size_t e = 0; e < std::min(window_run.solutions.size(), faded_run.solutions.size()); ++e) {
+      const EpochSolution& a = window_run.solutions[e];
+      const EpochSolution& b = faded_run.solutions[e];
+      ASSERT_EQ(a.covariance_valid, b.covariance_valid) << scenario << " epoch " << e;
+      if (!a.covariance_valid) continue;
+      EXPECT_LE((a.covariance_position_velocity_orientation - b.covariance_position_velocity_orientation).norm(),
+                1e-12 * a.covariance_position_velocity_orientation.norm())
+          << scenario << " epoch " << e;
+    }
+    EXPECT_GT(prior.rms_sigma_2d_m, window.rms_sigma_2d_m) << scenario;
+    if (std::string(scenario) == "urban_canyon") {
+      EXPECT_LT(prior.mean_nees_2d, 0.95 * window.mean_nees_2d);
+      EXPECT_GT(prior.fraction_within_95_percent, window.fraction_within_95_percent + 0.02);
+    } else {
+      EXPECT_GE(prior.mean_nees_2d, 1.0);
+      EXPECT_LE(prior.mean_nees_2d, 3.0);
     }
   }
 }

@@ -209,39 +209,15 @@ std::vector<Eigen::MatrixXd> jacobiansOf(ToyProblem& toy, std::size_t f) {
   return {jacobians.begin(), jacobians.end()};
 }
 
-// A persistent error of one sigma on the measurement of "x0 with the clock" (its response: the clock column
-// times sigma), marginalized with x0 and then with x1: the two priors' shared-error residuals must move the
-// remaining problem's solution (x2 and the clock) exactly as the error moves the full problem's solution.
-TEST(Marginalization, SharedErrorResidualsCarryAPersistentErrorThroughTwoMarginalizations) {
-  ToyProblem toy(31);
-  constexpr int kGroup = 7;
-  constexpr double kSigma = 0.7;
-  const std::size_t persistent_factor = 1;  // x0 with the clock, blocks {0, 3}: the clock is parameter 1
-  std::vector<MarginalizationBlock> known;
-  for (auto& state : toy.states) known.push_back({state.data(), static_cast<int>(state.size()), nullptr});
-  std::vector<MarginalizationFactor> first;
-  for (std::size_t f : {0, 1, 2}) first.push_back({toy.factors[f].get(), nullptr, toy.pointers(toy.factor_blocks[f])});
-  first[persistent_factor].shared_error_group = kGroup;
-  first[persistent_factor].shared_error_parameter = 1;
-  first[persistent_factor].shared_error_sigma = kSigma;
-  const LinearizedPrior prior_one = marginalize(first, known, {toy.states[0].data()});
-  ASSERT_EQ(prior_one.shared_error_residuals.size(), 1u);
-  MarginalizationPrior prior_one_factor(prior_one);
-  std::vector<double*> prior_one_blocks;
-  for (const auto& block : prior_one.blocks) prior_one_blocks.push_back(block.data);
-  std::vector<MarginalizationFactor> second{{&prior_one_factor, nullptr, prior_one_blocks}};
-  for (std::size_t f : {3, 4}) second.push_back({toy.factors[f].get(), nullptr, toy.pointers(toy.factor_blocks[f])});
-  const LinearizedPrior prior_two = marginalize(second, known, {toy.states[1].data()});
-  ASSERT_EQ(prior_two.shared_error_residuals.size(), 1u);
-  EXPECT_EQ(prior_two.shared_error_residuals[0].first, kGroup);
-
-  // Reduced problem over [x2 (3), c0 (1)]: the second prior and "x2 with the clock".
+// The response of the reduced problem over [x2 (3), c0 (1)], the second prior and "x2 with the clock", to one of
+// the prior's shared-error residuals: its solution's change.
+Eigen::Vector4d reducedResponse(ToyProblem& toy, const LinearizedPrior& prior, const Eigen::VectorXd& shared_residual) {
   const auto offset_in_reduced = [&](const double* block) { return block == toy.states[2].data() ? 0 : 3; };
-  Eigen::MatrixXd prior_jacobian = Eigen::MatrixXd::Zero(prior_two.jacobian.rows(), 4);
+  Eigen::MatrixXd prior_jacobian = Eigen::MatrixXd::Zero(prior.jacobian.rows(), 4);
   int column = 0;
-  for (const auto& block : prior_two.blocks) {
+  for (const auto& block : prior.blocks) {
     prior_jacobian.middleCols(offset_in_reduced(block.data), block.ambient_size) =
-        prior_two.jacobian.middleCols(column, block.ambient_size);
+        prior.jacobian.middleCols(column, block.ambient_size);
     column += block.ambient_size;
   }
   const std::vector<Eigen::MatrixXd> last = jacobiansOf(toy, 5);
@@ -249,11 +225,12 @@ TEST(Marginalization, SharedErrorResidualsCarryAPersistentErrorThroughTwoMargina
   last_jacobian << last[0], last[1];
   const Eigen::MatrixXd reduced_information =
       prior_jacobian.transpose() * prior_jacobian + last_jacobian.transpose() * last_jacobian;
-  const Eigen::Vector4d predicted =
-      -reduced_information.ldlt().solve(prior_jacobian.transpose() * prior_two.shared_error_residuals[0].second);
+  return -reduced_information.ldlt().solve(prior_jacobian.transpose() * shared_residual);
+}
 
-  // The full problem's response: its solution's change when that measurement's residual moves by clock column x
-  // sigma, from the normal equations of all six factors (no marginalization involved).
+// The full problem's response: the change of its solution's [x2, c0] when factor `shifted`'s residual moves by its
+// clock column x `shift`, from the normal equations of all six factors (no marginalization involved).
+Eigen::Vector4d fullResponse(ToyProblem& toy, std::size_t shifted, double shift) {
   Eigen::MatrixXd information = Eigen::MatrixXd::Zero(10, 10);
   const int offsets[] = {0, 3, 6, 9};
   for (std::size_t f = 0; f < toy.factors.size(); ++f) {
@@ -266,17 +243,90 @@ TEST(Marginalization, SharedErrorResidualsCarryAPersistentErrorThroughTwoMargina
       }
     }
   }
-  const std::vector<Eigen::MatrixXd> persistent = jacobiansOf(toy, persistent_factor);
-  const Eigen::VectorXd residual_change = persistent[1].col(0) * kSigma;
+  const std::vector<Eigen::MatrixXd> jacobians = jacobiansOf(toy, shifted);
+  const Eigen::VectorXd residual_change = jacobians[1].col(0) * shift;
   Eigen::VectorXd gradient_change = Eigen::VectorXd::Zero(10);
-  gradient_change.segment(0, 3) = persistent[0].transpose() * residual_change;
-  gradient_change.segment(9, 1) = persistent[1].transpose() * residual_change;
+  gradient_change.segment(0, 3) = jacobians[0].transpose() * residual_change;
+  gradient_change.segment(9, 1) = jacobians[1].transpose() * residual_change;
   const Eigen::VectorXd full = -information.ldlt().solve(gradient_change);
-  Eigen::Vector4d expected;
-  expected << full.segment(6, 3), full(9);
+  Eigen::Vector4d response;
+  response << full.segment(6, 3), full(9);
+  return response;
+}
+
+// Marginalizes x0 (with factors 0-2, `shared` on "x0 with the clock"), then x1 (the first prior, factors 3 and 4),
+// fading the time-correlated records by `first_correlation` and `second_correlation` after each.
+LinearizedPrior marginalizeTwice(ToyProblem& toy, const std::vector<SharedError>& shared, double first_correlation,
+                                 double second_correlation) {
+  std::vector<MarginalizationBlock> known;
+  for (auto& state : toy.states) known.push_back({state.data(), static_cast<int>(state.size()), nullptr});
+  std::vector<MarginalizationFactor> first;
+  for (std::size_t f : {0, 1, 2}) first.push_back({toy.factors[f].get(), nullptr, toy.pointers(toy.factor_blocks[f])});
+  first[1].shared_error_parameter = 1;  // x0 with the clock, blocks {0, 3}: the clock is parameter 1
+  first[1].shared_errors = shared;
+  LinearizedPrior prior_one = marginalize(first, known, {toy.states[0].data()});
+  EXPECT_EQ(prior_one.shared_error_residuals.size(), shared.size());
+  decayTimeCorrelatedSharedErrors(&prior_one, first_correlation);
+  MarginalizationPrior prior_one_factor(prior_one);
+  std::vector<double*> prior_one_blocks;
+  for (const auto& block : prior_one.blocks) prior_one_blocks.push_back(block.data);
+  std::vector<MarginalizationFactor> second{{&prior_one_factor, nullptr, prior_one_blocks}};
+  for (std::size_t f : {3, 4}) second.push_back({toy.factors[f].get(), nullptr, toy.pointers(toy.factor_blocks[f])});
+  LinearizedPrior prior_two = marginalize(second, known, {toy.states[1].data()});
+  decayTimeCorrelatedSharedErrors(&prior_two, second_correlation);
+  return prior_two;
+}
+
+// A persistent error of one sigma on the measurement of "x0 with the clock" (its response: the clock column
+// times sigma), marginalized with x0 and then with x1: the two priors' shared-error residuals must move the
+// remaining problem's solution (x2 and the clock) exactly as the error moves the full problem's solution.
+TEST(Marginalization, SharedErrorResidualsCarryAPersistentErrorThroughTwoMarginalizations) {
+  ToyProblem toy(31);
+  constexpr int kGroup = 7;
+  constexpr double kSigma = 0.7;
+  const LinearizedPrior prior_two = marginalizeTwice(toy, {{SharedErrorKind::kPersistent, kGroup, kSigma}}, 0.5, 0.5);
+  ASSERT_EQ(prior_two.shared_error_residuals.size(), 1u);
+  EXPECT_EQ(prior_two.shared_error_residuals[0].group, kGroup);
+  EXPECT_EQ(prior_two.shared_error_residuals[0].kind, SharedErrorKind::kPersistent);
+  const Eigen::Vector4d predicted = reducedResponse(toy, prior_two, prior_two.shared_error_residuals[0].residual);
+  const Eigen::Vector4d expected = fullResponse(toy, 1, kSigma);  // not faded: a persistent error does not decay
   EXPECT_GT(expected.norm(), 1e-3);
   EXPECT_LT((predicted - expected).norm(), 1e-9 * expected.norm())
       << predicted.transpose() << "\n" << expected.transpose();
+}
+
+// A Gauss-Markov multipath error on the same measurement, beside its persistent error and a street side's share:
+// faded by the correlation after each marginalization, the record must move the remaining problem's solution as
+// the error times the product of the correlations moves the full problem's, each kind and group apart, and the
+// persistent record unfaded. A correlation of 0 removes the time-correlated records and keeps the persistent one.
+TEST(Marginalization, MultipathRecordsFadeWithTheirCorrelationAndKeepTheirGroups) {
+  ToyProblem toy(31);
+  constexpr double kPersistent = 0.7, kMultipath = 1.3, kSide = 0.4;
+  constexpr double kFirst = 0.8, kSecond = 0.6;
+  const std::vector<SharedError> shared{{SharedErrorKind::kPersistent, 7, kPersistent},
+                                        {SharedErrorKind::kMultipath, 7, kMultipath},
+                                        {SharedErrorKind::kStreetSideMultipath, -1, kSide}};
+  const LinearizedPrior prior = marginalizeTwice(toy, shared, kFirst, kSecond);
+  ASSERT_EQ(prior.shared_error_residuals.size(), 3u);
+  for (const auto& entry : prior.shared_error_residuals) {
+    double expected_shift = kPersistent;
+    if (entry.kind == SharedErrorKind::kMultipath) expected_shift = kFirst * kSecond * kMultipath;
+    if (entry.kind == SharedErrorKind::kStreetSideMultipath) {
+      EXPECT_EQ(entry.group, -1);
+      expected_shift = kFirst * kSecond * kSide;
+    } else {
+      EXPECT_EQ(entry.group, 7);
+    }
+    const Eigen::Vector4d predicted = reducedResponse(toy, prior, entry.residual);
+    const Eigen::Vector4d expected = fullResponse(toy, 1, expected_shift);
+    EXPECT_GT(expected.norm(), 1e-4);
+    EXPECT_LT((predicted - expected).norm(), 1e-9 * expected.norm()) << static_cast<int>(entry.kind);
+  }
+  const LinearizedPrior faded = marginalizeTwice(toy, shared, kFirst, 0.0);
+  ASSERT_EQ(faded.shared_error_residuals.size(), 1u);
+  EXPECT_EQ(faded.shared_error_residuals[0].kind, SharedErrorKind::kPersistent);
+  EXPECT_LT((faded.shared_error_residuals[0].residual - prior.shared_error_residuals[0].residual).norm(),
+            1e-12 * prior.shared_error_residuals[0].residual.norm());
 }
 
 TEST(Marginalization, ManifoldBlocksUseTheirTangentSpace) {
