@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -193,6 +194,37 @@ TEST(WindowVarianceFactor, OnlyPseudorangeRowsAndAllOfThemSetTheFactor) {
   EXPECT_GT(pseudorangeVarianceFactor(without, w.factor, w.scale), 1.15 * without_factor);
   for (ClusteredRow& row : marked.clustered_rows) row.model_residual = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(pseudorangeVarianceFactor(marked, w.factor, w.scale), 1.0);  // no pseudorange: as the model says
+}
+
+// A row the fit follows wholly (leverage above 0.99: nothing else in the window measures its direction) has no
+// residual scale, and its studentized residual |z| / sqrt(1 - h) would be noise over nearly nothing: it is left out.
+// A window of only such rows (one row per pair of neighbouring blocks, its Jacobian ten times the banded window's,
+// beside the weak prior) keeps F = 1, though its residuals of 0.05 model sigma would studentize to about 3.5 sigma.
+TEST(WindowVarianceFactor, RowsTheFitFollowsWhollyAreLeftOut) {
+  std::mt19937 random(5);
+  WindowInformation window = bandedWindow(20, 1, &random);
+  for (ClusteredRow& row : window.clustered_rows) {
+    for (auto& [column, value] : row.jacobian) value *= 10.0;
+    for (const auto& [i, value_i] : row.jacobian) {
+      for (const auto& [j, value_j] : row.jacobian) {
+        if (j <= i) window.information(i, j) += value_i * value_j * (1.0 - 1.0 / 100.0);  // 100 x the row's share
+      }
+    }
+    row.model_residual = 0.05;
+  }
+  Factor factor;
+  Eigen::VectorXd scale;
+  ASSERT_TRUE(factorScaled(window, 1e-12, &factor, &scale));
+  const std::vector<double> leverages = clusteredRowLeverages(window, factor, scale);
+  ASSERT_EQ(leverages.size(), window.clustered_rows.size());
+  double largest_studentized = 0.0;
+  for (double leverage : leverages) {
+    EXPECT_GT(leverage, 0.99);
+    EXPECT_LT(leverage, 1.0);
+    largest_studentized = std::max(largest_studentized, 0.05 / std::sqrt(1.0 - leverage));
+  }
+  EXPECT_GT(largest_studentized, 1.0);  // in the median, these rows would have set F above 1
+  EXPECT_EQ(pseudorangeVarianceFactor(window, factor, scale), 1.0);
 }
 
 }  // namespace
