@@ -105,9 +105,9 @@ struct CovarianceOptions {
   bool persistent_satellite_errors = true;
   /// clustered_sandwich: the variance model's multipath part (its elevation and C/N0 terms:
   /// gnss::pseudorangeMultipathVarianceM2) is one error per satellite over the window, as an NLOS delay or a
-  /// multipath that lasts while the reflecting surroundings do (seconds to tens of seconds), and independent of the
-  /// marginalized epochs' (the window's span is its correlation time): Σ_c m_c m_cᵀ − Σ_k q_k² v_k v_kᵀ is added
-  /// with m_c = Σ_{k∈c} q_k v_k, q_k the row's response to its multipath σ. false: as independent noise.
+  /// multipath that lasts while the reflecting surroundings do (seconds to tens of seconds): Σ_c m_c m_cᵀ −
+  /// Σ_k q_k² v_k v_kᵀ is added with m_c = Σ_{k∈c} q_k v_k, q_k the row's response to its multipath σ; past the
+  /// window it fades with multipath_correlation_time_s. false: as independent noise.
   bool correlated_multipath = true;
   /// clustered_sandwich, with correlated_multipath: the multipath errors' correlation time [s] beyond the window.
   /// With a positive value they are Gauss-Markov errors that the marginalization prior carries too (each

@@ -119,6 +119,12 @@ bool addScalarRandomWalk(LinearizedPrior* prior, const double* block, double var
 /// tau), which is below their own exp(-|t_j - t_k| / tau).) Records faded below 1e-9 (whitened) are removed.
 void decayTimeCorrelatedSharedErrors(LinearizedPrior* prior, double correlation);
 
+/// The prior's multipath records split by street side (SharedErrorKind::kStreetSideMultipath, group -1 left, +1
+/// right of the heading) were made with the headings before a turn of the window by `angle_rad` about the vertical: a
+/// half turn swaps the sides; after any other turn (but a whole one) the split was a wrong heading's, and every
+/// time-correlated record is dropped (they would have faded within the correlation time). Persistent records stay.
+void turnSharedErrorsAboutVertical(LinearizedPrior* prior, double angle_rad);
+
 /// The prior as a Ceres cost function over the kept blocks (in LinearizedPrior::blocks order).
 class MarginalizationPrior final : public ceres::CostFunction {
  public:

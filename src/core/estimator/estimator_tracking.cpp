@@ -21,7 +21,8 @@ namespace {
 constexpr double kOppositeHeadingCostRatio = 2.0;
 
 /// Turns every keyframe of the window, and the prior's orientation linearization points, by `angle_rad` about
-/// the vertical. The prior's right-perturbation residual Log(q_lin^-1 q) is unchanged by turning both.
+/// the vertical. The prior's right-perturbation residual Log(q_lin^-1 q) is unchanged by turning both; its
+/// multipath records' street sides follow the turn (turnSharedErrorsAboutVertical).
 void turnWindowAboutVertical(double angle_rad, const ceres::Manifold* orientation_manifold, Window* window,
                              std::unique_ptr<MarginalizationPrior>* prior) {
   const Eigen::Quaterniond turn(Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitZ()));
@@ -35,6 +36,7 @@ void turnWindowAboutVertical(double angle_rad, const ceres::Manifold* orientatio
   for (std::size_t b = 0; b < turned.blocks.size(); ++b) {
     if (turned.blocks[b].manifold == orientation_manifold) turn_orientation(turned.linearization_points[b].data());
   }
+  turnSharedErrorsAboutVertical(&turned, angle_rad);
   *prior = std::make_unique<MarginalizationPrior>(std::move(turned));
 }
 

@@ -86,6 +86,18 @@ void decayTimeCorrelatedSharedErrors(LinearizedPrior* prior, double correlation)
                shared.end());
 }
 
+void turnSharedErrorsAboutVertical(LinearizedPrior* prior, double angle_rad) {
+  const double turn = std::abs(std::remainder(angle_rad, 2.0 * M_PI));  // in [0, pi]
+  if (turn < 1e-9) return;
+  if (std::abs(turn - M_PI) < 1e-9) {
+    for (auto& record : prior->shared_error_residuals) {
+      if (record.kind == SharedErrorKind::kStreetSideMultipath) record.group = -record.group;
+    }
+    return;
+  }
+  decayTimeCorrelatedSharedErrors(prior, 0.0);
+}
+
 namespace {
 
 // Jacobi scaling of a symmetric positive semi-definite matrix: s_i = 1 / sqrt(H_ii) (1 where H_ii <= 0).

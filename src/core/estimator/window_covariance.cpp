@@ -1,5 +1,6 @@
 #include "window_covariance.h"
 
+#include "window_cluster_effects.h"
 #include "window_information.h"
 #include "window_variance_factor.h"
 
@@ -113,57 +114,6 @@ SatelliteBiasSensitivity satelliteBiasSensitivity(const WindowInformation& windo
   return sensitivity;
 }
 
-/// Each clustered row's effect on the newest state, v_k = X^T j_k (X = H^-1 E, E the trailing 9 columns, j_k the
-/// row's robust-corrected Jacobian), summed as the correction needs it: the model's sum_k v_k v_k^T, and per
-/// cluster the score sum r_k v_k and the effects of its shared biases (one sigma, 1 m, the persistent and the
-/// multipath sigma).
-struct ClusterEffects {
-  Eigen::Matrix<double, 9, 9> model = Eigen::Matrix<double, 9, 9>::Zero();
-  /// sum_k (p_k^2 + q_k^2) v_k v_k^T: the model's independent count of the persistent and multipath errors
-  Eigen::Matrix<double, 9, 9> shared_independent = Eigen::Matrix<double, 9, 9>::Zero();
-  std::map<int, Eigen::Matrix<double, 9, 1>> scores, bias_effects, metre_effects, persistent_effects, multipath_effects;
-  /// The effects of the multipath errors the satellites on the left and on the right share
-  /// (CovarianceOptions::multipath_street_sides): sum_k |s_k| q_k v_k over the rows with s_k < 0 and s_k > 0.
-  Eigen::Matrix<double, 9, 1> left_side = Eigen::Matrix<double, 9, 1>::Zero();
-  Eigen::Matrix<double, 9, 1> right_side = Eigen::Matrix<double, 9, 1>::Zero();
-};
-
-ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::MatrixXd& x, bool metre) {
-  ClusterEffects effects;
-  using Effect = Eigen::Matrix<double, 9, 1>;
-  const auto add = [](std::map<int, Effect>* sums, int cluster, const Effect& v) {
-    auto [entry, inserted] = sums->emplace(cluster, Effect::Zero());
-    entry->second += v;
-  };
-  for (const ClusteredRow& row : window.clustered_rows) {
-    Effect v = Effect::Zero();
-    for (const auto& [column, value] : row.jacobian) v += value * x.row(column).transpose();
-    effects.model += v * v.transpose();
-    add(&effects.scores, row.cluster, row.residual * v);
-    if (row.bias_response == 0.0) continue;
-    add(&effects.bias_effects, row.cluster, row.bias_response * v);
-    if (metre) add(&effects.metre_effects, row.cluster, row.metre_response * v);
-    const double shared2 = row.persistent_response * row.persistent_response +
-                           row.multipath_response * row.multipath_response;
-    if (shared2 == 0.0) continue;
-    add(&effects.persistent_effects, row.cluster, row.persistent_response * v);
-    // The multipath error: |s| of its side's (s = street_side) and sqrt(1 - s^2) of the satellite's own.
-    const double side = std::clamp(row.street_side, -1.0, 1.0);
-    add(&effects.multipath_effects, row.cluster, std::sqrt(1.0 - side * side) * row.multipath_response * v);
-    (side < 0.0 ? effects.left_side : effects.right_side) += std::abs(side) * row.multipath_response * v;
-    effects.shared_independent += shared2 * v * v.transpose();
-  }
-  // The prior's records of the same errors in the epochs it marginalized (its multipath ones faded with time).
-  for (const auto& [key, gradient] : window.prior_shared_error_gradients) {
-    const auto& [kind, group] = key;
-    const Effect effect = x.transpose() * gradient;
-    if (kind == SharedErrorKind::kPersistent) add(&effects.persistent_effects, group, effect);
-    if (kind == SharedErrorKind::kMultipath) add(&effects.multipath_effects, group, effect);
-    if (kind == SharedErrorKind::kStreetSideMultipath) (group < 0 ? effects.left_side : effects.right_side) += effect;
-  }
-  return effects;
-}
-
 /// The cluster-robust (sandwich) correction of the marginal, from the rows' effects v_k (clusterEffects):
 ///   P = sum_c a_c a_c^T - sum_k p_k^2 v_k v_k^T  (the persistent errors, CovarianceOptions::
 ///       persistent_satellite_errors: the model's independent part made one shared error per cluster), with
@@ -184,8 +134,9 @@ ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::Matr
 /// the model's sum_k v_k v_k^T in D are F times as large and B's ratio takes F as the residuals' noise: the terms
 /// sized by the variance model grow with it, and those read from the residuals are measured against them. G: the
 /// number of clusters; s_k (p_k, q_k) the row's response to a bias of one sigma (of the persistent, the multipath
-/// sigma) on its measurement. The prior's own independent share of the persistent variance is not taken out of the
-/// model's part (it is 1/N of the shared one after N epochs), which leaves the sum slightly conservative.
+/// sigma) on its measurement. The prior's own independent share of the persistent (and the carried multipath)
+/// variance is not taken out of the model's part (it is 1/N of the shared one after N epochs), which leaves the sum
+/// slightly conservative.
 /// With `sensitivity`, also the window's satellite-bias sensitivity (protection levels).
 TangentCovariance clusteredCorrection(const WindowInformation& window, const Factor& factor, const Eigen::VectorXd& scale,
                                       const CovarianceOptions& options, double variance_factor,

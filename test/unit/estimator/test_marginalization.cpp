@@ -228,9 +228,10 @@ Eigen::Vector4d reducedResponse(ToyProblem& toy, const LinearizedPrior& prior, c
   return -reduced_information.ldlt().solve(prior_jacobian.transpose() * shared_residual);
 }
 
-// The full problem's response: the change of its solution's [x2, c0] when factor `shifted`'s residual moves by its
-// clock column x `shift`, from the normal equations of all six factors (no marginalization involved).
-Eigen::Vector4d fullResponse(ToyProblem& toy, std::size_t shifted, double shift) {
+// The full problem's response: the change of its solution's [x2, c0] when each factor `shifted`'s residual moves by
+// its clock column (parameter 1) x its shift, from the normal equations of all the toy's factors (no marginalization
+// involved).
+Eigen::Vector4d fullResponse(ToyProblem& toy, const std::vector<std::pair<std::size_t, double>>& shifts) {
   Eigen::MatrixXd information = Eigen::MatrixXd::Zero(10, 10);
   const int offsets[] = {0, 3, 6, 9};
   for (std::size_t f = 0; f < toy.factors.size(); ++f) {
@@ -243,21 +244,25 @@ Eigen::Vector4d fullResponse(ToyProblem& toy, std::size_t shifted, double shift)
       }
     }
   }
-  const std::vector<Eigen::MatrixXd> jacobians = jacobiansOf(toy, shifted);
-  const Eigen::VectorXd residual_change = jacobians[1].col(0) * shift;
   Eigen::VectorXd gradient_change = Eigen::VectorXd::Zero(10);
-  gradient_change.segment(0, 3) = jacobians[0].transpose() * residual_change;
-  gradient_change.segment(9, 1) = jacobians[1].transpose() * residual_change;
+  for (const auto& [shifted, shift] : shifts) {
+    const std::vector<Eigen::MatrixXd> jacobians = jacobiansOf(toy, shifted);
+    const Eigen::VectorXd residual_change = jacobians[1].col(0) * shift;
+    const int first_block = toy.factor_blocks[shifted][0];
+    gradient_change.segment(offsets[first_block], 3) += jacobians[0].transpose() * residual_change;
+    gradient_change.segment(9, 1) += jacobians[1].transpose() * residual_change;
+  }
   const Eigen::VectorXd full = -information.ldlt().solve(gradient_change);
   Eigen::Vector4d response;
   response << full.segment(6, 3), full(9);
   return response;
 }
 
-// Marginalizes x0 (with factors 0-2, `shared` on "x0 with the clock"), then x1 (the first prior, factors 3 and 4),
-// fading the time-correlated records by `first_correlation` and `second_correlation` after each.
+// Marginalizes x0 (with factors 0-2, `shared` on "x0 with the clock"), then x1 (the first prior, factors 3 and 4,
+// and factor 6 with `shared_later` if the toy has it), fading the time-correlated records by `first_correlation`
+// and `second_correlation` after each.
 LinearizedPrior marginalizeTwice(ToyProblem& toy, const std::vector<SharedError>& shared, double first_correlation,
-                                 double second_correlation) {
+                                 double second_correlation, const std::vector<SharedError>& shared_later = {}) {
   std::vector<MarginalizationBlock> known;
   for (auto& state : toy.states) known.push_back({state.data(), static_cast<int>(state.size()), nullptr});
   std::vector<MarginalizationFactor> first;
@@ -272,6 +277,9 @@ LinearizedPrior marginalizeTwice(ToyProblem& toy, const std::vector<SharedError>
   for (const auto& block : prior_one.blocks) prior_one_blocks.push_back(block.data);
   std::vector<MarginalizationFactor> second{{&prior_one_factor, nullptr, prior_one_blocks}};
   for (std::size_t f : {3, 4}) second.push_back({toy.factors[f].get(), nullptr, toy.pointers(toy.factor_blocks[f])});
+  if (toy.factors.size() > 6) {  // "x1 with the clock": the clock is parameter 1
+    second.push_back({toy.factors[6].get(), nullptr, toy.pointers(toy.factor_blocks[6]), 0.0, 1, shared_later});
+  }
   LinearizedPrior prior_two = marginalize(second, known, {toy.states[1].data()});
   decayTimeCorrelatedSharedErrors(&prior_two, second_correlation);
   return prior_two;
@@ -289,36 +297,47 @@ TEST(Marginalization, SharedErrorResidualsCarryAPersistentErrorThroughTwoMargina
   EXPECT_EQ(prior_two.shared_error_residuals[0].group, kGroup);
   EXPECT_EQ(prior_two.shared_error_residuals[0].kind, SharedErrorKind::kPersistent);
   const Eigen::Vector4d predicted = reducedResponse(toy, prior_two, prior_two.shared_error_residuals[0].residual);
-  const Eigen::Vector4d expected = fullResponse(toy, 1, kSigma);  // not faded: a persistent error does not decay
+  const Eigen::Vector4d expected = fullResponse(toy, {{1, kSigma}});  // not faded: a persistent error does not decay
   EXPECT_GT(expected.norm(), 1e-3);
   EXPECT_LT((predicted - expected).norm(), 1e-9 * expected.norm())
       << predicted.transpose() << "\n" << expected.transpose();
 }
 
-// A Gauss-Markov multipath error on the same measurement, beside its persistent error and a street side's share:
-// faded by the correlation after each marginalization, the record must move the remaining problem's solution as
-// the error times the product of the correlations moves the full problem's, each kind and group apart, and the
-// persistent record unfaded. A correlation of 0 removes the time-correlated records and keeps the persistent one.
+// A Gauss-Markov multipath error on the same measurement, beside its persistent error and a street side's share,
+// and the same satellite's multipath again on a measurement of x1 (marginalized second): faded by the correlation
+// after each marginalization, each record must move the remaining problem's solution as the errors times the
+// correlations since their epochs move the full problem's (the first measurement's by both, the second's by the
+// second), each kind and group apart, and the persistent record unfaded. A correlation of 0 removes the
+// time-correlated records and keeps the persistent one.
 TEST(Marginalization, MultipathRecordsFadeWithTheirCorrelationAndKeepTheirGroups) {
   ToyProblem toy(31);
-  constexpr double kPersistent = 0.7, kMultipath = 1.3, kSide = 0.4;
+  std::mt19937 generator(5);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd on_x1(2, 3), on_clock(2, 1);
+  for (int i = 0; i < on_x1.size(); ++i) on_x1(i) = normal(generator);
+  for (int i = 0; i < on_clock.size(); ++i) on_clock(i) = normal(generator);
+  toy.add({1, 3}, {on_x1, on_clock}, Eigen::Vector2d(1.0, -2.0));  // factor 6: x1 with the clock
+  constexpr double kPersistent = 0.7, kMultipath = 1.3, kSide = 0.4, kLaterMultipath = 0.9;
   constexpr double kFirst = 0.8, kSecond = 0.6;
   const std::vector<SharedError> shared{{SharedErrorKind::kPersistent, 7, kPersistent},
                                         {SharedErrorKind::kMultipath, 7, kMultipath},
                                         {SharedErrorKind::kStreetSideMultipath, -1, kSide}};
-  const LinearizedPrior prior = marginalizeTwice(toy, shared, kFirst, kSecond);
+  const LinearizedPrior prior =
+      marginalizeTwice(toy, shared, kFirst, kSecond, {{SharedErrorKind::kMultipath, 7, kLaterMultipath}});
   ASSERT_EQ(prior.shared_error_residuals.size(), 3u);
   for (const auto& entry : prior.shared_error_residuals) {
-    double expected_shift = kPersistent;
-    if (entry.kind == SharedErrorKind::kMultipath) expected_shift = kFirst * kSecond * kMultipath;
+    std::vector<std::pair<std::size_t, double>> shifts{{1, kPersistent}};
+    if (entry.kind == SharedErrorKind::kMultipath) {
+      shifts = {{1, kFirst * kSecond * kMultipath}, {6, kSecond * kLaterMultipath}};
+    }
     if (entry.kind == SharedErrorKind::kStreetSideMultipath) {
       EXPECT_EQ(entry.group, -1);
-      expected_shift = kFirst * kSecond * kSide;
+      shifts = {{1, kFirst * kSecond * kSide}};
     } else {
       EXPECT_EQ(entry.group, 7);
     }
     const Eigen::Vector4d predicted = reducedResponse(toy, prior, entry.residual);
-    const Eigen::Vector4d expected = fullResponse(toy, 1, expected_shift);
+    const Eigen::Vector4d expected = fullResponse(toy, shifts);
     EXPECT_GT(expected.norm(), 1e-4);
     EXPECT_LT((predicted - expected).norm(), 1e-9 * expected.norm()) << static_cast<int>(entry.kind);
   }
@@ -327,6 +346,35 @@ TEST(Marginalization, MultipathRecordsFadeWithTheirCorrelationAndKeepTheirGroups
   EXPECT_EQ(faded.shared_error_residuals[0].kind, SharedErrorKind::kPersistent);
   EXPECT_LT((faded.shared_error_residuals[0].residual - prior.shared_error_residuals[0].residual).norm(),
             1e-12 * prior.shared_error_residuals[0].residual.norm());
+}
+
+// Turning the window about the vertical: a whole turn keeps the records, a half turn swaps the street sides' groups
+// (the residuals unchanged), a quarter turn drops every time-correlated record and keeps the persistent one.
+TEST(Marginalization, StreetSideRecordsFollowATurnOfTheWindow) {
+  LinearizedPrior prior;
+  const Eigen::Vector3d a(1.0, 2.0, 3.0), b(-1.0, 0.5, 0.0), c(0.2, 0.0, -0.7), d(0.0, 4.0, 1.0);
+  prior.shared_error_residuals = {{SharedErrorKind::kPersistent, 7, a},
+                                  {SharedErrorKind::kMultipath, 7, b},
+                                  {SharedErrorKind::kStreetSideMultipath, -1, c},
+                                  {SharedErrorKind::kStreetSideMultipath, 1, d}};
+  LinearizedPrior whole = prior;
+  turnSharedErrorsAboutVertical(&whole, 2.0 * M_PI);
+  ASSERT_EQ(whole.shared_error_residuals.size(), 4u);
+  EXPECT_EQ(whole.shared_error_residuals[2].group, -1);
+  LinearizedPrior half = prior;
+  turnSharedErrorsAboutVertical(&half, -M_PI);
+  ASSERT_EQ(half.shared_error_residuals.size(), 4u);
+  EXPECT_EQ(half.shared_error_residuals[0].group, 7);
+  EXPECT_EQ(half.shared_error_residuals[1].group, 7);
+  EXPECT_EQ(half.shared_error_residuals[2].group, 1);
+  EXPECT_EQ(half.shared_error_residuals[2].residual, c);
+  EXPECT_EQ(half.shared_error_residuals[3].group, -1);
+  EXPECT_EQ(half.shared_error_residuals[3].residual, d);
+  LinearizedPrior quarter = prior;
+  turnSharedErrorsAboutVertical(&quarter, 0.5 * M_PI);
+  ASSERT_EQ(quarter.shared_error_residuals.size(), 1u);
+  EXPECT_EQ(quarter.shared_error_residuals[0].kind, SharedErrorKind::kPersistent);
+  EXPECT_EQ(quarter.shared_error_residuals[0].residual, a);
 }
 
 TEST(Marginalization, ManifoldBlocksUseTheirTangentSpace) {

@@ -199,7 +199,8 @@ TEST(WindowVarianceFactor, OnlyPseudorangeRowsAndAllOfThemSetTheFactor) {
 // A row the fit follows wholly (leverage above 0.99: nothing else in the window measures its direction) has no
 // residual scale, and its studentized residual |z| / sqrt(1 - h) would be noise over nearly nothing: it is left out.
 // A window of only such rows (one row per pair of neighbouring blocks, its Jacobian ten times the banded window's,
-// beside the weak prior) keeps F = 1, though its residuals of 0.05 model sigma would studentize to about 3.5 sigma.
+// beside the weak prior) keeps F = 1, though its residuals of 0.05 model sigma would studentize to a median above
+// 1 / 1.4826, which would set F above 1.
 TEST(WindowVarianceFactor, RowsTheFitFollowsWhollyAreLeftOut) {
   std::mt19937 random(5);
   WindowInformation window = bandedWindow(20, 1, &random);
@@ -217,13 +218,15 @@ TEST(WindowVarianceFactor, RowsTheFitFollowsWhollyAreLeftOut) {
   ASSERT_TRUE(factorScaled(window, 1e-12, &factor, &scale));
   const std::vector<double> leverages = clusteredRowLeverages(window, factor, scale);
   ASSERT_EQ(leverages.size(), window.clustered_rows.size());
-  double largest_studentized = 0.0;
+  std::vector<double> studentized;
   for (double leverage : leverages) {
     EXPECT_GT(leverage, 0.99);
     EXPECT_LT(leverage, 1.0);
-    largest_studentized = std::max(largest_studentized, 0.05 / std::sqrt(1.0 - leverage));
+    studentized.push_back(0.05 / std::sqrt(1.0 - leverage));
   }
-  EXPECT_GT(largest_studentized, 1.0);  // in the median, these rows would have set F above 1
+  std::nth_element(studentized.begin(), studentized.begin() + static_cast<long>(studentized.size() / 2),
+                   studentized.end());
+  EXPECT_GT(1.4826 * studentized[studentized.size() / 2], 1.0);  // in the median, these rows would have set F above 1
   EXPECT_EQ(pseudorangeVarianceFactor(window, factor, scale), 1.0);
 }
 
