@@ -1,8 +1,5 @@
 #include "window_cluster_effects.h"
 
-#include <algorithm>
-#include <cmath>
-
 namespace rfgo::estimator::internal {
 
 ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::MatrixXd& x, bool metre) {
@@ -24,10 +21,9 @@ ClusterEffects clusterEffects(const WindowInformation& window, const Eigen::Matr
                            row.multipath_response * row.multipath_response;
     if (shared2 == 0.0) continue;
     add(&effects.persistent_effects, row.cluster, row.persistent_response * v);
-    // The multipath error: |s| of its side's (s = street_side) and sqrt(1 - s^2) of the satellite's own.
-    const double side = std::clamp(row.street_side, -1.0, 1.0);
-    add(&effects.multipath_effects, row.cluster, std::sqrt(1.0 - side * side) * row.multipath_response * v);
-    (side < 0.0 ? effects.left_side : effects.right_side) += std::abs(side) * row.multipath_response * v;
+    const StreetSideSplit split = streetSideSplit(row.street_side);
+    add(&effects.multipath_effects, row.cluster, split.own * row.multipath_response * v);
+    (split.side < 0 ? effects.left_side : effects.right_side) += split.shared * row.multipath_response * v;
     effects.shared_independent += shared2 * v * v.transpose();
   }
   // The prior's records of the same errors in the epochs it marginalized (its multipath ones faded with time).

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cmath>
 #include <unordered_map>
 #include <vector>
 
@@ -31,7 +33,8 @@ struct ResidualCluster {
   /// the cluster's rows. 0 (no persistent term) unless CovarianceOptions::persistent_satellite_errors is on.
   double persistent_sigma = 0.0;
   /// The part of `bias_sigma` from multipath (GnssMeasurement), one error shared by the cluster's rows in the
-  /// window only (not carried by the prior). 0 unless CovarianceOptions::correlated_multipath is on.
+  /// window (and faded through the prior: CovarianceOptions::multipath_correlation_time_s). 0 unless
+  /// CovarianceOptions::correlated_multipath is on.
   double multipath_sigma = 0.0;
   /// sin(azimuth − heading) of the satellite from its keyframe's heading (positive: to the right), whose size is
   /// the share of the multipath error that the satellites on that side have in common
@@ -40,6 +43,20 @@ struct ResidualCluster {
   gnss::SatelliteId satellite;  ///< whose measurements the group holds
 };
 using ResidualClusters = std::unordered_map<const ceres::CostFunction*, ResidualCluster>;
+
+/// A pseudorange's multipath error split by its street side s = sin(azimuth − heading) (ResidualCluster::
+/// street_side, clamped to [−1, 1]): `own` = √(1 − s²) of it is its satellite's own, `shared` = |s| of it the error
+/// of the satellites on its side, `side` −1 (left, s < 0) or +1 (right). The window's multipath terms and the
+/// prior's records use the same split.
+struct StreetSideSplit {
+  double own = 1.0;
+  double shared = 0.0;
+  int side = 1;
+};
+inline StreetSideSplit streetSideSplit(double street_side) {
+  const double s = std::clamp(street_side, -1.0, 1.0);
+  return {std::sqrt(1.0 - s * s), std::abs(s), s < 0.0 ? -1 : 1};
+}
 
 /// Fills `covariance` in the EpochSolution convention: [p ENU (m), v ENU (m/s), orientation error (rad)] with
 /// the orientation error a rotation vector in the ENU frame (q_true = Exp(e) q_estimate). The problem's

@@ -226,12 +226,9 @@ std::vector<SharedError> sharedErrorsOf(const WindowFactor& factor, bool multipa
     errors.push_back({SharedErrorKind::kPersistent, factor.cluster, factor.persistent_sigma});
   }
   if (multipath_in_prior && factor.multipath_sigma > 0.0) {
-    const double side = std::clamp(factor.street_side, -1.0, 1.0);
-    errors.push_back({SharedErrorKind::kMultipath, factor.cluster, std::sqrt(1.0 - side * side) * factor.multipath_sigma});
-    if (side != 0.0) {
-      errors.push_back(
-          {SharedErrorKind::kStreetSideMultipath, side < 0.0 ? -1 : 1, std::abs(side) * factor.multipath_sigma});
-    }
+    const StreetSideSplit split = streetSideSplit(factor.street_side);
+    errors.push_back({SharedErrorKind::kMultipath, factor.cluster, split.own * factor.multipath_sigma});
+    errors.push_back({SharedErrorKind::kStreetSideMultipath, split.side, split.shared * factor.multipath_sigma});
   }
   return errors;
 }
