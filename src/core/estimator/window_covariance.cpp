@@ -193,7 +193,7 @@ bool tangentCovarianceByNormalEquations(ceres::Problem* problem, const std::vect
                                         const ResidualClusters* clusters, TangentCovariance* tangent,
                                         SatelliteBiasSensitivity* sensitivity, double* variance_factor) {
   WindowInformation window;
-  if (!buildInformation(problem, blocks, newest, clusters, options.correlated_downweighting, &window)) return false;
+  if (!buildInformation(problem, blocks, newest, clusters, options, &window)) return false;
   Factor factor;
   Eigen::VectorXd scale;
   if (!factorScaled(window, options.minimum_relative_pivot, &factor, &scale)) return false;

@@ -128,7 +128,8 @@ void addPriorSharedErrors(const MarginalizationPrior& prior, const std::vector<C
 }  // namespace
 
 bool buildInformation(ceres::Problem* problem, const std::vector<double*>& blocks, KeyframeBlocks* newest,
-                      const ResidualClusters* clusters, bool correlated_downweighting, WindowInformation* window) {
+                      const ResidualClusters* clusters, const CovarianceOptions& options, WindowInformation* window) {
+  const bool model_residuals = options.correlated_downweighting || options.pseudorange_variance_factor;
   std::unordered_map<const double*, Column> column_of;
   if (!assignColumns(problem, blocks, newest, &column_of, window)) return false;
   window->information = RowMajorMatrix::Zero(window->columns, window->columns);
@@ -167,11 +168,11 @@ bool buildInformation(ceres::Problem* problem, const std::vector<double*>& block
     }
     // Only pseudoranges (a cluster with a bias column) carry a multipath error and a model residual.
     double model_cost = std::numeric_limits<double>::quiet_NaN();
-    if (cluster.id >= 0 && cluster.bias_parameter >= 0 &&
+    if (model_residuals && cluster.id >= 0 && cluster.bias_parameter >= 0 &&
         !problem->EvaluateResidualBlock(id, false, &model_cost, nullptr, nullptr)) {
       model_cost = std::numeric_limits<double>::quiet_NaN();
     }
-    const double excess = correlated_downweighting && std::isfinite(model_cost)
+    const double excess = options.correlated_downweighting && std::isfinite(model_cost)
                               ? downweightingExcess(problem, id, model_cost, &expected_weights)
                               : 0.0;
     accumulateResidualBlock(parameter_columns, jacobian_pointers, residuals, cluster, excess,

@@ -57,11 +57,12 @@ struct WindowInformation {
 };
 
 /// J^T J of every residual block, evaluated as the solver's last linearization (manifolds and robust losses); the
-/// columns in `blocks`' order with the newest keyframe's [p, d, v] last. With `correlated_downweighting`
-/// (CovarianceOptions) a clustered pseudorange row's multipath response also carries what its robust weight adds to
-/// its variance beyond the loss's weight of a model-conforming residual.
+/// columns in `blocks`' order with the newest keyframe's [p, d, v] last. With CovarianceOptions::
+/// correlated_downweighting a clustered pseudorange row's multipath response also carries what its robust weight adds
+/// to its variance beyond the loss's weight of a model-conforming residual; with it or with
+/// pseudorange_variance_factor the row carries its model residual (one more evaluation of the block, without the loss).
 bool buildInformation(ceres::Problem* problem, const std::vector<double*>& blocks, KeyframeBlocks* newest,
-                      const ResidualClusters* clusters, bool correlated_downweighting, WindowInformation* window);
+                      const ResidualClusters* clusters, const CovarianceOptions& options, WindowInformation* window);
 
 /// Factors the Jacobi-scaled information H_s = S H S (S = diag(H)^-1/2) by a simplicial LDL^T.
 bool factorScaled(const WindowInformation& window, double minimum_relative_pivot, Factor* factor, Eigen::VectorXd* scale);
